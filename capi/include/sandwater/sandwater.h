@@ -1,0 +1,397 @@
+/* sandwater: real-time sand-water simulation (SPH water soaking into DEM sand).
+ *
+ * The one public header. Plain C99; also valid C++.
+ *
+ * Conventions
+ * - Units are SI: metres, seconds, kilograms, newtons, pascals. Wetness is dimensionless water
+ *   content: a grain with w = w_max holds w_max units, a fresh fluid particle carries w_fluid units.
+ * - Every call returns swResult: SW_OK (0) or a negative error. On error, swGetLastError() gives
+ *   a message for the calling thread, and the call has changed nothing.
+ * - Handles are small structs with a generation; a destroyed or stale handle gives
+ *   SW_ERROR_STALE_ID, never a crash. A zeroed handle is the null handle.
+ * - Def structs start with structSize (set by the swDefault*() functions); fill one from its
+ *   swDefault*() function, change what you need, pass it in.
+ * - Enum value 0 means "default" where that makes sense; enum values are never renumbered.
+ *
+ * Threading
+ * - Functions that take no world (version, defaults, parameter tables, errors) may be called from
+ *   any thread at any time.
+ * - Calls on one world must not overlap: one thread at a time per world. Different worlds may be used
+ *   from different threads at once. swWorld_Step runs the world's own worker threads internally.
+ * - A world on the gl backend (when built) is used on the thread that owns its GL context.
+ */
+#ifndef SANDWATER_H
+#define SANDWATER_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+#if defined(_WIN32)
+#  if defined(SANDWATER_BUILD)
+#    define SW_API __declspec(dllexport)
+#  else
+#    define SW_API __declspec(dllimport)
+#  endif
+#else
+#  define SW_API __attribute__((visibility("default")))
+#endif
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* ---------------------------------------------------------------- version */
+
+#define SW_VERSION_MAJOR 0
+#define SW_VERSION_MINOR 1
+#define SW_VERSION_PATCH 0
+/** The header's version as one number: major * 10000 + minor * 100 + patch. */
+#define SW_VERSION (SW_VERSION_MAJOR * 10000 + SW_VERSION_MINOR * 100 + SW_VERSION_PATCH)
+
+/** The library's version, in the form of SW_VERSION. Compare with SW_VERSION to detect a mismatch. */
+SW_API uint32_t swGetVersion(void);
+/** The library's version as text, e.g. "0.1.0". Static storage. */
+SW_API const char* swGetVersionString(void);
+
+/* ---------------------------------------------------------------- results and errors */
+
+typedef enum swResult {
+    SW_OK = 0,
+    SW_ERROR_NULL_POINTER = -1,        /**< a required pointer argument is NULL */
+    SW_ERROR_INVALID_ARGUMENT = -2,    /**< an argument is malformed (bad enum, bad structSize, ...) */
+    SW_ERROR_NOT_FINITE = -3,          /**< a number is NaN or infinite */
+    SW_ERROR_OUT_OF_RANGE = -4,        /**< a number lies outside its allowed range */
+    SW_ERROR_INVALID_BOX = -5,         /**< a box is inverted, empty, or lies outside the domain */
+    SW_ERROR_STALE_ID = -6,            /**< a handle is null, destroyed, or from another world */
+    SW_ERROR_CAPACITY = -7,            /**< the request does not fit in the world's capacity */
+    SW_ERROR_ALREADY_MAPPED = -8,      /**< the buffer is already mapped */
+    SW_ERROR_NOT_MAPPED = -9,          /**< unmap of a buffer that is not mapped */
+    SW_ERROR_BUFFER_MAPPED = -10,      /**< the world cannot change while a buffer is mapped */
+    SW_ERROR_BACKEND_UNAVAILABLE = -11,/**< the requested backend is not built or not supported here */
+    SW_ERROR_OUT_OF_MEMORY = -12,      /**< an allocation failed */
+    SW_ERROR_UNKNOWN_NAME = -13,       /**< no parameter (or other named item) has that name */
+    SW_ERROR_INTERNAL = -14,           /**< a bug in sandwater; please report it */
+    SW_RESULT_FORCE_I32 = 0x7FFFFFFF
+} swResult;
+
+/** The message of the last failed call on this thread ("" if none yet). Valid until the next call
+ *  on this thread. */
+SW_API const char* swGetLastError(void);
+/** The symbolic name of a result code, e.g. "SW_ERROR_STALE_ID". Static storage. */
+SW_API const char* swResultName(swResult result);
+
+/* ---------------------------------------------------------------- basic types */
+
+typedef struct swVec3 { float x, y, z; } swVec3;
+/** Unit quaternion (x, y, z, w); the identity is (0, 0, 0, 1). */
+typedef struct swQuat { float x, y, z, w; } swQuat;
+
+typedef struct swWorldId { uint32_t index1; uint32_t generation; } swWorldId;
+typedef struct swEmitterId { uint32_t index1; uint32_t generation; swWorldId world; } swEmitterId;
+typedef struct swColliderId { uint32_t index1; uint32_t generation; swWorldId world; } swColliderId;
+
+typedef enum swBackend {
+    SW_BACKEND_AUTO = 0,   /**< gl on a hardware GPU, else cpu; env SANDWATER_BACKEND=cpu|gl overrides */
+    SW_BACKEND_CPU = 1,    /**< C++ on all cores; the reference */
+    SW_BACKEND_GL = 2,     /**< OpenGL 4.3 compute (later release) */
+    SW_BACKEND_FORCE_U32 = 0x7FFFFFFF
+} swBackend;
+
+typedef enum swModel {
+    SW_MODEL_DEFAULT = 0,  /**< the validated default granular model (currently SW_MODEL_PAPER) */
+    SW_MODEL_PAPER = 1,    /**< the paper's equations exactly (SPEC section 2) */
+    SW_MODEL_FORCE_U32 = 0x7FFFFFFF
+} swModel;
+
+typedef enum swPhase {
+    SW_PHASE_FLUID = 1,    /**< SPH water */
+    SW_PHASE_SAND = 2,     /**< DEM grain */
+    SW_PHASE_FORCE_U32 = 0x7FFFFFFF
+} swPhase;
+
+/* ---------------------------------------------------------------- model parameters */
+
+/** Every model parameter, by the paper's names. Units are for the default particle radius scale;
+ *  see swGetParamInfo() for each one's unit, meaning and range. */
+typedef struct swModelParams {
+    uint32_t structSize;
+    /* DEM, granular (paper 3.2, 4.4) */
+    float k_s;          /**< contact spring stiffness, N/m */
+    float k_d;          /**< contact damping, N s/m; scaled by (1 + w_i + w_j) */
+    float k_t;          /**< sliding friction force, N; scaled by (1 + w_i + w_j) */
+    float v_t_reg;      /**< friction regularisation speed, m/s: below it friction is linear in v_t */
+    float k_bridge;     /**< liquid bridge coefficient, N s/m (eq. 13) */
+    float grain_density;/**< grain material density, kg/m^3; grain mass = density * 4/3 pi R^3 */
+    /* wetness (paper 4.2-4.5) */
+    float k_r;          /**< radius shrink per unit wetness, m (eq. 8: r = R - k_r w) */
+    float k_p;          /**< overwet spreading rate, 1/s (eq. 14) */
+    float w_threshold;  /**< wetness above which a grain is overwet */
+    float w_max;        /**< most water a grain holds */
+    float w_f;          /**< fluidisation threshold of the liquid bridge (eq. 13) */
+    float w_fluid;      /**< water carried by one fluid particle */
+    /* SPH, fluid (paper 3.1, 4.3) */
+    float mu;           /**< viscosity, Pa s */
+    float rho0;         /**< rest density of water, kg/m^3; fluid mass = rho0 R^3 */
+    float k;            /**< pressure stiffness, m^2/s^2: p = k (rho - rho0) */
+    float p_g;          /**< constant pressure of a grain seen by the fluid, Pa (eq. 9) */
+    float tension;      /**< share of negative pressure kept, in [0, 1]: 1 is the paper's p = k (rho - rho0)
+                             as written; 0 (default) clamps p >= 0, which keeps free streams from collapsing */
+    /* stepping */
+    float max_speed;    /**< speed cap, m/s; sets the CFL substep with the speed of sound sqrt(k) */
+    float cfl;          /**< CFL number: substep <= cfl * h / (sqrt(k) + max_speed) */
+} swModelParams;
+
+/** Physical defaults for a world of the given base particle radius R (metres, > 0). Stiffness,
+ *  damping, pressure and rate parameters are scaled from their values at R = 0.01 m so that a
+ *  scene made of the same number of particles behaves alike at any R. Invalid R gives the
+ *  R = 0.01 m defaults. */
+SW_API swModelParams swDefaultModelParams(float particleRadius);
+
+/** Describes one parameter of swModelParams (static storage). */
+typedef struct swParamInfo {
+    const char* name;        /**< the paper's name, e.g. "k_s" */
+    const char* unit;        /**< e.g. "N/m", "1" for dimensionless */
+    const char* description; /**< one line */
+    float minValue;          /**< allowed range, inclusive unless noted in the description */
+    float maxValue;
+} swParamInfo;
+
+/** Number of parameters in swModelParams. */
+SW_API uint32_t swGetParamCount(void);
+/** Info on parameter `index` (0 .. swGetParamCount()-1). */
+SW_API swResult swGetParamInfo(uint32_t index, swParamInfo* outInfo);
+/** Reads a parameter by name from a params struct. */
+SW_API swResult swModelParams_Get(const swModelParams* params, const char* name, float* outValue);
+/** Writes a parameter by name into a params struct (range is checked when the struct is used). */
+SW_API swResult swModelParams_Set(swModelParams* params, const char* name, float value);
+
+/* ---------------------------------------------------------------- world */
+
+typedef struct swWorldDef {
+    uint32_t structSize;
+    swBackend backend;        /**< default SW_BACKEND_AUTO */
+    swModel model;            /**< default SW_MODEL_DEFAULT */
+    float particleRadius;     /**< base grain radius R, m; h = 2R; default 0.01 */
+    swVec3 domainMin;         /**< lower corner of the closed simulation box, m; default (0,0,0) */
+    swVec3 domainMax;         /**< upper corner, m; default (1,1,1) */
+    swVec3 gravity;           /**< m/s^2; default (0,-9.81,0) */
+    uint32_t maxParticles;    /**< capacity, fluid + sand; default 200000 */
+    uint32_t threadCount;     /**< worker threads for the cpu backend; 0 = all cores */
+    uint64_t seed;            /**< seed for emitter jitter; same seed, same results */
+    swModelParams params;     /**< default swDefaultModelParams(0.01) */
+} swWorldDef;
+
+SW_API swWorldDef swDefaultWorldDef(void);
+
+/** Creates a world. On failure *outWorld is the null id. */
+SW_API swResult swCreateWorld(const swWorldDef* def, swWorldId* outWorld);
+/** Destroys a world and everything in it. Its id (and its emitters' and colliders' ids) go stale. */
+SW_API swResult swDestroyWorld(swWorldId world);
+/** 1 if the id names a live world, else 0. */
+SW_API int swWorld_IsValid(swWorldId world);
+
+/** Fixed facts of a world, derived from its def. */
+typedef struct swWorldInfo {
+    uint32_t structSize;
+    swBackend backend;        /**< the backend in use (never AUTO) */
+    swModel model;            /**< the model in use (never DEFAULT) */
+    float particleRadius;     /**< R, m */
+    float h;                  /**< SPH support radius and grid cell size, 2R, m */
+    float grainMass;          /**< kg */
+    float fluidMass;          /**< kg */
+    float grainVolume;        /**< V_g, m^3 (eq. 9) */
+    swVec3 domainMin, domainMax, gravity;
+    uint32_t maxParticles;
+    uint32_t threadCount;     /**< resolved worker count */
+    uint32_t gridCells[3];
+    uint64_t bytesAllocated;  /**< memory the backend holds for this world, bytes */
+    uint32_t bytesPerParticle;/**< of which per particle of capacity, bytes */
+    char backendName[32];     /**< e.g. "cpu" */
+} swWorldInfo;
+
+SW_API swResult swWorld_GetInfo(swWorldId world, swWorldInfo* outInfo);
+
+/** The parameters in force. */
+SW_API swResult swWorld_GetParams(swWorldId world, swModelParams* outParams);
+/** Replaces all parameters between steps. Every value is validated first; on error nothing changes. */
+SW_API swResult swWorld_SetParams(swWorldId world, const swModelParams* params);
+
+/* ---------------------------------------------------------------- adding particles */
+
+/** A box filled on a lattice: grains at spacing 2R (sand), fluid at spacing R (water). Lattice sites
+ *  start half a spacing inside lo; a site is used if the particle's centre lies inside [lo, hi]. */
+typedef struct swBoxDef {
+    uint32_t structSize;
+    swVec3 lo, hi;       /**< m; lo < hi on every axis, inside the domain */
+    swVec3 velocity;     /**< initial velocity, m/s */
+    float wetness;       /**< sand only: initial wetness in [0, w_max]; ignored for water */
+} swBoxDef;
+
+SW_API swBoxDef swDefaultBoxDef(void);
+
+/** Adds grains filling the box. The add is refused whole (SW_ERROR_CAPACITY) if it does not fit.
+ *  outAdded (may be NULL) receives the count. */
+SW_API swResult swWorld_AddSandBox(swWorldId world, const swBoxDef* def, uint32_t* outAdded);
+/** Adds fluid particles filling the box, each carrying w_fluid water. */
+SW_API swResult swWorld_AddWaterBox(swWorldId world, const swBoxDef* def, uint32_t* outAdded);
+
+/** Explicit particles, all of one phase. */
+typedef struct swParticlesDef {
+    uint32_t structSize;
+    swPhase phase;              /**< SW_PHASE_FLUID or SW_PHASE_SAND */
+    uint32_t count;
+    const float* positions;     /**< 3 * count floats, m, inside the domain; required */
+    const float* velocities;    /**< 3 * count floats, m/s; NULL for zero */
+    const float* wetness;       /**< count floats; sand: [0, w_max], fluid: (0, w_fluid]; NULL for 0 (sand) or w_fluid (fluid) */
+} swParticlesDef;
+
+SW_API swParticlesDef swDefaultParticlesDef(void);
+SW_API swResult swWorld_AddParticles(swWorldId world, const swParticlesDef* def, uint32_t* outAdded);
+
+/* ---------------------------------------------------------------- emitters */
+
+/** A faucet: a disc of radius `radius` at `position`, facing `direction`, pouring water at `speed`.
+ *  Particles are placed on a lattice over the disc, so the rate a faucet can reach is bounded by
+ *  pi radius^2 * speed / R^3; beyond that it pours at that bound and sets SW_FLAG_EMITTER_SATURATED. */
+typedef struct swFaucetDef {
+    uint32_t structSize;
+    swVec3 position;     /**< m, inside the domain */
+    swVec3 direction;    /**< pouring direction, any non-zero length */
+    float speed;         /**< m/s, > 0 */
+    float radius;        /**< nozzle radius, m, >= R/2 */
+    float rate;          /**< fluid particles per second, >= 0 */
+    int enabled;         /**< non-zero to pour; default 1 */
+} swFaucetDef;
+
+SW_API swFaucetDef swDefaultFaucetDef(void);
+SW_API swResult swWorld_CreateFaucet(swWorldId world, const swFaucetDef* def, swEmitterId* outEmitter);
+SW_API swResult swDestroyEmitter(swEmitterId emitter);
+SW_API int swEmitter_IsValid(swEmitterId emitter);
+SW_API swResult swEmitter_SetEnabled(swEmitterId emitter, int enabled);
+/** Moves the nozzle and turns it. */
+SW_API swResult swEmitter_SetPose(swEmitterId emitter, swVec3 position, swVec3 direction);
+SW_API swResult swEmitter_SetRate(swEmitterId emitter, float speed, float rate);
+/** Current settings, and the number of particles it has emitted in all. */
+SW_API swResult swEmitter_GetDef(swEmitterId emitter, swFaucetDef* outDef, uint64_t* outEmitted);
+
+/* ---------------------------------------------------------------- colliders */
+
+typedef enum swShape {
+    SW_SHAPE_PLANE = 1,   /**< half-space below the plane through position with normal rotation*(0,1,0) */
+    SW_SHAPE_BOX = 2,     /**< solid box with halfExtents */
+    SW_SHAPE_SPHERE = 3,  /**< solid sphere of radius */
+    SW_SHAPE_CAPSULE = 4, /**< solid capsule: segment of +-halfHeight along local y, radius */
+    SW_SHAPE_FORCE_U32 = 0x7FFFFFFF
+} swShape;
+
+/** A solid obstacle. Static colliders never move; kinematic ones move by their velocities every
+ *  substep (like a shovel) and push sand and water. Particles are not allowed inside. */
+typedef struct swColliderDef {
+    uint32_t structSize;
+    swShape shape;
+    swVec3 position;         /**< m */
+    swQuat rotation;         /**< unit quaternion (normalised on use); default identity */
+    swVec3 halfExtents;      /**< box, m, > 0 */
+    float radius;            /**< sphere and capsule, m, > 0 */
+    float halfHeight;        /**< capsule, m, >= 0 */
+    int kinematic;           /**< non-zero: moves with the velocities below */
+    swVec3 linearVelocity;   /**< m/s (kinematic only) */
+    swVec3 angularVelocity;  /**< rad/s about position (kinematic only) */
+} swColliderDef;
+
+SW_API swColliderDef swDefaultColliderDef(void);
+SW_API swResult swWorld_CreateCollider(swWorldId world, const swColliderDef* def, swColliderId* outCollider);
+SW_API swResult swDestroyCollider(swColliderId collider);
+SW_API int swCollider_IsValid(swColliderId collider);
+/** Teleports the collider (its velocity is unchanged). */
+SW_API swResult swCollider_SetTransform(swColliderId collider, swVec3 position, swQuat rotation);
+/** Sets the velocities of a kinematic collider. */
+SW_API swResult swCollider_SetVelocity(swColliderId collider, swVec3 linearVelocity, swVec3 angularVelocity);
+/** Current state (position and rotation move for kinematic colliders). */
+SW_API swResult swCollider_GetDef(swColliderId collider, swColliderDef* outDef);
+
+/* ---------------------------------------------------------------- stepping */
+
+/** Advances the world by dt seconds (0 < dt <= 1). substeps = 0 chooses the count from the CFL and
+ *  contact-duration rules (see swWorld_GetStats().substepDt); otherwise exactly that many (<= 100000). */
+SW_API swResult swWorld_Step(swWorldId world, float dt, uint32_t substeps);
+
+/* ---------------------------------------------------------------- reading state */
+
+typedef enum swBufferType {
+    SW_BUFFER_POSITIONS = 1,   /**< float x, y, z (stride 16: a 4th float is padding), m */
+    SW_BUFFER_VELOCITIES = 2,  /**< float x, y, z (stride 16), m/s */
+    SW_BUFFER_WETNESS = 3,     /**< float: sand wetness; fluid: water it carries */
+    SW_BUFFER_RADIUS = 4,      /**< float, m: sand R - k_r w, fluid R/2 */
+    SW_BUFFER_PHASE = 5,       /**< uint8 swPhase */
+    SW_BUFFER_IDS = 6,         /**< uint32 stable particle id */
+    SW_BUFFER_COUNT_ = 7,
+    SW_BUFFER_FORCE_U32 = 0x7FFFFFFF
+} swBufferType;
+
+/** A read view. data points at count elements of `stride` bytes. */
+typedef struct swBufferView {
+    const void* data;
+    uint32_t count;
+    uint32_t stride;
+} swBufferView;
+
+/** Maps a buffer for reading. Valid until swWorld_UnmapBuffer; while any buffer is mapped the world
+ *  refuses to step or change (SW_ERROR_BUFFER_MAPPED). Particle order may change every step; use
+ *  SW_BUFFER_IDS to follow a particle. */
+SW_API swResult swWorld_MapBuffer(swWorldId world, swBufferType type, swBufferView* outView);
+SW_API swResult swWorld_UnmapBuffer(swWorldId world, swBufferType type);
+
+/** Raised in swStats.flags; they stay raised until swWorld_ClearFlags. */
+typedef enum swFlags {
+    SW_FLAG_PARTICLE_CAPACITY = 1u << 0,  /**< an emitter stopped because the world was full */
+    SW_FLAG_EMITTER_SATURATED = 1u << 1,  /**< an emitter was asked for more than its nozzle can pour */
+    SW_FLAG_SPEED_CLAMPED = 1u << 2,      /**< a particle hit max_speed and was slowed */
+    SW_FLAGS_FORCE_U32 = 0x7FFFFFFF
+} swFlags;
+
+/** Pass names, in order; swStats.passMs holds each one's milliseconds over the last step. */
+typedef enum swPass {
+    SW_PASS_EMIT = 0,
+    SW_PASS_BUILD_GRID = 1,
+    SW_PASS_DENSITY = 2,
+    SW_PASS_FORCES = 3,
+    SW_PASS_ABSORB = 4,       /**< fluid to grains: count, gather, settle */
+    SW_PASS_SPREAD = 5,       /**< overwet grains to neighbours: count, gather, settle */
+    SW_PASS_INTEGRATE = 6,
+    SW_PASS_COMPACT = 7,      /**< removal of absorbed fluid */
+    SW_PASS_COUNT = 8
+} swPass;
+
+/** The name of a pass, e.g. "forces". */
+SW_API const char* swPassName(uint32_t pass);
+
+typedef struct swStats {
+    uint32_t structSize;
+    uint32_t particleCount;
+    uint32_t fluidCount;
+    uint32_t sandCount;
+    uint32_t dryCount;        /**< grains with w = 0 */
+    uint32_t wetCount;        /**< grains with 0 < w <= w_threshold */
+    uint32_t overwetCount;    /**< grains with w > w_threshold */
+    double waterTotal;        /**< sum of all wetness, fluid and sand: conserved */
+    double waterInSand;       /**< sum of grain wetness */
+    double waterEmitted;      /**< water added by emitters since creation */
+    double waterAdded;        /**< water added by swWorld_Add* since creation */
+    double time;              /**< simulated seconds since creation */
+    uint64_t substepsTotal;   /**< substeps since creation */
+    uint32_t lastSubsteps;    /**< substeps of the last step */
+    float substepDt;          /**< automatic substep length in force, s */
+    float maxSpeed;           /**< fastest particle now, m/s */
+    uint32_t flags;           /**< swFlags */
+    float lastStepMs;         /**< wall time of the last step, ms */
+    float passMs[SW_PASS_COUNT];
+} swStats;
+
+SW_API swResult swWorld_GetStats(swWorldId world, swStats* outStats);
+SW_API swResult swWorld_ClearFlags(swWorldId world);
+
+#ifdef __cplusplus
+}
+#endif
+#endif /* SANDWATER_H */

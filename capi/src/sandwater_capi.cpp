@@ -1,0 +1,710 @@
+// The C ABI layer: handle tables, per-thread errors, and the validation of every argument before
+// anything reaches the core. A call that fails here has changed nothing.
+#include <sandwater/sandwater.h>
+
+#include "core/params.h"
+#include "core/world.h"
+
+#include <cmath>
+#include <cstdarg>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <mutex>
+#include <new>
+#include <string>
+#include <vector>
+
+namespace {
+
+using sw::World;
+
+thread_local std::string t_lastError;
+
+swResult fail(swResult code, const char* fmt, ...) {
+    char buf[512];
+    va_list args;
+    va_start(args, fmt);
+    std::vsnprintf(buf, sizeof buf, fmt, args);
+    va_end(args);
+    t_lastError = buf;
+    return code;
+}
+
+// Runs body, turning any exception into an error code so nothing escapes the C ABI.
+template <class Body>
+swResult guarded(const char* fn, Body&& body) {
+    try {
+        return body();
+    } catch (const std::bad_alloc&) {
+        return fail(SW_ERROR_OUT_OF_MEMORY, "%s: out of memory", fn);
+    } catch (const std::exception& e) {
+        return fail(SW_ERROR_INTERNAL, "%s: internal error: %s", fn, e.what());
+    } catch (...) {
+        return fail(SW_ERROR_INTERNAL, "%s: internal error", fn);
+    }
+}
+
+// The table of live worlds. Slot index1 = position + 1; the generation grows on every reuse.
+struct WorldRegistry {
+    struct Slot {
+        std::unique_ptr<World> world;
+        uint32_t generation = 0;
+    };
+    std::mutex mutex;
+    std::vector<Slot> slots;
+
+    World* find(swWorldId id) {
+        std::lock_guard<std::mutex> lock(mutex);
+        if (id.index1 == 0 || id.index1 > slots.size()) return nullptr;
+        Slot& s = slots[id.index1 - 1];
+        return s.world && s.generation == id.generation ? s.world.get() : nullptr;
+    }
+    swWorldId add(std::unique_ptr<World> world) {
+        std::lock_guard<std::mutex> lock(mutex);
+        size_t k = 0;
+        while (k < slots.size() && slots[k].world) ++k;
+        if (k == slots.size()) slots.emplace_back();
+        Slot& s = slots[k];
+        s.generation += 1;
+        world->generation = s.generation;
+        s.world = std::move(world);
+        return swWorldId{uint32_t(k + 1), s.generation};
+    }
+    bool remove(swWorldId id) {
+        std::unique_ptr<World> dead;
+        {
+            std::lock_guard<std::mutex> lock(mutex);
+            if (id.index1 == 0 || id.index1 > slots.size()) return false;
+            Slot& s = slots[id.index1 - 1];
+            if (!s.world || s.generation != id.generation) return false;
+            dead = std::move(s.world);
+        }
+        return true;  // destroyed outside the lock
+    }
+};
+
+WorldRegistry& registry() {
+    static WorldRegistry* r = new WorldRegistry();  // never destroyed: worlds may outlive static teardown
+    return *r;
+}
+
+bool finite(float v) { return std::isfinite(v); }
+bool finite(const swVec3& v) { return finite(v.x) && finite(v.y) && finite(v.z); }
+bool finite(const swQuat& q) { return finite(q.x) && finite(q.y) && finite(q.z) && finite(q.w); }
+float length(const swVec3& v) { return std::sqrt(v.x * v.x + v.y * v.y + v.z * v.z); }
+
+bool insideDomain(const swWorldInfo& info, const swVec3& p) {
+    return p.x >= info.domainMin.x && p.x <= info.domainMax.x && p.y >= info.domainMin.y &&
+           p.y <= info.domainMax.y && p.z >= info.domainMin.z && p.z <= info.domainMax.z;
+}
+
+#define SW_LOOKUP(var, id, fn)                                                                          \
+    World* var = registry().find(id);                                                                   \
+    if (!var) return fail(SW_ERROR_STALE_ID, "%s: world id {%u, %u} is null, destroyed or stale", fn,   \
+                          (id).index1, (id).generation)
+
+#define SW_REQUIRE(ptr, fn)                                                                             \
+    if (!(ptr)) return fail(SW_ERROR_NULL_POINTER, "%s: %s is NULL", fn, #ptr)
+
+#define SW_STRUCT_SIZE(def, type, fn)                                                                   \
+    if ((def)->structSize != sizeof(type))                                                              \
+    return fail(SW_ERROR_INVALID_ARGUMENT, "%s: %s.structSize is %u, expected %u (use swDefault*)", fn,  \
+                #type, (def)->structSize, unsigned(sizeof(type)))
+
+#define SW_NOT_MAPPED(world, fn)                                                                        \
+    if ((world)->mappedMask)                                                                            \
+    return fail(SW_ERROR_BUFFER_MAPPED, "%s: the world cannot change while a buffer is mapped", fn)
+
+swResult checkVec(const swVec3& v, const char* fn, const char* what) {
+    if (!finite(v)) return fail(SW_ERROR_NOT_FINITE, "%s: %s (%g, %g, %g) is not finite", fn, what, double(v.x), double(v.y), double(v.z));
+    return SW_OK;
+}
+
+#define SW_CHECK(expr)                  \
+    do {                                \
+        const swResult r_ = (expr);     \
+        if (r_ != SW_OK) return r_;     \
+    } while (0)
+
+swResult checkBox(World& w, const swBoxDef* def, const char* fn) {
+    SW_REQUIRE(def, fn);
+    SW_STRUCT_SIZE(def, swBoxDef, fn);
+    SW_CHECK(checkVec(def->lo, fn, "lo"));
+    SW_CHECK(checkVec(def->hi, fn, "hi"));
+    SW_CHECK(checkVec(def->velocity, fn, "velocity"));
+    if (!finite(def->wetness)) return fail(SW_ERROR_NOT_FINITE, "%s: wetness is not finite", fn);
+    const float lo[3] = {def->lo.x, def->lo.y, def->lo.z}, hi[3] = {def->hi.x, def->hi.y, def->hi.z};
+    for (int a = 0; a < 3; ++a)
+        if (!(lo[a] < hi[a]))
+            return fail(SW_ERROR_INVALID_BOX, "%s: box lo (%g, %g, %g) must be below hi (%g, %g, %g) on every axis", fn,
+                        double(lo[0]), double(lo[1]), double(lo[2]), double(hi[0]), double(hi[1]), double(hi[2]));
+    const swWorldInfo& info = w.info();
+    if (!insideDomain(info, def->lo) || !insideDomain(info, def->hi))
+        return fail(SW_ERROR_INVALID_BOX, "%s: box (%g, %g, %g)-(%g, %g, %g) reaches outside the domain (%g, %g, %g)-(%g, %g, %g)",
+                    fn, double(lo[0]), double(lo[1]), double(lo[2]), double(hi[0]), double(hi[1]), double(hi[2]),
+                    double(info.domainMin.x), double(info.domainMin.y), double(info.domainMin.z),
+                    double(info.domainMax.x), double(info.domainMax.y), double(info.domainMax.z));
+    return SW_OK;
+}
+
+swResult checkRoom(World& w, uint64_t adding, const char* fn) {
+    if (uint64_t(w.count()) + adding > w.capacity())
+        return fail(SW_ERROR_CAPACITY, "%s: adding %llu particles to %u would exceed max_particles = %u; nothing was added",
+                    fn, (unsigned long long)adding, w.count(), w.capacity());
+    return SW_OK;
+}
+
+swResult addBox(swWorldId id, swPhase phase, const swBoxDef* def, uint32_t* outAdded, const char* fn) {
+    return guarded(fn, [&]() -> swResult {
+        SW_LOOKUP(w, id, fn);
+        SW_NOT_MAPPED(w, fn);
+        SW_CHECK(checkBox(*w, def, fn));
+        if (phase == SW_PHASE_SAND && (def->wetness < 0.0f || def->wetness > w->params().w_max))
+            return fail(SW_ERROR_OUT_OF_RANGE, "%s: wetness %g is outside [0, w_max = %g]", fn, double(def->wetness),
+                        double(w->params().w_max));
+        const float spacing = (phase == SW_PHASE_SAND ? 2.0f : 1.0f) * w->info().particleRadius;
+        uint32_t dims[3];
+        const uint32_t n = World::latticeCount(sw::Vec3(def->lo.x, def->lo.y, def->lo.z),
+                                               sw::Vec3(def->hi.x, def->hi.y, def->hi.z), spacing, dims);
+        SW_CHECK(checkRoom(*w, n, fn));
+        const uint32_t added = w->addBox(phase, *def);
+        if (outAdded) *outAdded = added;
+        return SW_OK;
+    });
+}
+
+// Emitter and collider handles: index1 = slot + 1, plus the owning world's id.
+struct EmitterRef {
+    World* world;
+    sw::Faucet* faucet;
+};
+
+swResult findFaucet(swEmitterId id, const char* fn, EmitterRef& out) {
+    World* w = registry().find(id.world);
+    if (!w) return fail(SW_ERROR_STALE_ID, "%s: the emitter's world is destroyed or stale", fn);
+    sw::Faucet* f = id.index1 ? w->faucet(id.index1 - 1, id.generation) : nullptr;
+    if (!f) return fail(SW_ERROR_STALE_ID, "%s: emitter id {%u, %u} is null, destroyed or stale", fn, id.index1, id.generation);
+    out = {w, f};
+    return SW_OK;
+}
+
+struct ColliderRef {
+    World* world;
+    sw::Collider* collider;
+};
+
+swResult findCollider(swColliderId id, const char* fn, ColliderRef& out) {
+    World* w = registry().find(id.world);
+    if (!w) return fail(SW_ERROR_STALE_ID, "%s: the collider's world is destroyed or stale", fn);
+    sw::Collider* c = id.index1 ? w->collider(id.index1 - 1, id.generation) : nullptr;
+    if (!c) return fail(SW_ERROR_STALE_ID, "%s: collider id {%u, %u} is null, destroyed or stale", fn, id.index1, id.generation);
+    out = {w, c};
+    return SW_OK;
+}
+
+swResult checkFaucetMotion(World& w, const swVec3& position, const swVec3& direction, const char* fn) {
+    SW_CHECK(checkVec(position, fn, "position"));
+    SW_CHECK(checkVec(direction, fn, "direction"));
+    if (!insideDomain(w.info(), position))
+        return fail(SW_ERROR_OUT_OF_RANGE, "%s: position (%g, %g, %g) lies outside the domain", fn, double(position.x),
+                    double(position.y), double(position.z));
+    if (!(length(direction) > 1e-12f)) return fail(SW_ERROR_INVALID_ARGUMENT, "%s: direction has zero length", fn);
+    return SW_OK;
+}
+
+swResult checkFaucetFlow(World& w, float speed, float rate, const char* fn) {
+    if (!finite(speed) || !finite(rate)) return fail(SW_ERROR_NOT_FINITE, "%s: speed or rate is not finite", fn);
+    if (!(speed > 0.0f) || speed > w.params().max_speed)
+        return fail(SW_ERROR_OUT_OF_RANGE, "%s: speed %g m/s is outside (0, max_speed = %g]", fn, double(speed),
+                    double(w.params().max_speed));
+    if (rate < 0.0f || rate > 1e9f) return fail(SW_ERROR_OUT_OF_RANGE, "%s: rate %g is outside [0, 1e9] particles/s", fn, double(rate));
+    return SW_OK;
+}
+
+swResult checkRotation(const swQuat& q, const char* fn) {
+    if (!finite(q)) return fail(SW_ERROR_NOT_FINITE, "%s: rotation is not finite", fn);
+    if (!(q.x * q.x + q.y * q.y + q.z * q.z + q.w * q.w > 1e-12f))
+        return fail(SW_ERROR_INVALID_ARGUMENT, "%s: rotation quaternion has zero length", fn);
+    return SW_OK;
+}
+
+const char* const kPassNames[SW_PASS_COUNT] = {"emit", "build_grid", "density", "forces",
+                                               "absorb", "spread", "integrate", "compact"};
+
+}  // namespace
+
+extern "C" {
+
+uint32_t swGetVersion(void) { return SW_VERSION; }
+const char* swGetVersionString(void) { return "0.1.0"; }
+const char* swGetLastError(void) { return t_lastError.c_str(); }
+
+const char* swResultName(swResult result) {
+    switch (result) {
+        case SW_OK: return "SW_OK";
+        case SW_ERROR_NULL_POINTER: return "SW_ERROR_NULL_POINTER";
+        case SW_ERROR_INVALID_ARGUMENT: return "SW_ERROR_INVALID_ARGUMENT";
+        case SW_ERROR_NOT_FINITE: return "SW_ERROR_NOT_FINITE";
+        case SW_ERROR_OUT_OF_RANGE: return "SW_ERROR_OUT_OF_RANGE";
+        case SW_ERROR_INVALID_BOX: return "SW_ERROR_INVALID_BOX";
+        case SW_ERROR_STALE_ID: return "SW_ERROR_STALE_ID";
+        case SW_ERROR_CAPACITY: return "SW_ERROR_CAPACITY";
+        case SW_ERROR_ALREADY_MAPPED: return "SW_ERROR_ALREADY_MAPPED";
+        case SW_ERROR_NOT_MAPPED: return "SW_ERROR_NOT_MAPPED";
+        case SW_ERROR_BUFFER_MAPPED: return "SW_ERROR_BUFFER_MAPPED";
+        case SW_ERROR_BACKEND_UNAVAILABLE: return "SW_ERROR_BACKEND_UNAVAILABLE";
+        case SW_ERROR_OUT_OF_MEMORY: return "SW_ERROR_OUT_OF_MEMORY";
+        case SW_ERROR_UNKNOWN_NAME: return "SW_ERROR_UNKNOWN_NAME";
+        case SW_ERROR_INTERNAL: return "SW_ERROR_INTERNAL";
+        default: return "SW_ERROR_UNKNOWN";
+    }
+}
+
+// ------------------------------------------------------------------ parameters
+
+swModelParams swDefaultModelParams(float particleRadius) { return sw::defaultParams(particleRadius); }
+uint32_t swGetParamCount(void) { return sw::paramCount(); }
+
+swResult swGetParamInfo(uint32_t index, swParamInfo* outInfo) {
+    SW_REQUIRE(outInfo, "swGetParamInfo");
+    if (index >= sw::paramCount())
+        return fail(SW_ERROR_OUT_OF_RANGE, "swGetParamInfo: index %u is not below the parameter count %u", index, sw::paramCount());
+    const sw::ParamDesc& d = sw::paramDesc(index);
+    *outInfo = swParamInfo{d.name, d.unit, d.description, d.minValue, d.maxValue};
+    return SW_OK;
+}
+
+swResult swModelParams_Get(const swModelParams* params, const char* name, float* outValue) {
+    const char* fn = "swModelParams_Get";
+    SW_REQUIRE(params, fn);
+    SW_REQUIRE(name, fn);
+    SW_REQUIRE(outValue, fn);
+    SW_STRUCT_SIZE(params, swModelParams, fn);
+    const sw::ParamDesc* d = sw::findParam(name);
+    if (!d) return fail(SW_ERROR_UNKNOWN_NAME, "%s: no parameter is named '%s'", fn, name);
+    *outValue = sw::getParam(*params, *d);
+    return SW_OK;
+}
+
+swResult swModelParams_Set(swModelParams* params, const char* name, float value) {
+    const char* fn = "swModelParams_Set";
+    SW_REQUIRE(params, fn);
+    SW_REQUIRE(name, fn);
+    SW_STRUCT_SIZE(params, swModelParams, fn);
+    const sw::ParamDesc* d = sw::findParam(name);
+    if (!d) return fail(SW_ERROR_UNKNOWN_NAME, "%s: no parameter is named '%s'", fn, name);
+    if (!std::isfinite(value)) return fail(SW_ERROR_NOT_FINITE, "%s: %s = %g is not finite", fn, name, double(value));
+    sw::setParam(*params, *d, value);
+    return SW_OK;
+}
+
+// ------------------------------------------------------------------ world
+
+swWorldDef swDefaultWorldDef(void) {
+    swWorldDef def;
+    std::memset(&def, 0, sizeof def);
+    def.structSize = sizeof(swWorldDef);
+    def.backend = SW_BACKEND_AUTO;
+    def.model = SW_MODEL_DEFAULT;
+    def.particleRadius = 0.01f;
+    def.domainMin = {0.0f, 0.0f, 0.0f};
+    def.domainMax = {1.0f, 1.0f, 1.0f};
+    def.gravity = {0.0f, -9.81f, 0.0f};
+    def.maxParticles = 200000;
+    def.threadCount = 0;
+    def.seed = 0;
+    def.params = sw::defaultParams(0.01f);
+    return def;
+}
+
+swResult swCreateWorld(const swWorldDef* def, swWorldId* outWorld) {
+    const char* fn = "swCreateWorld";
+    return guarded(fn, [&]() -> swResult {
+        SW_REQUIRE(outWorld, fn);
+        SW_REQUIRE(def, fn);
+        SW_STRUCT_SIZE(def, swWorldDef, fn);
+        swWorldDef d = *def;
+        if (d.backend != SW_BACKEND_AUTO && d.backend != SW_BACKEND_CPU && d.backend != SW_BACKEND_GL)
+            return fail(SW_ERROR_INVALID_ARGUMENT, "%s: backend %d is not a swBackend", fn, int(d.backend));
+        if (d.model != SW_MODEL_DEFAULT && d.model != SW_MODEL_PAPER)
+            return fail(SW_ERROR_INVALID_ARGUMENT, "%s: model %d is not a swModel", fn, int(d.model));
+        if (d.backend == SW_BACKEND_AUTO) {
+            const char* env = std::getenv("SANDWATER_BACKEND");
+            if (env && *env) {
+                if (std::strcmp(env, "cpu") == 0) d.backend = SW_BACKEND_CPU;
+                else if (std::strcmp(env, "gl") == 0) d.backend = SW_BACKEND_GL;
+                else if (std::strcmp(env, "auto") != 0)
+                    return fail(SW_ERROR_INVALID_ARGUMENT, "%s: SANDWATER_BACKEND='%s' is not cpu, gl or auto", fn, env);
+            }
+        }
+        if (!finite(d.particleRadius)) return fail(SW_ERROR_NOT_FINITE, "%s: particleRadius is not finite", fn);
+        if (!(d.particleRadius >= 1e-5f && d.particleRadius <= 10.0f))
+            return fail(SW_ERROR_OUT_OF_RANGE, "%s: particleRadius %g m is outside [1e-5, 10]", fn, double(d.particleRadius));
+        SW_CHECK(checkVec(d.domainMin, fn, "domainMin"));
+        SW_CHECK(checkVec(d.domainMax, fn, "domainMax"));
+        SW_CHECK(checkVec(d.gravity, fn, "gravity"));
+        if (!(d.domainMin.x < d.domainMax.x && d.domainMin.y < d.domainMax.y && d.domainMin.z < d.domainMax.z))
+            return fail(SW_ERROR_INVALID_BOX, "%s: domainMin must be below domainMax on every axis", fn);
+        const float extent[3] = {d.domainMax.x - d.domainMin.x, d.domainMax.y - d.domainMin.y, d.domainMax.z - d.domainMin.z};
+        double cells = 1;
+        for (float e : extent) cells *= std::ceil(double(e) / (2.0 * d.particleRadius));
+        if (cells > double(1u << 27))
+            return fail(SW_ERROR_OUT_OF_RANGE, "%s: the domain holds %.0f grid cells of size 2R; at most %u are allowed "
+                        "(shrink the domain or grow particleRadius)", fn, cells, 1u << 27);
+        if (length(d.gravity) > 1e4f) return fail(SW_ERROR_OUT_OF_RANGE, "%s: |gravity| exceeds 1e4 m/s^2", fn);
+        if (d.maxParticles < 1 || d.maxParticles > (1u << 26))
+            return fail(SW_ERROR_OUT_OF_RANGE, "%s: maxParticles %u is outside [1, %u]", fn, d.maxParticles, 1u << 26);
+        if (d.threadCount > 256) return fail(SW_ERROR_OUT_OF_RANGE, "%s: threadCount %u exceeds 256", fn, d.threadCount);
+        std::string message;
+        const swResult pr = sw::validateParams(d.params, d.particleRadius, message);
+        if (pr != SW_OK) return fail(pr, "%s: %s", fn, message.c_str());
+        swResult code = SW_OK;
+        std::unique_ptr<World> world = World::create(d, code, message);
+        if (!world) return fail(code, "%s: %s", fn, message.c_str());
+        *outWorld = registry().add(std::move(world));
+        return SW_OK;
+    });
+}
+
+swResult swDestroyWorld(swWorldId world) {
+    return guarded("swDestroyWorld", [&]() -> swResult {
+        if (!registry().remove(world))
+            return fail(SW_ERROR_STALE_ID, "swDestroyWorld: world id {%u, %u} is null, destroyed or stale", world.index1,
+                        world.generation);
+        return SW_OK;
+    });
+}
+
+int swWorld_IsValid(swWorldId world) { return registry().find(world) != nullptr; }
+
+swResult swWorld_GetInfo(swWorldId world, swWorldInfo* outInfo) {
+    const char* fn = "swWorld_GetInfo";
+    SW_LOOKUP(w, world, fn);
+    SW_REQUIRE(outInfo, fn);
+    *outInfo = w->currentInfo();
+    return SW_OK;
+}
+
+swResult swWorld_GetParams(swWorldId world, swModelParams* outParams) {
+    const char* fn = "swWorld_GetParams";
+    SW_LOOKUP(w, world, fn);
+    SW_REQUIRE(outParams, fn);
+    *outParams = w->params();
+    return SW_OK;
+}
+
+swResult swWorld_SetParams(swWorldId world, const swModelParams* params) {
+    const char* fn = "swWorld_SetParams";
+    return guarded(fn, [&]() -> swResult {
+        SW_LOOKUP(w, world, fn);
+        SW_REQUIRE(params, fn);
+        std::string message;
+        const swResult r = sw::validateParams(*params, w->info().particleRadius, message);
+        if (r != SW_OK) return fail(r, "%s: %s", fn, message.c_str());
+        w->setParams(*params);
+        return SW_OK;
+    });
+}
+
+// ------------------------------------------------------------------ adding particles
+
+swBoxDef swDefaultBoxDef(void) {
+    swBoxDef def;
+    std::memset(&def, 0, sizeof def);
+    def.structSize = sizeof(swBoxDef);
+    def.lo = {0.0f, 0.0f, 0.0f};
+    def.hi = {0.1f, 0.1f, 0.1f};
+    return def;
+}
+
+swResult swWorld_AddSandBox(swWorldId world, const swBoxDef* def, uint32_t* outAdded) {
+    return addBox(world, SW_PHASE_SAND, def, outAdded, "swWorld_AddSandBox");
+}
+
+swResult swWorld_AddWaterBox(swWorldId world, const swBoxDef* def, uint32_t* outAdded) {
+    return addBox(world, SW_PHASE_FLUID, def, outAdded, "swWorld_AddWaterBox");
+}
+
+swParticlesDef swDefaultParticlesDef(void) {
+    swParticlesDef def;
+    std::memset(&def, 0, sizeof def);
+    def.structSize = sizeof(swParticlesDef);
+    def.phase = SW_PHASE_SAND;
+    return def;
+}
+
+swResult swWorld_AddParticles(swWorldId world, const swParticlesDef* def, uint32_t* outAdded) {
+    const char* fn = "swWorld_AddParticles";
+    return guarded(fn, [&]() -> swResult {
+        SW_LOOKUP(w, world, fn);
+        SW_NOT_MAPPED(w, fn);
+        SW_REQUIRE(def, fn);
+        SW_STRUCT_SIZE(def, swParticlesDef, fn);
+        if (def->phase != SW_PHASE_FLUID && def->phase != SW_PHASE_SAND)
+            return fail(SW_ERROR_INVALID_ARGUMENT, "%s: phase %d is not SW_PHASE_FLUID or SW_PHASE_SAND", fn, int(def->phase));
+        if (def->count > 0) SW_REQUIRE(def->positions, fn);
+        SW_CHECK(checkRoom(*w, def->count, fn));
+        const swWorldInfo& info = w->info();
+        const swModelParams& p = w->params();
+        for (uint32_t i = 0; i < def->count; ++i) {
+            const swVec3 x = {def->positions[3 * i], def->positions[3 * i + 1], def->positions[3 * i + 2]};
+            if (!finite(x)) return fail(SW_ERROR_NOT_FINITE, "%s: position of particle %u is not finite", fn, i);
+            if (!insideDomain(info, x))
+                return fail(SW_ERROR_OUT_OF_RANGE, "%s: particle %u at (%g, %g, %g) lies outside the domain", fn, i,
+                            double(x.x), double(x.y), double(x.z));
+            if (def->velocities) {
+                const swVec3 v = {def->velocities[3 * i], def->velocities[3 * i + 1], def->velocities[3 * i + 2]};
+                if (!finite(v)) return fail(SW_ERROR_NOT_FINITE, "%s: velocity of particle %u is not finite", fn, i);
+            }
+            if (def->wetness) {
+                const float wv = def->wetness[i];
+                if (!finite(wv)) return fail(SW_ERROR_NOT_FINITE, "%s: wetness of particle %u is not finite", fn, i);
+                if (def->phase == SW_PHASE_SAND && (wv < 0.0f || wv > p.w_max))
+                    return fail(SW_ERROR_OUT_OF_RANGE, "%s: wetness %g of grain %u is outside [0, w_max = %g]", fn,
+                                double(wv), i, double(p.w_max));
+                if (def->phase == SW_PHASE_FLUID && (wv <= 0.0f || wv > p.w_fluid))
+                    return fail(SW_ERROR_OUT_OF_RANGE, "%s: water %g of fluid particle %u is outside (0, w_fluid = %g]",
+                                fn, double(wv), i, double(p.w_fluid));
+            }
+        }
+        const uint32_t added = w->addParticles(*def);
+        if (outAdded) *outAdded = added;
+        return SW_OK;
+    });
+}
+
+// ------------------------------------------------------------------ emitters
+
+swFaucetDef swDefaultFaucetDef(void) {
+    swFaucetDef def;
+    std::memset(&def, 0, sizeof def);
+    def.structSize = sizeof(swFaucetDef);
+    def.position = {0.5f, 0.8f, 0.5f};
+    def.direction = {0.0f, -1.0f, 0.0f};
+    def.speed = 1.0f;
+    def.radius = 0.03f;
+    def.rate = 2000.0f;
+    def.enabled = 1;
+    return def;
+}
+
+swResult swWorld_CreateFaucet(swWorldId world, const swFaucetDef* def, swEmitterId* outEmitter) {
+    const char* fn = "swWorld_CreateFaucet";
+    return guarded(fn, [&]() -> swResult {
+        SW_LOOKUP(w, world, fn);
+        SW_REQUIRE(def, fn);
+        SW_REQUIRE(outEmitter, fn);
+        SW_STRUCT_SIZE(def, swFaucetDef, fn);
+        SW_CHECK(checkFaucetMotion(*w, def->position, def->direction, fn));
+        SW_CHECK(checkFaucetFlow(*w, def->speed, def->rate, fn));
+        if (!finite(def->radius)) return fail(SW_ERROR_NOT_FINITE, "%s: radius is not finite", fn);
+        const float R = w->info().particleRadius;
+        if (!(def->radius >= 0.5f * R) || def->radius > 200.0f * R)
+            return fail(SW_ERROR_OUT_OF_RANGE, "%s: nozzle radius %g m is outside [R/2, 200 R] = [%g, %g]", fn,
+                        double(def->radius), double(0.5f * R), double(200.0f * R));
+        const uint32_t slot = w->createFaucet(*def);
+        *outEmitter = swEmitterId{slot + 1, w->faucetGeneration(slot), world};
+        return SW_OK;
+    });
+}
+
+swResult swDestroyEmitter(swEmitterId emitter) {
+    EmitterRef ref{};
+    SW_CHECK(findFaucet(emitter, "swDestroyEmitter", ref));
+    ref.world->destroyFaucet(emitter.index1 - 1);
+    return SW_OK;
+}
+
+int swEmitter_IsValid(swEmitterId emitter) {
+    World* w = registry().find(emitter.world);
+    return w && emitter.index1 && w->faucet(emitter.index1 - 1, emitter.generation) != nullptr;
+}
+
+swResult swEmitter_SetEnabled(swEmitterId emitter, int enabled) {
+    EmitterRef ref{};
+    SW_CHECK(findFaucet(emitter, "swEmitter_SetEnabled", ref));
+    ref.faucet->def.enabled = enabled ? 1 : 0;
+    return SW_OK;
+}
+
+swResult swEmitter_SetPose(swEmitterId emitter, swVec3 position, swVec3 direction) {
+    const char* fn = "swEmitter_SetPose";
+    EmitterRef ref{};
+    SW_CHECK(findFaucet(emitter, fn, ref));
+    SW_CHECK(checkFaucetMotion(*ref.world, position, direction, fn));
+    ref.faucet->def.position = position;
+    ref.faucet->def.direction = direction;
+    return SW_OK;
+}
+
+swResult swEmitter_SetRate(swEmitterId emitter, float speed, float rate) {
+    const char* fn = "swEmitter_SetRate";
+    EmitterRef ref{};
+    SW_CHECK(findFaucet(emitter, fn, ref));
+    SW_CHECK(checkFaucetFlow(*ref.world, speed, rate, fn));
+    ref.faucet->def.speed = speed;
+    ref.faucet->def.rate = rate;
+    return SW_OK;
+}
+
+swResult swEmitter_GetDef(swEmitterId emitter, swFaucetDef* outDef, uint64_t* outEmitted) {
+    const char* fn = "swEmitter_GetDef";
+    EmitterRef ref{};
+    SW_CHECK(findFaucet(emitter, fn, ref));
+    SW_REQUIRE(outDef, fn);
+    *outDef = ref.faucet->def;
+    if (outEmitted) *outEmitted = ref.faucet->emitted;
+    return SW_OK;
+}
+
+// ------------------------------------------------------------------ colliders
+
+swColliderDef swDefaultColliderDef(void) {
+    swColliderDef def;
+    std::memset(&def, 0, sizeof def);
+    def.structSize = sizeof(swColliderDef);
+    def.shape = SW_SHAPE_BOX;
+    def.position = {0.5f, 0.5f, 0.5f};
+    def.rotation = {0.0f, 0.0f, 0.0f, 1.0f};
+    def.halfExtents = {0.05f, 0.05f, 0.05f};
+    def.radius = 0.05f;
+    def.halfHeight = 0.05f;
+    return def;
+}
+
+swResult swWorld_CreateCollider(swWorldId world, const swColliderDef* def, swColliderId* outCollider) {
+    const char* fn = "swWorld_CreateCollider";
+    return guarded(fn, [&]() -> swResult {
+        SW_LOOKUP(w, world, fn);
+        SW_REQUIRE(def, fn);
+        SW_REQUIRE(outCollider, fn);
+        SW_STRUCT_SIZE(def, swColliderDef, fn);
+        if (def->shape < SW_SHAPE_PLANE || def->shape > SW_SHAPE_CAPSULE)
+            return fail(SW_ERROR_INVALID_ARGUMENT, "%s: shape %d is not a swShape", fn, int(def->shape));
+        SW_CHECK(checkVec(def->position, fn, "position"));
+        SW_CHECK(checkRotation(def->rotation, fn));
+        SW_CHECK(checkVec(def->halfExtents, fn, "halfExtents"));
+        SW_CHECK(checkVec(def->linearVelocity, fn, "linearVelocity"));
+        SW_CHECK(checkVec(def->angularVelocity, fn, "angularVelocity"));
+        if (!finite(def->radius) || !finite(def->halfHeight))
+            return fail(SW_ERROR_NOT_FINITE, "%s: radius or halfHeight is not finite", fn);
+        if (def->shape == SW_SHAPE_BOX && !(def->halfExtents.x > 0 && def->halfExtents.y > 0 && def->halfExtents.z > 0))
+            return fail(SW_ERROR_OUT_OF_RANGE, "%s: box halfExtents must be positive", fn);
+        if ((def->shape == SW_SHAPE_SPHERE || def->shape == SW_SHAPE_CAPSULE) && !(def->radius > 0))
+            return fail(SW_ERROR_OUT_OF_RANGE, "%s: radius %g must be positive", fn, double(def->radius));
+        if (def->shape == SW_SHAPE_CAPSULE && def->halfHeight < 0)
+            return fail(SW_ERROR_OUT_OF_RANGE, "%s: capsule halfHeight %g must not be negative", fn, double(def->halfHeight));
+        const uint32_t slot = w->createCollider(*def);
+        *outCollider = swColliderId{slot + 1, w->colliderGeneration(slot), world};
+        return SW_OK;
+    });
+}
+
+swResult swDestroyCollider(swColliderId collider) {
+    ColliderRef ref{};
+    SW_CHECK(findCollider(collider, "swDestroyCollider", ref));
+    ref.world->destroyCollider(collider.index1 - 1);
+    return SW_OK;
+}
+
+int swCollider_IsValid(swColliderId collider) {
+    World* w = registry().find(collider.world);
+    return w && collider.index1 && w->collider(collider.index1 - 1, collider.generation) != nullptr;
+}
+
+swResult swCollider_SetTransform(swColliderId collider, swVec3 position, swQuat rotation) {
+    const char* fn = "swCollider_SetTransform";
+    ColliderRef ref{};
+    SW_CHECK(findCollider(collider, fn, ref));
+    SW_CHECK(checkVec(position, fn, "position"));
+    SW_CHECK(checkRotation(rotation, fn));
+    ref.collider->def.position = position;
+    ref.collider->def.rotation = rotation;
+    ref.collider->shape = World::shapeFromDef(ref.collider->def);
+    return SW_OK;
+}
+
+swResult swCollider_SetVelocity(swColliderId collider, swVec3 linearVelocity, swVec3 angularVelocity) {
+    const char* fn = "swCollider_SetVelocity";
+    ColliderRef ref{};
+    SW_CHECK(findCollider(collider, fn, ref));
+    SW_CHECK(checkVec(linearVelocity, fn, "linearVelocity"));
+    SW_CHECK(checkVec(angularVelocity, fn, "angularVelocity"));
+    if (!ref.collider->def.kinematic)
+        return fail(SW_ERROR_INVALID_ARGUMENT, "%s: the collider is static; create it with kinematic = 1 to move it", fn);
+    ref.collider->def.linearVelocity = linearVelocity;
+    ref.collider->def.angularVelocity = angularVelocity;
+    ref.collider->shape = World::shapeFromDef(ref.collider->def);
+    return SW_OK;
+}
+
+swResult swCollider_GetDef(swColliderId collider, swColliderDef* outDef) {
+    const char* fn = "swCollider_GetDef";
+    ColliderRef ref{};
+    SW_CHECK(findCollider(collider, fn, ref));
+    SW_REQUIRE(outDef, fn);
+    *outDef = ref.collider->def;
+    return SW_OK;
+}
+
+// ------------------------------------------------------------------ stepping and reading
+
+swResult swWorld_Step(swWorldId world, float dt, uint32_t substeps) {
+    const char* fn = "swWorld_Step";
+    return guarded(fn, [&]() -> swResult {
+        SW_LOOKUP(w, world, fn);
+        SW_NOT_MAPPED(w, fn);
+        if (!finite(dt)) return fail(SW_ERROR_NOT_FINITE, "%s: dt is not finite", fn);
+        if (!(dt > 0.0f) || dt > 1.0f) return fail(SW_ERROR_OUT_OF_RANGE, "%s: dt %g s is outside (0, 1]", fn, double(dt));
+        if (substeps > 100000) return fail(SW_ERROR_OUT_OF_RANGE, "%s: substeps %u exceeds 100000", fn, substeps);
+        if (substeps == 0 && double(dt) / w->stableSubstep() > 100000.0)
+            return fail(SW_ERROR_OUT_OF_RANGE, "%s: dt %g s needs more than 100000 substeps of %g s", fn, double(dt),
+                        double(w->stableSubstep()));
+        w->step(dt, substeps);
+        return SW_OK;
+    });
+}
+
+swResult swWorld_MapBuffer(swWorldId world, swBufferType type, swBufferView* outView) {
+    const char* fn = "swWorld_MapBuffer";
+    SW_LOOKUP(w, world, fn);
+    SW_REQUIRE(outView, fn);
+    if (type < SW_BUFFER_POSITIONS || type >= SW_BUFFER_COUNT_)
+        return fail(SW_ERROR_INVALID_ARGUMENT, "%s: %d is not a swBufferType", fn, int(type));
+    const uint32_t bit = 1u << uint32_t(type);
+    if (w->mappedMask & bit) return fail(SW_ERROR_ALREADY_MAPPED, "%s: buffer %d is already mapped", fn, int(type));
+    *outView = w->map(type);
+    w->mappedMask |= bit;
+    return SW_OK;
+}
+
+swResult swWorld_UnmapBuffer(swWorldId world, swBufferType type) {
+    const char* fn = "swWorld_UnmapBuffer";
+    SW_LOOKUP(w, world, fn);
+    if (type < SW_BUFFER_POSITIONS || type >= SW_BUFFER_COUNT_)
+        return fail(SW_ERROR_INVALID_ARGUMENT, "%s: %d is not a swBufferType", fn, int(type));
+    const uint32_t bit = 1u << uint32_t(type);
+    if (!(w->mappedMask & bit)) return fail(SW_ERROR_NOT_MAPPED, "%s: buffer %d is not mapped", fn, int(type));
+    w->unmap(type);
+    w->mappedMask &= ~bit;
+    return SW_OK;
+}
+
+const char* swPassName(uint32_t pass) { return pass < SW_PASS_COUNT ? kPassNames[pass] : "unknown"; }
+
+swResult swWorld_GetStats(swWorldId world, swStats* outStats) {
+    const char* fn = "swWorld_GetStats";
+    SW_LOOKUP(w, world, fn);
+    SW_REQUIRE(outStats, fn);
+    *outStats = w->stats();
+    return SW_OK;
+}
+
+swResult swWorld_ClearFlags(swWorldId world) {
+    SW_LOOKUP(w, world, "swWorld_ClearFlags");
+    w->clearFlags();
+    return SW_OK;
+}
+
+}  // extern "C"

@@ -1,0 +1,28 @@
+// Picks and creates a backend. The only place that knows every backend.
+#include "backends/cpu/cpu_backend.h"
+
+#include <new>
+
+namespace sw {
+
+std::unique_ptr<Backend> createBackend(swBackend requested, uint32_t capacity, uint32_t threadCount,
+                                       std::string& message) {
+    switch (requested) {
+        case SW_BACKEND_CPU:
+            try {
+                return std::make_unique<CpuBackend>(capacity, threadCount);
+            } catch (const std::bad_alloc&) {
+                message = "out of memory allocating the cpu backend's buffers for " + std::to_string(capacity) +
+                          " particles";
+                return nullptr;
+            }
+        case SW_BACKEND_GL:
+            message = "the gl backend is not built in this version of sandwater; use SW_BACKEND_CPU or AUTO";
+            return nullptr;
+        default:
+            message = "unknown backend";
+            return nullptr;
+    }
+}
+
+}  // namespace sw

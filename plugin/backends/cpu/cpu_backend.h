@@ -1,0 +1,67 @@
+// The cpu backend: the reference implementation of every pass, in C++ on all cores.
+#pragma once
+
+#include "core/backend.h"
+#include "core/thread_pool.h"
+
+#include <atomic>
+
+namespace sw {
+
+struct alignas(16) F4 {
+    float x, y, z, w;
+};
+
+class CpuBackend final : public Backend {
+public:
+    CpuBackend(uint32_t capacity, uint32_t threadCount);
+
+    const char* name() const override { return "cpu"; }
+    uint32_t count() const override { return n_; }
+    uint32_t capacity() const override { return cap_; }
+    uint32_t threadCount() const override { return pool_.threadCount(); }
+    uint64_t bytesAllocated() const override;
+    uint32_t bytesPerParticle() const override;
+
+    void append(const NewParticles& particles, const SimConstants& c) override;
+
+    void buildGrid(const SimConstants& c) override;
+    void density(const SimConstants& c) override;
+    void forces(const SimConstants& c) override;
+    void absorb(const SimConstants& c) override;
+    void spread(const SimConstants& c) override;
+    void integrate(const SimConstants& c) override;
+    void compact(const SimConstants& c) override;
+
+    Reduction reduce(const SimConstants& c) override;
+    swBufferView map(swBufferType type) override;
+    void unmap(swBufferType) override {}
+
+private:
+    template <class Fn>
+    void forNeighbours(uint32_t i, const SimConstants& c, Fn&& fn) const;
+    template <class T>
+    void permute(std::vector<T>& data, std::vector<T>& scratch);
+
+    ThreadPool pool_;
+    uint32_t cap_ = 0, n_ = 0;
+    // Particle state, sorted by grid cell after buildGrid.
+    std::vector<F4> pos_, vel_, acc_;
+    std::vector<float> wet_, radius_, density_, pressure_;
+    std::vector<uint8_t> phase_;
+    std::vector<uint32_t> id_;
+    // Grid.
+    std::vector<uint32_t> cell_, perm_, cellStart_, cellCursor_;
+    // Wetness transfer (two-pass gathers).
+    std::vector<uint8_t> receiver_, dead_;
+    std::vector<uint32_t> recvCount_;
+    std::vector<float> share_, accept_;
+    // Scratch for reordering.
+    std::vector<F4> scratch4_;
+    std::vector<float> scratchF_;
+    std::vector<uint8_t> scratchB_;
+    std::vector<uint32_t> scratchU_;
+    std::atomic<uint32_t> flags_{0};
+};
+
+}  // namespace sw

@@ -1,0 +1,94 @@
+// The backend interface. The core (World) owns the pass sequence of a substep and calls these
+// passes in order; each backend implements every pass under the same name, so the cpu backend and
+// the GLSL one can be read side by side. The core knows no backend; backend_factory picks one.
+#pragma once
+
+#include <sandwater/sandwater.h>
+
+#include <Eigen/Geometry>
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/sph_kernels.h"
+
+namespace sw {
+
+using Vec3 = Eigen::Vector3f;
+using Quat = Eigen::Quaternionf;
+
+/// One solid surface as the particles see it during a substep.
+struct ColliderShape {
+    swShape shape = SW_SHAPE_PLANE;
+    Vec3 position = Vec3::Zero();
+    Quat rotation = Quat::Identity();
+    Vec3 halfExtents = Vec3::Zero();
+    float radius = 0, halfHeight = 0;
+    Vec3 linearVelocity = Vec3::Zero();   // zero for static colliders
+    Vec3 angularVelocity = Vec3::Zero();
+};
+
+/// Everything a pass needs that is constant over one substep.
+struct SimConstants {
+    swModelParams p{};
+    float R = 0, h = 0, dt = 0;
+    float grainMass = 0, fluidMass = 0, grainVolume = 0, fluidRadius = 0;
+    Vec3 gravity = Vec3::Zero(), domainMin = Vec3::Zero(), domainMax = Vec3::Zero();
+    uint32_t gridDims[3] = {1, 1, 1};
+    SphKernels kernels{1.0f};
+    const ColliderShape* colliders = nullptr;
+    uint32_t colliderCount = 0;
+};
+
+/// Particles to append (host arrays).
+struct NewParticles {
+    std::vector<float> positions, velocities, wetness;  // 3n, 3n, n
+    std::vector<uint8_t> phase;                          // n
+    std::vector<uint32_t> ids;                           // n
+    uint32_t size() const { return uint32_t(phase.size()); }
+    void clear() { positions.clear(); velocities.clear(); wetness.clear(); phase.clear(); ids.clear(); }
+};
+
+/// Whole-world sums, read back once per step.
+struct Reduction {
+    uint32_t particles = 0, fluid = 0, sand = 0, dry = 0, wet = 0, overwet = 0;
+    double waterTotal = 0, waterInSand = 0;
+    float maxSpeed = 0;
+    uint32_t flags = 0;  // swFlags raised by passes (speed clamp)
+};
+
+class Backend {
+public:
+    virtual ~Backend() = default;
+    virtual const char* name() const = 0;
+    virtual uint32_t count() const = 0;
+    virtual uint32_t capacity() const = 0;
+    virtual uint32_t threadCount() const = 0;
+    virtual uint64_t bytesAllocated() const = 0;
+    virtual uint32_t bytesPerParticle() const = 0;
+
+    virtual void append(const NewParticles& particles, const SimConstants& c) = 0;
+
+    // The pass sequence of one substep, in this order (World::substep):
+    virtual void buildGrid(const SimConstants& c) = 0;  // counting sort by cell, stable; reorder
+    virtual void density(const SimConstants& c) = 0;    // fluid density and pressure
+    virtual void forces(const SimConstants& c) = 0;     // SPH, DEM, coupling, walls -> acceleration
+    virtual void absorb(const SimConstants& c) = 0;     // fluid water -> grains (count, gather, settle)
+    virtual void spread(const SimConstants& c) = 0;     // overwet grains -> neighbours (count, gather, settle)
+    virtual void integrate(const SimConstants& c) = 0;  // symplectic Euler, fluid boundaries, radius
+    virtual void compact(const SimConstants& c) = 0;    // remove absorbed fluid, order kept
+
+    virtual Reduction reduce(const SimConstants& c) = 0;
+    /// Host read view of a buffer; valid until unmap or the next change.
+    virtual swBufferView map(swBufferType type) = 0;
+    virtual void unmap(swBufferType type) = 0;
+};
+
+/// Creates the backend for `requested` (never AUTO here). Returns nullptr and fills `message` if
+/// that backend is not available.
+std::unique_ptr<Backend> createBackend(swBackend requested, uint32_t capacity, uint32_t threadCount,
+                                       std::string& message);
+
+}  // namespace sw

@@ -1,0 +1,377 @@
+#include "core/world.h"
+
+#include "core/params.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+
+namespace sw {
+namespace {
+
+Vec3 toVec(const swVec3& v) { return Vec3(v.x, v.y, v.z); }
+
+using Clock = std::chrono::steady_clock;
+float msSince(Clock::time_point t0) {
+    return std::chrono::duration<float, std::milli>(Clock::now() - t0).count();
+}
+
+}  // namespace
+
+std::unique_ptr<World> World::create(const swWorldDef& def, swResult& code, std::string& message) {
+    std::unique_ptr<World> w(new World());
+    const float R = def.particleRadius;
+    SimConstants& c = w->constants_;
+    c.R = R;
+    c.h = 2.0f * R;
+    c.fluidRadius = 0.5f * R;
+    c.gravity = toVec(def.gravity);
+    c.domainMin = toVec(def.domainMin);
+    c.domainMax = toVec(def.domainMax);
+    c.kernels = SphKernels(c.h);
+    for (int a = 0; a < 3; ++a)
+        c.gridDims[a] = std::max<uint32_t>(1, uint32_t(std::ceil((c.domainMax[a] - c.domainMin[a]) / c.h)));
+    w->setParams(def.params);
+
+    swBackend backend = def.backend == SW_BACKEND_AUTO ? SW_BACKEND_CPU : def.backend;
+    w->backend_ = createBackend(backend, def.maxParticles, def.threadCount, message);
+    if (!w->backend_) {
+        code = SW_ERROR_BACKEND_UNAVAILABLE;
+        return nullptr;
+    }
+    w->seed_ = def.seed;
+
+    swWorldInfo& info = w->info_;
+    info.structSize = sizeof(swWorldInfo);
+    info.backend = backend;
+    info.model = def.model == SW_MODEL_DEFAULT ? SW_MODEL_PAPER : def.model;
+    info.particleRadius = R;
+    info.h = c.h;
+    info.domainMin = def.domainMin;
+    info.domainMax = def.domainMax;
+    info.gravity = def.gravity;
+    info.maxParticles = def.maxParticles;
+    info.threadCount = w->backend_->threadCount();
+    for (int a = 0; a < 3; ++a) info.gridCells[a] = c.gridDims[a];
+    std::snprintf(info.backendName, sizeof info.backendName, "%s", w->backend_->name());
+    w->refreshReduction();
+    code = SW_OK;
+    return w;
+}
+
+void World::setParams(const swModelParams& p) {
+    SimConstants& c = constants_;
+    c.p = p;
+    const float R = c.R;
+    c.grainVolume = float(4.0 / 3.0 * 3.14159265358979323846 * double(R) * R * R);
+    c.grainMass = p.grain_density * c.grainVolume;
+    c.fluidMass = p.rho0 * R * R * R;
+    info_.grainMass = c.grainMass;
+    info_.fluidMass = c.fluidMass;
+    info_.grainVolume = c.grainVolume;
+}
+
+swWorldInfo World::currentInfo() const {
+    swWorldInfo info = info_;
+    info.bytesAllocated = backend_->bytesAllocated();
+    info.bytesPerParticle = backend_->bytesPerParticle();
+    return info;
+}
+
+float World::stableSubstep() const {
+    const SimConstants& c = constants_;
+    const swModelParams& p = c.p;
+    // SPH: CFL with the speed of sound sqrt(k) plus the speed cap; viscous diffusion limit.
+    float dt = p.cfl * c.h / (std::sqrt(p.k) + p.max_speed);
+    if (p.mu > 0.0f) dt = std::min(dt, 0.125f * c.h * c.h * p.rho0 / p.mu);
+    // DEM: at least 10 substeps per contact duration pi sqrt(m*/k_s), m* the pair's reduced mass.
+    const float reduced = 0.5f * c.grainMass;
+    dt = std::min(dt, 0.1f * kPi * std::sqrt(reduced / p.k_s));
+    // Explicit damping stays stable (with margin 2) under the strongest damper: wet damper + bridge.
+    const float damping = p.k_d * (1.0f + 2.0f * p.w_max) + p.k_bridge * std::max(0.0f, p.w_f);
+    if (damping > 0.0f) dt = std::min(dt, reduced / damping);
+    // Fluid-grain viscous coupling on a fluid particle with about 8 grain neighbours.
+    const float coupling = 8.0f * p.mu * (c.R * c.R * c.R) * c.grainVolume * 0.5f * c.kernels.viscLaplacian(0.0f);
+    if (coupling > 0.0f) dt = std::min(dt, 0.5f * c.fluidMass / coupling);
+    return dt;
+}
+
+uint32_t World::latticeCount(const Vec3& lo, const Vec3& hi, float spacing, uint32_t dims[3]) {
+    uint64_t total = 1;
+    for (int a = 0; a < 3; ++a) {
+        const double n = std::floor(double(hi[a] - lo[a]) / spacing + 0.5 + 1e-4);
+        dims[a] = n > 0 ? uint32_t(std::min(n, 4294967295.0)) : 0u;
+        total *= dims[a];
+    }
+    return total > 0xFFFFFFFFull ? 0xFFFFFFFFu : uint32_t(total);
+}
+
+void World::appendParticles(NewParticles& batch) {
+    if (batch.size() == 0) return;
+    backend_->append(batch, constants_);
+    batch.clear();
+}
+
+uint32_t World::addBox(swPhase phase, const swBoxDef& def) {
+    const float spacing = phase == SW_PHASE_SAND ? 2.0f * constants_.R : constants_.R;
+    const Vec3 lo = toVec(def.lo), hi = toVec(def.hi);
+    uint32_t dims[3];
+    const uint32_t n = latticeCount(lo, hi, spacing, dims);
+    const float water = phase == SW_PHASE_SAND ? def.wetness : constants_.p.w_fluid;
+    NewParticles batch;
+    batch.positions.reserve(3 * size_t(n));
+    for (uint32_t k = 0; k < dims[2]; ++k)
+        for (uint32_t j = 0; j < dims[1]; ++j)
+            for (uint32_t i = 0; i < dims[0]; ++i) {
+                batch.positions.push_back(lo.x() + (float(i) + 0.5f) * spacing);
+                batch.positions.push_back(lo.y() + (float(j) + 0.5f) * spacing);
+                batch.positions.push_back(lo.z() + (float(k) + 0.5f) * spacing);
+                batch.velocities.push_back(def.velocity.x);
+                batch.velocities.push_back(def.velocity.y);
+                batch.velocities.push_back(def.velocity.z);
+                batch.wetness.push_back(water);
+                batch.phase.push_back(uint8_t(phase));
+                batch.ids.push_back(nextId_++);
+                waterAdded_ += water;
+            }
+    appendParticles(batch);
+    refreshReduction();
+    return n;
+}
+
+uint32_t World::addParticles(const swParticlesDef& def) {
+    NewParticles batch;
+    const uint32_t n = def.count;
+    batch.positions.assign(def.positions, def.positions + 3 * size_t(n));
+    if (def.velocities) batch.velocities.assign(def.velocities, def.velocities + 3 * size_t(n));
+    else batch.velocities.assign(3 * size_t(n), 0.0f);
+    const float fallback = def.phase == SW_PHASE_FLUID ? constants_.p.w_fluid : 0.0f;
+    if (def.wetness) batch.wetness.assign(def.wetness, def.wetness + n);
+    else batch.wetness.assign(n, fallback);
+    batch.phase.assign(n, uint8_t(def.phase));
+    for (uint32_t i = 0; i < n; ++i) {
+        batch.ids.push_back(nextId_++);
+        waterAdded_ += batch.wetness[i];
+    }
+    appendParticles(batch);
+    refreshReduction();
+    return n;
+}
+
+// ------------------------------------------------------------------ emitters
+
+void World::configureFaucet(Faucet& f) {
+    const float R = constants_.R;
+    const int reach = int(std::floor(f.def.radius / R + 1e-4f));
+    f.siteU.clear();
+    f.siteV.clear();
+    for (int b = -reach; b <= reach; ++b)
+        for (int a = -reach; a <= reach; ++a)
+            if (float(a * a + b * b) * R * R <= f.def.radius * f.def.radius * (1.0f + 1e-4f)) {
+                f.siteU.push_back(float(a) * R);
+                f.siteV.push_back(float(b) * R);
+            }
+    f.order.resize(f.siteU.size());
+    for (uint32_t i = 0; i < f.order.size(); ++i) f.order[i] = i;
+    for (uint32_t i = uint32_t(f.order.size()); i > 1; --i) std::swap(f.order[i - 1], f.order[f.rng.next() % i]);
+    f.cursor = 0;
+}
+
+uint32_t World::createFaucet(const swFaucetDef& def) {
+    uint32_t slot = 0;
+    while (slot < faucets_.size() && faucets_[slot].alive) ++slot;
+    if (slot == faucets_.size()) faucets_.emplace_back();
+    Faucet& f = faucets_[slot];
+    const uint32_t generation = f.generation + 1;
+    f = Faucet{};
+    f.generation = generation;
+    f.alive = true;
+    f.def = def;
+    f.def.enabled = def.enabled ? 1 : 0;
+    f.rng.seed(seed_, 0x9e3779b97f4a7c15ULL + slot * 2654435761ULL + generation);
+    configureFaucet(f);
+    return slot;
+}
+
+Faucet* World::faucet(uint32_t slot, uint32_t generation) {
+    if (slot >= faucets_.size() || !faucets_[slot].alive || faucets_[slot].generation != generation) return nullptr;
+    return &faucets_[slot];
+}
+
+void World::destroyFaucet(uint32_t slot) { faucets_[slot].alive = false; }
+
+void World::emit(float dt) {
+    const float R = constants_.R;
+    const uint32_t cap = info_.maxParticles;
+    for (Faucet& f : faucets_) {
+        if (!f.alive || !f.def.enabled || f.siteU.empty()) continue;
+        Vec3 dir = toVec(f.def.direction).normalized();
+        const Vec3 helper = std::abs(dir.y()) < 0.9f ? Vec3::UnitY() : Vec3::UnitX();
+        const Vec3 u = dir.cross(helper).normalized();
+        const Vec3 v = dir.cross(u);
+        const Vec3 origin = toVec(f.def.position);
+        f.travel += f.def.speed * dt;
+        f.pending += f.def.rate * dt;
+        while (f.travel >= R) {
+            f.travel -= R;
+            const uint32_t sites = uint32_t(f.siteU.size());
+            uint32_t n = uint32_t(std::min<float>(std::floor(f.pending), float(sites)));
+            f.pending -= float(n);
+            if (f.pending >= 1.0f) {  // asked for more than one lattice layer holds
+                flags_ |= SW_FLAG_EMITTER_SATURATED;
+                f.pending = std::fmod(f.pending, 1.0f);
+            }
+            const uint32_t room = cap - std::min(cap, backend_->count() + emitBatch_.size());
+            if (n > room) {
+                n = room;
+                flags_ |= SW_FLAG_PARTICLE_CAPACITY;
+            }
+            for (uint32_t k = 0; k < n; ++k) {
+                const uint32_t site = f.order[f.cursor];
+                f.cursor = (f.cursor + 1) % sites;
+                const float ju = (f.rng.uniform() - 0.5f) * 0.1f * R;
+                const float jv = (f.rng.uniform() - 0.5f) * 0.1f * R;
+                Vec3 x = origin + dir * f.travel + u * (f.siteU[site] + ju) + v * (f.siteV[site] + jv);
+                for (int a = 0; a < 3; ++a)
+                    x[a] = std::clamp(x[a], constants_.domainMin[a] + constants_.fluidRadius,
+                                      constants_.domainMax[a] - constants_.fluidRadius);
+                const Vec3 vel = dir * f.def.speed;
+                for (int a = 0; a < 3; ++a) {
+                    emitBatch_.positions.push_back(x[a]);
+                    emitBatch_.velocities.push_back(vel[a]);
+                }
+                emitBatch_.wetness.push_back(constants_.p.w_fluid);
+                emitBatch_.phase.push_back(uint8_t(SW_PHASE_FLUID));
+                emitBatch_.ids.push_back(nextId_++);
+                waterEmitted_ += constants_.p.w_fluid;
+                ++f.emitted;
+            }
+        }
+    }
+    appendParticles(emitBatch_);
+}
+
+// ------------------------------------------------------------------ colliders
+
+ColliderShape World::shapeFromDef(const swColliderDef& def) {
+    ColliderShape s;
+    s.shape = def.shape;
+    s.position = toVec(def.position);
+    s.rotation = Quat(def.rotation.w, def.rotation.x, def.rotation.y, def.rotation.z).normalized();
+    s.halfExtents = toVec(def.halfExtents);
+    s.radius = def.radius;
+    s.halfHeight = def.halfHeight;
+    if (def.kinematic) {
+        s.linearVelocity = toVec(def.linearVelocity);
+        s.angularVelocity = toVec(def.angularVelocity);
+    }
+    return s;
+}
+
+uint32_t World::createCollider(const swColliderDef& def) {
+    uint32_t slot = 0;
+    while (slot < colliders_.size() && colliders_[slot].alive) ++slot;
+    if (slot == colliders_.size()) colliders_.emplace_back();
+    Collider& c = colliders_[slot];
+    c.generation += 1;
+    c.alive = true;
+    c.def = def;
+    c.def.kinematic = def.kinematic ? 1 : 0;
+    c.shape = shapeFromDef(def);
+    return slot;
+}
+
+Collider* World::collider(uint32_t slot, uint32_t generation) {
+    if (slot >= colliders_.size() || !colliders_[slot].alive || colliders_[slot].generation != generation)
+        return nullptr;
+    return &colliders_[slot];
+}
+
+void World::destroyCollider(uint32_t slot) { colliders_[slot].alive = false; }
+
+// ------------------------------------------------------------------ stepping
+
+void World::step(float dt, uint32_t substeps) {
+    const auto t0 = Clock::now();
+    const uint32_t n = substeps ? substeps : std::max<uint32_t>(1, uint32_t(std::ceil(dt / stableSubstep() - 1e-4f)));
+    std::fill(passMs_, passMs_ + SW_PASS_COUNT, 0.0f);
+    const float sub = dt / float(n);
+    for (uint32_t i = 0; i < n; ++i) substep(sub);
+    time_ += double(dt);
+    lastSubsteps_ = n;
+    refreshReduction();
+    lastStepMs_ = msSince(t0);
+}
+
+void World::substep(float dt) {
+    SimConstants& c = constants_;
+    c.dt = dt;
+    colliderShapes_.clear();
+    for (const Collider& col : colliders_)
+        if (col.alive) colliderShapes_.push_back(col.shape);
+    c.colliders = colliderShapes_.data();
+    c.colliderCount = uint32_t(colliderShapes_.size());
+
+    auto t = Clock::now();
+    auto lap = [&](swPass pass) {
+        const auto now = Clock::now();
+        passMs_[pass] += std::chrono::duration<float, std::milli>(now - t).count();
+        t = now;
+    };
+    emit(dt);                 lap(SW_PASS_EMIT);
+    backend_->buildGrid(c);   lap(SW_PASS_BUILD_GRID);
+    backend_->density(c);     lap(SW_PASS_DENSITY);
+    backend_->forces(c);      lap(SW_PASS_FORCES);
+    backend_->absorb(c);      lap(SW_PASS_ABSORB);
+    backend_->spread(c);      lap(SW_PASS_SPREAD);
+    backend_->integrate(c);   lap(SW_PASS_INTEGRATE);
+    backend_->compact(c);     lap(SW_PASS_COMPACT);
+
+    // Kinematic colliders move with their velocities.
+    for (Collider& col : colliders_) {
+        if (!col.alive || !col.def.kinematic) continue;
+        ColliderShape& s = col.shape;
+        s.position += s.linearVelocity * dt;
+        const Eigen::Vector3f wdt = s.angularVelocity * (0.5f * dt);
+        const Quat spin(0.0f, wdt.x(), wdt.y(), wdt.z());
+        Quat q = s.rotation;
+        q.coeffs() += (spin * s.rotation).coeffs();
+        s.rotation = q.normalized();
+        col.def.position = {s.position.x(), s.position.y(), s.position.z()};
+        col.def.rotation = {s.rotation.x(), s.rotation.y(), s.rotation.z(), s.rotation.w()};
+    }
+    ++substepsTotal_;
+}
+
+void World::refreshReduction() {
+    reduction_ = backend_->reduce(constants_);
+    flags_ |= reduction_.flags;
+}
+
+swStats World::stats() const {
+    swStats s{};
+    s.structSize = sizeof(swStats);
+    s.particleCount = reduction_.particles;
+    s.fluidCount = reduction_.fluid;
+    s.sandCount = reduction_.sand;
+    s.dryCount = reduction_.dry;
+    s.wetCount = reduction_.wet;
+    s.overwetCount = reduction_.overwet;
+    s.waterTotal = reduction_.waterTotal;
+    s.waterInSand = reduction_.waterInSand;
+    s.waterEmitted = waterEmitted_;
+    s.waterAdded = waterAdded_;
+    s.time = time_;
+    s.substepsTotal = substepsTotal_;
+    s.lastSubsteps = lastSubsteps_;
+    s.substepDt = stableSubstep();
+    s.maxSpeed = reduction_.maxSpeed;
+    s.flags = flags_;
+    s.lastStepMs = lastStepMs_;
+    std::memcpy(s.passMs, passMs_, sizeof passMs_);
+    return s;
+}
+
+}  // namespace sw

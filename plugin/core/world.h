@@ -1,0 +1,121 @@
+// A world: its fixed facts, parameters, emitters and colliders, and the substep sequence that drives
+// a backend. Input is validated by the C ABI layer (capi/src) before it reaches here.
+#pragma once
+
+#include "core/backend.h"
+#include "core/thread_pool.h"
+
+#include <sandwater/sandwater.h>
+
+#include <memory>
+#include <random>
+#include <string>
+#include <vector>
+
+namespace sw {
+
+/// A PCG32 generator: small, seedable, the same on every platform.
+struct Pcg32 {
+    uint64_t state = 0x853c49e6748fea9bULL, inc = 0xda3e39cb94b95bdbULL;
+    void seed(uint64_t s, uint64_t seq) {
+        state = 0; inc = (seq << 1u) | 1u; next(); state += s; next();
+    }
+    uint32_t next() {
+        const uint64_t old = state;
+        state = old * 6364136223846793005ULL + inc;
+        const uint32_t xorshifted = uint32_t(((old >> 18u) ^ old) >> 27u);
+        const uint32_t rot = uint32_t(old >> 59u);
+        return (xorshifted >> rot) | (xorshifted << ((32u - rot) & 31u));
+    }
+    float uniform() { return float(next() >> 8) * (1.0f / 16777216.0f); }  // [0, 1)
+};
+
+struct Faucet {
+    swFaucetDef def{};
+    uint32_t generation = 0;
+    bool alive = false;
+    float travel = 0;    // distance the stream advanced since the last layer, m
+    float pending = 0;   // particles owed to the next layers
+    uint64_t emitted = 0;
+    uint32_t cursor = 0;  // next site in `order`
+    std::vector<uint32_t> order;  // shuffled lattice sites over the nozzle disc
+    std::vector<float> siteU, siteV;
+    Pcg32 rng;
+};
+
+struct Collider {
+    swColliderDef def{};
+    ColliderShape shape;
+    uint32_t generation = 0;
+    bool alive = false;
+};
+
+class World {
+public:
+    /// def is valid (checked by the ABI layer). On failure returns null with code and message.
+    static std::unique_ptr<World> create(const swWorldDef& def, swResult& code, std::string& message);
+
+    const swWorldInfo& info() const { return info_; }
+    swWorldInfo currentInfo() const;  // info() with the memory figures of now
+    const swModelParams& params() const { return constants_.p; }
+    void setParams(const swModelParams& p);
+
+    uint32_t count() const { return backend_->count(); }
+    uint32_t capacity() const { return info_.maxParticles; }
+
+    /// Lattice sites of a box (spacing 2R for sand, R for water).
+    static uint32_t latticeCount(const Vec3& lo, const Vec3& hi, float spacing, uint32_t dims[3]);
+    uint32_t addBox(swPhase phase, const swBoxDef& def);
+    uint32_t addParticles(const swParticlesDef& def);
+
+    // Emitters and colliders are addressed by slot index (0-based) and generation.
+    uint32_t createFaucet(const swFaucetDef& def);  // returns slot
+    Faucet* faucet(uint32_t slot, uint32_t generation);
+    void destroyFaucet(uint32_t slot);
+    uint32_t faucetGeneration(uint32_t slot) const { return faucets_[slot].generation; }
+    void configureFaucet(Faucet& f);  // rebuild the nozzle lattice after a change of radius
+    uint32_t createCollider(const swColliderDef& def);
+    Collider* collider(uint32_t slot, uint32_t generation);
+    void destroyCollider(uint32_t slot);
+    uint32_t colliderGeneration(uint32_t slot) const { return colliders_[slot].generation; }
+    static ColliderShape shapeFromDef(const swColliderDef& def);
+
+    /// Substep length from the CFL, viscosity and contact-duration rules.
+    float stableSubstep() const;
+    void step(float dt, uint32_t substeps);
+
+    swStats stats() const;
+    void clearFlags() { flags_ = 0; }
+
+    swBufferView map(swBufferType type) { return backend_->map(type); }
+    void unmap(swBufferType type) { backend_->unmap(type); }
+    uint32_t mappedMask = 0;  // bit per swBufferType, kept by the ABI layer
+
+    uint32_t generation = 0;  // of this world's registry slot, set by the ABI layer
+
+private:
+    World() = default;
+    void substep(float dt);
+    void emit(float dt);
+    void refreshReduction();
+    void appendParticles(NewParticles& batch);
+
+    swWorldInfo info_{};
+    SimConstants constants_{};
+    std::unique_ptr<Backend> backend_;
+    std::vector<Faucet> faucets_;
+    std::vector<Collider> colliders_;
+    std::vector<ColliderShape> colliderShapes_;  // live colliders, in slot order
+    uint64_t seed_ = 0;
+    uint32_t nextId_ = 0;
+    uint32_t flags_ = 0;
+    Reduction reduction_{};
+    double time_ = 0, waterEmitted_ = 0, waterAdded_ = 0;
+    uint64_t substepsTotal_ = 0;
+    uint32_t lastSubsteps_ = 0;
+    float lastStepMs_ = 0;
+    float passMs_[SW_PASS_COUNT] = {};
+    NewParticles emitBatch_;
+};
+
+}  // namespace sw
