@@ -92,12 +92,13 @@ CpuBackend::CpuBackend(uint32_t capacity, uint32_t threadCount) : pool_(threadCo
     wet_.resize(cap_); radius_.resize(cap_); density_.resize(cap_); pressure_.resize(cap_);
     phase_.resize(cap_); id_.resize(cap_);
     cell_.resize(cap_); perm_.resize(cap_);
+    neighbours_.resize(size_t(cap_) * kMaxListed); neighbourCount_.resize(cap_);
     receiver_.resize(cap_); dead_.resize(cap_); recvCount_.resize(cap_); share_.resize(cap_); accept_.resize(cap_);
     scratch4_.resize(cap_); scratchF_.resize(cap_); scratchB_.resize(cap_); scratchU_.resize(cap_);
 }
 
 uint32_t CpuBackend::bytesPerParticle() const {
-    return uint32_t(4 * sizeof(F4) + 7 * sizeof(float) + 5 * sizeof(uint32_t) + 3 * sizeof(uint8_t));
+    return uint32_t(4 * sizeof(F4) + 7 * sizeof(float) + (6 + kMaxListed) * sizeof(uint32_t) + 3 * sizeof(uint8_t));
 }
 
 uint64_t CpuBackend::bytesAllocated() const {
@@ -161,10 +162,38 @@ void CpuBackend::buildGrid(const SimConstants& c) {
     permute(phase_, scratchB_);
     permute(id_, scratchU_);
     permute(cell_, scratchU_);
+    // Neighbour lists, valid until integrate moves the particles.
+    pool_.parallelFor(n_, [&](uint32_t b, uint32_t e) {
+        for (uint32_t i = b; i < e; ++i) {
+            uint32_t* list = &neighbours_[size_t(i) * kMaxListed];
+            uint32_t count = 0;
+            scanCells(i, c, [&](uint32_t j, const Vec3&, float) {
+                if (count < kMaxListed) list[count] = j;
+                ++count;
+            });
+            neighbourCount_[i] = count;
+        }
+    });
 }
 
 template <class Fn>
 void CpuBackend::forNeighbours(uint32_t i, const SimConstants& c, Fn&& fn) const {
+    const uint32_t count = neighbourCount_[i];
+    if (count > kMaxListed) {
+        scanCells(i, c, fn);
+        return;
+    }
+    const Vec3 xi = v3(pos_[i]);
+    const uint32_t* list = &neighbours_[size_t(i) * kMaxListed];
+    for (uint32_t k = 0; k < count; ++k) {
+        const uint32_t j = list[k];
+        const Vec3 d = xi - v3(pos_[j]);
+        fn(j, d, d.squaredNorm());
+    }
+}
+
+template <class Fn>
+void CpuBackend::scanCells(uint32_t i, const SimConstants& c, Fn&& fn) const {
     const uint32_t nx = c.gridDims[0], ny = c.gridDims[1], nz = c.gridDims[2];
     const uint32_t cell = cell_[i];
     const int cx = int(cell % nx), cy = int((cell / nx) % ny), cz = int(cell / (nx * ny));

@@ -38,8 +38,12 @@ public:
     void unmap(swBufferType) override {}
 
 private:
+    // Every particle within h of particle i, in grid order: from its neighbour list, or by scanning
+    // the 27 cells when the list overflowed (the same particles in the same order either way).
     template <class Fn>
     void forNeighbours(uint32_t i, const SimConstants& c, Fn&& fn) const;
+    template <class Fn>
+    void scanCells(uint32_t i, const SimConstants& c, Fn&& fn) const;
     template <class T>
     void permute(std::vector<T>& data, std::vector<T>& scratch);
 
@@ -52,6 +56,8 @@ private:
     std::vector<uint32_t> id_;
     // Grid.
     std::vector<uint32_t> cell_, perm_, cellStart_, cellCursor_;
+    static constexpr uint32_t kMaxListed = 64;  // neighbour list slots per particle
+    std::vector<uint32_t> neighbours_, neighbourCount_;
     // Wetness transfer (two-pass gathers).
     std::vector<uint8_t> receiver_, dead_;
     std::vector<uint32_t> recvCount_;
