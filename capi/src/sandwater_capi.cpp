@@ -237,7 +237,11 @@ const char* const kPassNames[SW_PASS_COUNT] = {"emit", "build_grid", "density", 
 extern "C" {
 
 uint32_t swGetVersion(void) { return SW_VERSION; }
-const char* swGetVersionString(void) { return "0.1.0"; }
+#define SW_STRINGIFY2(x) #x
+#define SW_STRINGIFY(x) SW_STRINGIFY2(x)
+const char* swGetVersionString(void) {
+    return SW_STRINGIFY(SW_VERSION_MAJOR) "." SW_STRINGIFY(SW_VERSION_MINOR) "." SW_STRINGIFY(SW_VERSION_PATCH);
+}
 const char* swGetLastError(void) { return t_lastError.c_str(); }
 
 const char* swResultName(swResult result) {

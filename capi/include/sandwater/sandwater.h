@@ -81,6 +81,8 @@ SW_API const char* swGetLastError(void);
 SW_API const char* swResultName(swResult result);
 
 /* ---------------------------------------------------------------- basic types */
+/* Output structs (swWorldInfo, swStats, swFaucetDef and swColliderDef from the Get calls) are
+ * filled whole by the library, structSize included; the caller need not set anything. */
 
 typedef struct swVec3 { float x, y, z; } swVec3;
 /** Unit quaternion (x, y, z, w); the identity is (0, 0, 0, 1). */
@@ -337,8 +339,10 @@ typedef struct swBufferView {
 } swBufferView;
 
 /** Maps a buffer for reading. Valid until swWorld_UnmapBuffer; while any buffer is mapped the world
- *  refuses to step or change (SW_ERROR_BUFFER_MAPPED). Particle order may change every step; use
- *  SW_BUFFER_IDS to follow a particle. */
+ *  refuses the calls that change its particle buffers: swWorld_Step and swWorld_Add*
+ *  (SW_ERROR_BUFFER_MAPPED). Parameters, emitters and colliders may still be changed; they take
+ *  effect at the next step. Particle order may change every step; use SW_BUFFER_IDS to follow a
+ *  particle. Ids are handed out in the order particles are added, starting at 0, and never reused. */
 SW_API swResult swWorld_MapBuffer(swWorldId world, swBufferType type, swBufferView* outView);
 SW_API swResult swWorld_UnmapBuffer(swWorldId world, swBufferType type);
 

@@ -1,0 +1,224 @@
+"""Type stub for sandwater (the native module sandwater._core, re-exported)."""
+
+from types import TracebackType
+from typing import Any, Dict, Optional, Sequence, Tuple, Type, TypedDict, Union
+
+import numpy as np
+import numpy.typing as npt
+
+__all__ = [
+    "FLAG_EMITTER_SATURATED",
+    "FLAG_PARTICLE_CAPACITY",
+    "FLAG_SPEED_CLAMPED",
+    "FLUID",
+    "PASSES",
+    "SAND",
+    "Collider",
+    "Emitter",
+    "Error",
+    "World",
+    "default_params",
+    "param_info",
+    "version",
+    "version_info",
+]
+
+__version__: str
+version: str
+version_info: Tuple[int, int, int]
+
+FLUID: int
+SAND: int
+FLAG_PARTICLE_CAPACITY: int
+FLAG_EMITTER_SATURATED: int
+FLAG_SPEED_CLAMPED: int
+PASSES: Tuple[str, ...]
+
+_Vec3 = Union[Sequence[float], npt.NDArray[np.floating[Any]]]
+_Quat = Union[Sequence[float], npt.NDArray[np.floating[Any]]]
+_ArrayLike = npt.ArrayLike
+
+class Error(ValueError):
+    """A call that sandwater refused; .code is the C API result name, e.g. 'SW_ERROR_INVALID_BOX'."""
+
+    code: Optional[str]
+    result: Optional[int]
+
+class _ParamInfo(TypedDict):
+    unit: str
+    description: str
+    min: float
+    max: float
+
+def param_info() -> Dict[str, _ParamInfo]:
+    """Every model parameter by name, with unit, description and allowed range."""
+
+def default_params(particle_radius: float = 0.01) -> Dict[str, float]:
+    """The default model parameters for a world of this particle radius (metres)."""
+
+class Emitter:
+    """A faucet pouring water; made by World.add_faucet."""
+
+    @property
+    def world(self) -> World: ...
+    @property
+    def valid(self) -> bool: ...
+    def enable(self) -> None: ...
+    def disable(self) -> None: ...
+    enabled: bool
+    def move(self, position: _Vec3, direction: Optional[_Vec3] = None) -> None:
+        """Moves the nozzle; direction None keeps the current one."""
+    def set_rate(self, speed: float, rate: float) -> None:
+        """speed in m/s (> 0), rate in fluid particles per second (>= 0)."""
+    @property
+    def emitted(self) -> int:
+        """Fluid particles emitted in all."""
+    @property
+    def position(self) -> Tuple[float, float, float]: ...
+    @property
+    def direction(self) -> Tuple[float, float, float]: ...
+    @property
+    def speed(self) -> float: ...
+    @property
+    def radius(self) -> float: ...
+    @property
+    def rate(self) -> float: ...
+    def destroy(self) -> None:
+        """Removes the faucet; later calls on it raise Error (SW_ERROR_STALE_ID)."""
+
+class Collider:
+    """A solid obstacle (plane, box, sphere, capsule), static or kinematic."""
+
+    @property
+    def world(self) -> World: ...
+    @property
+    def valid(self) -> bool: ...
+    @property
+    def shape(self) -> str: ...
+    @property
+    def kinematic(self) -> bool: ...
+    @property
+    def position(self) -> Tuple[float, float, float]: ...
+    @property
+    def rotation(self) -> Tuple[float, float, float, float]:
+        """Unit quaternion (x, y, z, w)."""
+    @property
+    def normal(self) -> Tuple[float, float, float]:
+        """rotation applied to +y: a plane's normal."""
+    @property
+    def velocity(self) -> Tuple[float, float, float]: ...
+    @property
+    def angular_velocity(self) -> Tuple[float, float, float]: ...
+    def set_transform(
+        self, position: _Vec3, rotation: Optional[_Quat] = None, normal: Optional[_Vec3] = None
+    ) -> None:
+        """Teleports the collider; rotation and normal None keep the current rotation."""
+    def set_velocity(self, velocity: _Vec3, angular_velocity: _Vec3 = (0.0, 0.0, 0.0)) -> None:
+        """Velocities of a kinematic collider: m/s, and rad/s about its position."""
+    def destroy(self) -> None: ...
+
+class World:
+    """A simulation world: sand grains (DEM) and water (SPH), in SI units."""
+
+    def __init__(
+        self,
+        backend: str = "auto",
+        particle_radius: float = 0.01,
+        domain_min: _Vec3 = (0.0, 0.0, 0.0),
+        domain_max: _Vec3 = (1.0, 1.0, 1.0),
+        gravity: _Vec3 = (0.0, -9.81, 0.0),
+        max_particles: int = 200000,
+        threads: Optional[int] = None,
+        seed: int = 0,
+        model: Optional[str] = None,
+        **model_params: float,
+    ) -> None:
+        """backend: "auto", "cpu" or "gl"; model: None (the validated default) or "paper";
+        model_params: any parameter of param_info() by name, over default_params(particle_radius)."""
+    def close(self) -> None:
+        """Destroys the world now; later calls on it raise Error."""
+    @property
+    def closed(self) -> bool: ...
+    def __enter__(self) -> World: ...
+    def __exit__(
+        self,
+        exc_type: Optional[Type[BaseException]],
+        exc: Optional[BaseException],
+        tb: Optional[TracebackType],
+    ) -> None: ...
+    @property
+    def info(self) -> Dict[str, Any]:
+        """Fixed facts: backend, model, particle_radius, h, masses, domain, grid_cells, memory."""
+    @property
+    def params(self) -> Dict[str, float]:
+        """Every model parameter in force, plus the derived h, R, grain_mass, fluid_mass, grain_volume."""
+    def set_params(self, **model_params: float) -> None:
+        """Changes parameters between steps; all are validated first and on error nothing changes."""
+    @property
+    def particle_count(self) -> int: ...
+    def add_sand_box(
+        self, lo: _Vec3, hi: _Vec3, wetness: float = 0.0, velocity: _Vec3 = (0.0, 0.0, 0.0)
+    ) -> int:
+        """Grains on a lattice of spacing 2R filling [lo, hi]; returns how many. Refused whole if
+        they do not fit."""
+    def add_water_box(self, lo: _Vec3, hi: _Vec3, velocity: _Vec3 = (0.0, 0.0, 0.0)) -> int:
+        """Fluid particles on a lattice of spacing R filling [lo, hi]; returns how many."""
+    def add_particles(
+        self,
+        positions: _ArrayLike,
+        velocities: Optional[_ArrayLike] = None,
+        phase: Union[int, str] = ...,
+        wetness: Optional[Union[_ArrayLike, float]] = None,
+    ) -> int:
+        """positions and velocities (N, 3), wetness (N,) or one value; phase FLUID or SAND."""
+    def add_faucet(
+        self,
+        position: _Vec3,
+        direction: _Vec3,
+        speed: float,
+        radius: float,
+        rate: float,
+        enabled: bool = True,
+    ) -> Emitter:
+        """A nozzle of radius m at position pouring along direction at speed m/s, rate particles/s."""
+    def add_collider(
+        self,
+        shape: str,
+        position: _Vec3 = (0.0, 0.0, 0.0),
+        rotation: Optional[_Quat] = None,
+        half_extents: Optional[_Vec3] = None,
+        radius: Optional[float] = None,
+        half_height: Optional[float] = None,
+        normal: Optional[_Vec3] = None,
+        kinematic: bool = False,
+        velocity: _Vec3 = (0.0, 0.0, 0.0),
+        angular_velocity: _Vec3 = (0.0, 0.0, 0.0),
+    ) -> Collider:
+        """shape "plane" (normal or rotation; solid below), "box" (half_extents), "sphere" (radius)
+        or "capsule" (radius, half_height along local y). rotation defaults to (0, 0, 0, 1)."""
+    def step(self, dt: float, substeps: Optional[int] = None) -> None:
+        """Advances dt seconds (0 < dt <= 1), in stable automatic substeps unless given. Releases
+        the GIL."""
+    def stats(self) -> Dict[str, Any]:
+        """Counts per phase (fluid, sand, dry, wet, overwet), water (water_total, water_in_sand,
+        water_emitted, water_added), time, substeps, last_substeps, substep_dt, max_speed, flags,
+        flag_names, step_ms and pass_ms {pass: ms}."""
+    def clear_flags(self) -> None: ...
+    @property
+    def positions(self) -> npt.NDArray[np.float32]:
+        """(N, 3) metres; a read-only copy."""
+    @property
+    def velocities(self) -> npt.NDArray[np.float32]:
+        """(N, 3) m/s; a read-only copy."""
+    @property
+    def wetness(self) -> npt.NDArray[np.float32]:
+        """(N,) grain wetness, or the water a fluid particle carries; a read-only copy."""
+    @property
+    def radius(self) -> npt.NDArray[np.float32]:
+        """(N,) metres; a read-only copy."""
+    @property
+    def phase(self) -> npt.NDArray[np.uint8]:
+        """(N,) FLUID or SAND; a read-only copy."""
+    @property
+    def ids(self) -> npt.NDArray[np.uint32]:
+        """(N,) stable particle ids (order changes between steps); a read-only copy."""

@@ -1,0 +1,187 @@
+"""Shared helpers of the Python sample scenes, mirroring samples/c/sample_common.h: options, a world
+from them, per-frame stats lines, a summary, and a few measurements on the particle arrays.
+
+Every sample takes:
+  --frames N    frames to simulate (each 1/60 s unless --dt)
+  --threads N   worker threads (0 = all cores, the default)
+  --full        the paper's particle counts (slow on a small machine)
+  --every N     print every Nth frame (default 1)
+  --dt S        frame length in seconds (default 1/60)
+  --backend B   auto, cpu or gl
+A sample exits 1 if a number goes non-finite or water is not conserved (an API error raises).
+"""
+
+import argparse
+import math
+import time
+from dataclasses import dataclass
+
+import numpy as np
+
+import sandwater as sw
+
+WATER_TOLERANCE = 1e-4  # relative; the C samples use the same
+
+
+def parse(argv, about, default_frames):
+    parser = argparse.ArgumentParser(description=about)
+    parser.add_argument("--frames", type=int, default=default_frames, help=f"frames to simulate (default {default_frames})")
+    parser.add_argument("--threads", type=int, default=0, help="worker threads, 0 = all cores (default 0)")
+    parser.add_argument("--full", action="store_true", help="the paper's particle counts (slow on a small machine)")
+    parser.add_argument("--every", type=int, default=1, help="print every Nth frame (default 1)")
+    parser.add_argument("--dt", type=float, default=1 / 60, help="frame length in seconds (default 1/60)")
+    parser.add_argument("--backend", choices=("auto", "cpu", "gl"), default="auto", help="default auto")
+    options = parser.parse_args(argv)
+    if options.frames < 0 or options.threads < 0:
+        parser.error("--frames and --threads want non-negative integers")
+    if not 0 < options.dt <= 1:
+        parser.error("--dt wants seconds in (0, 1]")
+    options.every = max(1, options.every)
+    return options
+
+
+def make_world(options, domain_max, max_particles):
+    """R = 0.01 m, the domain [0, domain_max], room for max_particles, the options applied."""
+    return sw.World(backend=options.backend, threads=options.threads, domain_min=(0, 0, 0),
+                    domain_max=domain_max, max_particles=max_particles)
+
+
+def add_jittered_sand(w, lo, hi, wetness, seed):
+    """Grains on a slightly loose lattice (spacing 2.1 R) with a small random jitter, filling [lo, hi]:
+    unlike add_sand_box's exact stacking, a jittered column cannot stand as a perfect lattice, so it
+    collapses as real sand does. The same generator and layout as the C samples. Returns the count."""
+    R = w.info["particle_radius"]
+    s = 2.1 * R
+    nx, ny, nz = (int((b - a) / s) for a, b in zip(lo, hi))
+    if min(nx, ny, nz) <= 0:
+        return 0
+    n = nx * ny * nz
+    # the C samples' LCG, in uint32 arithmetic: three draws per grain, x then y then z
+    state = (seed * 747796405 + 2891336453) & 0xFFFFFFFF
+    draws = np.empty(3 * n, dtype=np.uint32)
+    for k in range(3 * n):
+        state = (state * 1664525 + 1013904223) & 0xFFFFFFFF
+        draws[k] = state
+    jitter = ((draws >> 8).astype(np.float64) / 16777216.0 - 0.5) * 0.08 * R
+    l, j, i = np.meshgrid(np.arange(nz), np.arange(ny), np.arange(nx), indexing="ij")  # x fastest
+    lattice = np.stack([lo[0] + (i.ravel() + 0.5) * s, lo[1] + (j.ravel() + 0.5) * s, lo[2] + (l.ravel() + 0.5) * s], 1)
+    positions = lattice + jitter.reshape(n, 3)
+    return w.add_particles(positions, phase=sw.SAND, wetness=np.full(n, wetness))
+
+
+@dataclass
+class View:
+    """Positions, wetness and phase read at one moment (read-only copies)."""
+
+    positions: np.ndarray
+    wetness: np.ndarray
+    phase: np.ndarray
+
+    @classmethod
+    def of(cls, w):
+        return cls(w.positions, w.wetness, w.phase)
+
+
+@dataclass
+class SandShape:
+    grains: int = 0
+    top: float = 0.0
+    mean_y: float = 0.0
+    spread: float = 0.0  # RMS horizontal distance from the axis, m
+
+
+def sand_shape(view, x0, x1, z0, z1, cx, cz, wet_class=-1, w_threshold=0.5):
+    """Shape of the sand inside an x-z rectangle, over grains of one wetness class (-1: all, 0: dry,
+    1: wet, 2: overwet)."""
+    x, wet = view.positions, view.wetness
+    keep = (view.phase == sw.SAND) & (x[:, 0] >= x0) & (x[:, 0] <= x1) & (x[:, 2] >= z0) & (x[:, 2] <= z1)
+    if wet_class >= 0:
+        cls = np.where(wet == 0, 0, np.where(wet <= w_threshold, 1, 2))
+        keep &= cls == wet_class
+    if not keep.any():
+        return SandShape()
+    p = x[keep].astype(np.float64)
+    return SandShape(grains=int(keep.sum()), top=float(max(0.0, p[:, 1].max())), mean_y=float(p[:, 1].mean()),
+                     spread=float(np.sqrt(np.mean((p[:, 0] - cx) ** 2 + (p[:, 2] - cz) ** 2))))
+
+
+def print_header(scene, shows, w, options):
+    info, s = w.info, w.stats()
+    print(f"scene: {scene}")
+    print(f"  {shows}")
+    print(f"  {s['sand']} grains + {s['fluid']} fluid particles (capacity {info['max_particles']}), "
+          f"R = {info['particle_radius']:.3g} m, backend {info['backend']}, {info['threads']} threads, "
+          f"substep {s['substep_dt'] * 1e3:.3g} ms, {options.frames} frames of {options.dt:.4g} s"
+          f"{' (paper size)' if options.full else ''}")
+
+
+def print_columns(extra=""):
+    print(f"{'frame':>6} {'t[s]':>7} {'fluid':>7} {'sand':>7} {'dry':>7} {'wet':>7} {'overwet':>7} {'water':>11} "
+          f"{'substeps':>8} {'ms/frame':>8}  {extra}")
+
+
+def print_frame(frame, s, ms, extra=""):
+    print(f"{frame:6d} {s['time']:7.3f} {s['fluid']:7d} {s['sand']:7d} {s['dry']:7d} {s['wet']:7d} "
+          f"{s['overwet']:7d} {s['water_total']:11.4f} {s['last_substeps']:8d} {ms:8.1f}  {extra}", flush=True)
+
+
+def water_error(s):
+    """Relative water error: how far the total is from what was added and emitted."""
+    expected = s["water_added"] + s["water_emitted"]
+    return abs(s["water_total"] - expected) / expected if expected > 0 else abs(s["water_total"])
+
+
+def healthy(s):
+    if not (math.isfinite(s["max_speed"]) and math.isfinite(s["water_total"])):
+        print(f"error: the simulation went non-finite (max speed {s['max_speed']})")
+        return False
+    if water_error(s) > WATER_TOLERANCE:
+        print(f"error: water not conserved: total {s['water_total']:.9g}, added {s['water_added']:.9g} + "
+              f"emitted {s['water_emitted']:.9g}")
+        return False
+    return True
+
+
+def print_summary(w, frames, total_ms, worst_ms, ok):
+    s = w.stats()
+    err = water_error(s)
+    print("summary:")
+    print(f"  particles     {s['particles']} ({s['fluid']} fluid, {s['sand']} sand: {s['dry']} dry, {s['wet']} wet, "
+          f"{s['overwet']} overwet)")
+    print(f"  water         total {s['water_total']:.6f} = added {s['water_added']:.6f} + emitted "
+          f"{s['water_emitted']:.6f} (relative error {err:.2e}): "
+          f"{'conserved' if err <= WATER_TOLERANCE else 'NOT conserved'}")
+    print(f"                in sand {s['water_in_sand']:.6f}, in fluid {s['water_total'] - s['water_in_sand']:.6f}")
+    print(f"  time          {s['time']:.3f} s simulated in {s['substeps']} substeps ({s['last_substeps']} per frame)")
+    rate = s["particles"] * s["substeps"] / (total_ms * 1e3) if total_ms > 0 else 0.0
+    print(f"  speed         {total_ms / frames if frames else 0.0:.1f} ms per frame on average, {worst_ms:.1f} ms worst, "
+          f"{rate:.2f} M particle-substeps/s")
+    print("  last frame    " + ", ".join(f"{name} {ms:.2f} ms" for name, ms in s["pass_ms"].items()))
+    if s["flag_names"]:
+        print("  flags         " + " ".join(name.replace("_", "-") for name in s["flag_names"]))
+    return 0 if ok else 1
+
+
+def run(w, options, extra_columns="", measure=None, before=None):
+    """The frame loop every scene shares: before(frame) (may be None) runs before each step, e.g. to
+    move a collider; measure() (may be None) returns the scene's own columns. Returns the exit status."""
+    total = worst = 0.0
+    ok = True
+    print_columns(extra_columns)
+    print_frame(0, w.stats(), 0.0, measure() if measure else "")
+    frame = 0
+    for frame in range(1, options.frames + 1):
+        if before:
+            before(frame)
+        start = time.perf_counter()
+        w.step(options.dt)
+        ms = (time.perf_counter() - start) * 1e3
+        total += ms
+        worst = max(worst, ms)
+        s = w.stats()
+        ok = healthy(s)
+        if frame % options.every == 0 or frame == options.frames or not ok:
+            print_frame(frame, s, ms, measure() if measure else "")
+        if not ok:
+            break
+    return print_summary(w, frame, total, worst, ok)

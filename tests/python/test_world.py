@@ -1,0 +1,249 @@
+"""World creation, info, parameters, lifetime."""
+
+import gc
+import math
+
+import pytest
+
+import sandwater as sw
+from swtest import raises_sw
+
+
+def test_defaults_follow_the_spec():
+    with sw.World(max_particles=1000) as w:
+        info = w.info
+        assert info["backend"] in ("cpu", "gl")
+        assert info["particle_radius"] == pytest.approx(0.01)
+        assert info["h"] == pytest.approx(0.02)
+        assert info["domain_min"] == (0, 0, 0)
+        assert info["domain_max"] == (1, 1, 1)
+        assert info["gravity"] == pytest.approx((0, -9.81, 0))
+        assert info["max_particles"] == 1000
+        assert info["threads"] >= 1
+        assert info["grid_cells"] == (50, 50, 50)
+        assert info["bytes_allocated"] >= 1000 * info["bytes_per_particle"] > 0
+        assert w.particle_count == 0
+        assert {k: w.params[k] for k in sw.default_params()} == pytest.approx(sw.default_params(0.01))
+
+
+def test_info_reports_what_was_asked():
+    with sw.World(backend="cpu", particle_radius=0.02, domain_min=(-1, 0, -1), domain_max=(1, 2, 1),
+                  gravity=(0, -1, 0), max_particles=5000, threads=2, seed=7, model="paper") as w:
+        info = w.info
+        assert info["backend"] == "cpu"
+        assert info["model"] == "paper"
+        assert info["domain_min"] == (-1, 0, -1)
+        assert info["domain_max"] == (1, 2, 1)
+        assert info["gravity"] == (0, -1, 0)
+        assert info["max_particles"] == 5000
+        assert info["threads"] == 2
+        assert info["grid_cells"] == (50, 50, 50)  # 2 m / h = 0.04 m
+
+
+def test_model_params_by_name_round_trip():
+    with sw.World(backend="cpu", max_particles=100, k_s=1234.5, w_threshold=0.4, mu=0.25, k_p=3) as w:
+        p = w.params
+        assert p["k_s"] == pytest.approx(1234.5)
+        assert p["w_threshold"] == pytest.approx(0.4)
+        assert p["mu"] == pytest.approx(0.25)
+        assert p["k_p"] == pytest.approx(3.0)
+        defaults = sw.default_params(0.01)
+        for name in set(defaults) - {"k_s", "w_threshold", "mu", "k_p"}:
+            assert p[name] == pytest.approx(defaults[name]), name
+
+
+def test_defaults_scale_from_the_world_radius():
+    with sw.World(backend="cpu", particle_radius=0.02, max_particles=100) as w:
+        assert {k: w.params[k] for k in sw.default_params()} == pytest.approx(sw.default_params(0.02))
+
+
+def test_every_parameter_is_reported():
+    with sw.World(backend="cpu", max_particles=100) as w:
+        assert set(w.params) == set(sw.param_info()) | {"h", "R", "grain_mass", "fluid_mass", "grain_volume"}
+        assert all(isinstance(v, float) for v in w.params.values())
+
+
+@pytest.mark.parametrize(
+    "kwargs, code",
+    [
+        ({"particle_radius": 0.0}, "SW_ERROR_OUT_OF_RANGE"),
+        ({"particle_radius": -0.01}, "SW_ERROR_OUT_OF_RANGE"),
+        ({"particle_radius": math.nan}, "SW_ERROR_NOT_FINITE"),
+        ({"particle_radius": math.inf}, "SW_ERROR_NOT_FINITE"),
+        ({"domain_min": (0, 1, 0), "domain_max": (1, 0, 1)}, "SW_ERROR_INVALID_BOX"),
+        ({"domain_max": (1, math.nan, 1)}, "SW_ERROR_NOT_FINITE"),
+        ({"gravity": (0, -math.inf, 0)}, "SW_ERROR_NOT_FINITE"),
+        ({"max_particles": 0}, "SW_ERROR_OUT_OF_RANGE"),
+        ({"max_particles": -5}, "SW_ERROR_OUT_OF_RANGE"),
+        ({"threads": -1}, "SW_ERROR_OUT_OF_RANGE"),
+        ({"seed": -1}, "SW_ERROR_OUT_OF_RANGE"),
+        ({"k_s": -1.0}, "SW_ERROR_OUT_OF_RANGE"),
+        ({"k_s": math.nan}, "SW_ERROR_NOT_FINITE"),
+        ({"cfl": 2.0}, "SW_ERROR_OUT_OF_RANGE"),
+        ({"w_threshold": 2.0}, "SW_ERROR_OUT_OF_RANGE"),  # must stay below w_max = 1
+        ({"k_r": 0.02}, "SW_ERROR_OUT_OF_RANGE"),  # k_r * w_max >= R: a saturated grain would vanish
+        ({"backend": "vulkan"}, "SW_ERROR_INVALID_ARGUMENT"),
+        ({"model": "magic"}, "SW_ERROR_INVALID_ARGUMENT"),
+        ({"domain_min": (0, 0)}, "SW_ERROR_INVALID_ARGUMENT"),
+    ],
+)
+def test_bad_world_arguments_raise_error(kwargs, code):
+    with raises_sw(code):
+        sw.World(**{"max_particles": 100, **kwargs})
+
+
+def test_out_of_range_message_names_the_parameter():
+    with raises_sw("SW_ERROR_OUT_OF_RANGE", match="k_s"):
+        sw.World(max_particles=100, k_s=-1.0)
+
+
+def test_gl_backend_is_refused_until_it_exists():
+    try:
+        w = sw.World(backend="gl", max_particles=100)
+    except sw.Error as error:
+        assert error.code == "SW_ERROR_BACKEND_UNAVAILABLE"
+    else:
+        assert w.info["backend"] == "gl"
+        w.close()
+
+
+@pytest.mark.parametrize(
+    "kwargs",
+    [
+        {"particle_radius": "0.01"},
+        {"backend": 1},
+        {"domain_min": 0.0},
+        {"domain_min": "abc"},
+        {"gravity": (0, "down", 0)},
+        {"max_particles": 100.5},
+        {"threads": "2"},
+        {"k_s": "stiff"},
+        {"k_s": None},
+        {"no_such_parameter": 1.0},
+        {"h": 0.02},  # derived, not a parameter
+    ],
+)
+def test_wrong_types_and_unknown_names_raise_type_error(kwargs):
+    with pytest.raises(TypeError):
+        sw.World(**{"max_particles": 100, **kwargs})
+
+
+def test_unknown_parameter_message_lists_the_names():
+    with pytest.raises(TypeError, match="k_s"):
+        sw.World(max_particles=100, ks=1.0)
+
+
+def test_set_params_changes_what_is_asked():
+    with sw.World(backend="cpu", max_particles=100) as w:
+        before = w.params
+        w.set_params(k_s=2500.0, w_f=0.7)
+        after = w.params
+        assert after["k_s"] == pytest.approx(2500.0)
+        assert after["w_f"] == pytest.approx(0.7)
+        assert {k: v for k, v in after.items() if k not in ("k_s", "w_f")} == \
+            {k: v for k, v in before.items() if k not in ("k_s", "w_f")}
+
+
+@pytest.mark.parametrize(
+    "bad, error",
+    [
+        ({"w_threshold": 5.0}, "SW_ERROR_OUT_OF_RANGE"),
+        ({"k_d": -1.0}, "SW_ERROR_OUT_OF_RANGE"),
+        ({"mu": math.inf}, "SW_ERROR_NOT_FINITE"),
+        ({"bogus": 1.0}, TypeError),
+        ({"k_t": "rough"}, TypeError),
+    ],
+)
+def test_set_params_is_all_or_nothing(bad, error):
+    with sw.World(backend="cpu", max_particles=100) as w:
+        before = w.params
+        if isinstance(error, str):
+            with raises_sw(error):
+                w.set_params(k_s=2500.0, **bad)
+        else:
+            with pytest.raises(error):
+                w.set_params(k_s=2500.0, **bad)
+        assert w.params == before
+
+
+def test_set_params_takes_effect_in_the_next_step():
+    with sw.World(backend="cpu", max_particles=1000) as w:
+        w.add_water_box((0.4, 0.1, 0.4), (0.46, 0.16, 0.46))
+        w.step(0.005)
+        before = w.stats()["substep_dt"]
+        w.set_params(cfl=0.05)  # a smaller CFL number forces shorter substeps
+        w.step(0.005)
+        after = w.stats()
+        assert after["substep_dt"] < before
+        assert after["last_substeps"] >= math.floor(0.005 / after["substep_dt"])
+
+
+def test_close_and_context_manager():
+    w = sw.World(backend="cpu", max_particles=100)
+    assert not w.closed
+    with w as same:
+        assert same is w
+    assert w.closed
+    w.close()  # closing twice is harmless
+    assert "closed" in repr(w)
+
+
+@pytest.mark.parametrize(
+    "call",
+    [
+        lambda w: w.step(0.01),
+        lambda w: w.positions,
+        lambda w: w.ids,
+        lambda w: w.stats(),
+        lambda w: w.params,
+        lambda w: w.info,
+        lambda w: w.particle_count,
+        lambda w: w.set_params(k_s=100.0),
+        lambda w: w.add_sand_box((0.1, 0.1, 0.1), (0.2, 0.2, 0.2)),
+        lambda w: w.add_water_box((0.1, 0.1, 0.1), (0.2, 0.2, 0.2)),
+        lambda w: w.add_particles([[0.5, 0.5, 0.5]]),
+        lambda w: w.add_faucet((0.5, 0.5, 0.5), (0, -1, 0), 1.0, 0.03, 100),
+        lambda w: w.add_collider("sphere", (0.5, 0.5, 0.5), radius=0.1),
+        lambda w: w.clear_flags(),
+    ],
+)
+def test_calls_on_a_closed_world_raise_error(call):
+    w = sw.World(backend="cpu", max_particles=100)
+    w.close()
+    with raises_sw("SW_ERROR_STALE_ID"):
+        call(w)
+
+
+def test_world_is_destroyed_when_collected():
+    w = sw.World(backend="cpu", max_particles=100)
+    handle = w._handle
+    assert sw._core._world_is_valid(handle)
+    del w
+    gc.collect()
+    assert not sw._core._world_is_valid(handle)
+
+
+def test_close_destroys_the_native_world():
+    w = sw.World(backend="cpu", max_particles=100)
+    handle = w._handle
+    w.close()
+    assert not sw._core._world_is_valid(handle)
+
+
+def test_many_worlds_in_turn_do_not_pile_up():
+    handles = []
+    for _ in range(20):
+        w = sw.World(backend="cpu", max_particles=10_000)
+        w.add_sand_box((0.1, 0.1, 0.1), (0.2, 0.2, 0.2))
+        handles.append(w._handle)
+    del w
+    gc.collect()
+    assert not any(sw._core._world_is_valid(h) for h in handles)
+
+
+def test_two_worlds_are_independent():
+    with sw.World(backend="cpu", max_particles=1000) as a, sw.World(backend="cpu", max_particles=1000) as b:
+        a.add_sand_box((0.1, 0.1, 0.1), (0.2, 0.2, 0.2))
+        a.step(0.01)
+        assert a.particle_count == 125 and b.particle_count == 0
+        assert b.stats()["time"] == 0
