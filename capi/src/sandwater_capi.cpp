@@ -326,6 +326,7 @@ swResult swCreateWorld(const swWorldDef* def, swWorldId* outWorld) {
     const char* fn = "swCreateWorld";
     return guarded(fn, [&]() -> swResult {
         SW_REQUIRE(outWorld, fn);
+        *outWorld = swWorldId{0, 0};
         SW_REQUIRE(def, fn);
         SW_STRUCT_SIZE(def, swWorldDef, fn);
         swWorldDef d = *def;

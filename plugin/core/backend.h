@@ -7,6 +7,7 @@
 
 #include <Eigen/Geometry>
 
+#include <cmath>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -18,6 +19,11 @@ namespace sw {
 
 using Vec3 = Eigen::Vector3f;
 using Quat = Eigen::Quaternionf;
+
+/// Water is counted in integer units of 2^-24 wetness, so that transfers conserve it exactly.
+constexpr double kWaterUnit = 1.0 / 16777216.0;
+inline uint32_t toWaterUnits(float w) { return uint32_t(std::llround(double(w) * 16777216.0)); }
+inline float fromWaterUnits(uint32_t units) { return float(double(units) * kWaterUnit); }
 
 /// One solid surface as the particles see it during a substep.
 struct ColliderShape {

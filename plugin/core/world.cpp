@@ -134,7 +134,7 @@ uint32_t World::addBox(swPhase phase, const swBoxDef& def) {
                 batch.wetness.push_back(water);
                 batch.phase.push_back(uint8_t(phase));
                 batch.ids.push_back(nextId_++);
-                waterAdded_ += water;
+                waterAdded_ += toWaterUnits(water) * kWaterUnit;
             }
     appendParticles(batch);
     refreshReduction();
@@ -153,7 +153,7 @@ uint32_t World::addParticles(const swParticlesDef& def) {
     batch.phase.assign(n, uint8_t(def.phase));
     for (uint32_t i = 0; i < n; ++i) {
         batch.ids.push_back(nextId_++);
-        waterAdded_ += batch.wetness[i];
+        waterAdded_ += toWaterUnits(batch.wetness[i]) * kWaterUnit;
     }
     appendParticles(batch);
     refreshReduction();
@@ -245,7 +245,7 @@ void World::emit(float dt) {
                 emitBatch_.wetness.push_back(constants_.p.w_fluid);
                 emitBatch_.phase.push_back(uint8_t(SW_PHASE_FLUID));
                 emitBatch_.ids.push_back(nextId_++);
-                waterEmitted_ += constants_.p.w_fluid;
+                waterEmitted_ += toWaterUnits(constants_.p.w_fluid) * kWaterUnit;
                 ++f.emitted;
             }
         }

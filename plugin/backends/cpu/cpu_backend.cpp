@@ -93,12 +93,15 @@ CpuBackend::CpuBackend(uint32_t capacity, uint32_t threadCount) : pool_(threadCo
     phase_.resize(cap_); id_.resize(cap_);
     cell_.resize(cap_); perm_.resize(cap_);
     neighbours_.resize(size_t(cap_) * kMaxListed); neighbourCount_.resize(cap_);
-    receiver_.resize(cap_); dead_.resize(cap_); recvCount_.resize(cap_); share_.resize(cap_); accept_.resize(cap_);
+    water_.resize(cap_); role_.resize(cap_); dead_.resize(cap_); recvCount_.resize(cap_);
+    firstReceiver_.resize(cap_); offerShare_.resize(cap_); offerRest_.resize(cap_); offered_.resize(cap_); room_.resize(cap_);
     scratch4_.resize(cap_); scratchF_.resize(cap_); scratchB_.resize(cap_); scratchU_.resize(cap_);
 }
 
 uint32_t CpuBackend::bytesPerParticle() const {
-    return uint32_t(4 * sizeof(F4) + 7 * sizeof(float) + (6 + kMaxListed) * sizeof(uint32_t) + 3 * sizeof(uint8_t));
+    // Every per-particle array above, scratch included.
+    return uint32_t(4 * sizeof(F4) + 5 * sizeof(float) + (11 + kMaxListed) * sizeof(uint32_t) + sizeof(uint64_t) +
+                    4 * sizeof(uint8_t));
 }
 
 uint64_t CpuBackend::bytesAllocated() const {
@@ -112,13 +115,14 @@ void CpuBackend::append(const NewParticles& in, const SimConstants& c) {
         pos_[i] = F4{in.positions[3 * a], in.positions[3 * a + 1], in.positions[3 * a + 2], 0.0f};
         vel_[i] = F4{in.velocities[3 * a], in.velocities[3 * a + 1], in.velocities[3 * a + 2], 0.0f};
         acc_[i] = F4{0, 0, 0, 0};
-        wet_[i] = in.wetness[a];
+        water_[i] = toWaterUnits(in.wetness[a]);
+        wet_[i] = fromWaterUnits(water_[i]);
         phase_[i] = in.phase[a];
         id_[i] = in.ids[a];
         density_[i] = 0;
         pressure_[i] = 0;
         dead_[i] = 0;
-        radius_[i] = in.phase[a] == SW_PHASE_FLUID ? c.fluidRadius : c.R - c.p.k_r * in.wetness[a];
+        radius_[i] = in.phase[a] == SW_PHASE_FLUID ? c.fluidRadius : c.R - c.p.k_r * wet_[i];
     }
     n_ += k;
 }
@@ -158,6 +162,7 @@ void CpuBackend::buildGrid(const SimConstants& c) {
     permute(pos_, scratch4_);
     permute(vel_, scratch4_);
     permute(wet_, scratchF_);
+    permute(water_, scratchU_);
     permute(radius_, scratchF_);
     permute(phase_, scratchB_);
     permute(id_, scratchU_);
@@ -281,128 +286,124 @@ void CpuBackend::forces(const SimConstants& c) {
     });
 }
 
+// ------------------------------------------------------------------ wetness transfer
+
+// One transfer of water from givers to receivers as three gathers (paper section 5), in integer
+// water units so that what receivers gain is exactly what givers lose:
+//  count:  each giver counts the receivers it pairs with and splits what it gives among them;
+//          the remainder of the division goes to its first receiver.
+//  gather: each receiver sums its offers; if they would overflow w_max it takes the same fraction
+//          of every offer (rounded down) and fills up to at most w_max.
+//  settle: each giver recomputes what each receiver took and loses exactly that.
+template <class IsGiver, class IsPair, class GiveUnits>
+void CpuBackend::transferWater(const SimConstants& c, IsGiver&& isGiver, IsPair&& isPair, GiveUnits&& giveUnits) {
+    const uint32_t thUnits = toWaterUnits(c.p.w_threshold), maxUnits = toWaterUnits(c.p.w_max);
+    std::atomic<uint32_t> roles{0};
+    pool_.parallelFor(n_, [&](uint32_t b, uint32_t e) {
+        uint32_t seen = 0;
+        for (uint32_t i = b; i < e; ++i) {
+            // Receivers: dry or wet grains, below the threshold at the start of the transfer.
+            uint8_t r = kNone;
+            if (phase_[i] == SW_PHASE_SAND && water_[i] < thUnits) r = kReceiver;
+            else if (isGiver(i)) r = kGiver;
+            role_[i] = r;
+            recvCount_[i] = 0;
+            seen |= 1u << r;
+        }
+        roles.fetch_or(seen, std::memory_order_relaxed);
+    });
+    const uint32_t both = (1u << kReceiver) | (1u << kGiver);
+    if ((roles.load() & both) != both) return;
+    auto offer = [&](uint32_t giver, uint32_t receiver) -> uint64_t {
+        return uint64_t(offerShare_[giver]) + (firstReceiver_[giver] == receiver ? offerRest_[giver] : 0u);
+    };
+    auto taken = [&](uint64_t offered, uint32_t receiver) -> uint64_t {
+        const uint64_t total = offered_[receiver];
+        return total <= room_[receiver] ? offered : offered * room_[receiver] / total;
+    };
+    pool_.parallelFor(n_, [&](uint32_t b, uint32_t e) {  // count
+        for (uint32_t i = b; i < e; ++i) {
+            if (role_[i] != kGiver) continue;
+            uint32_t count = 0, first = 0;
+            forNeighbours(i, c, [&](uint32_t j, const Vec3&, float r2) {
+                if (role_[j] != kReceiver || !isPair(i, j, r2)) return;
+                if (count++ == 0) first = j;
+            });
+            if (count == 0) continue;
+            const uint32_t give = std::min(water_[i], giveUnits(i));
+            recvCount_[i] = count;
+            firstReceiver_[i] = first;
+            offerShare_[i] = give / count;
+            offerRest_[i] = give - offerShare_[i] * count;
+        }
+    });
+    pool_.parallelFor(n_, [&](uint32_t b, uint32_t e) {  // gather
+        for (uint32_t j = b; j < e; ++j) {
+            if (role_[j] != kReceiver) continue;
+            uint64_t total = 0;
+            forNeighbours(j, c, [&](uint32_t i, const Vec3&, float r2) {
+                if (role_[i] == kGiver && recvCount_[i] && isPair(i, j, r2)) total += offer(i, j);
+            });
+            const uint32_t room = maxUnits - std::min(maxUnits, water_[j]);
+            offered_[j] = total;
+            room_[j] = room;
+            if (total == 0) continue;
+            uint64_t gain = total;
+            if (total > room) {
+                gain = 0;
+                forNeighbours(j, c, [&](uint32_t i, const Vec3&, float r2) {
+                    if (role_[i] == kGiver && recvCount_[i] && isPair(i, j, r2)) gain += taken(offer(i, j), j);
+                });
+            }
+            setWater(j, water_[j] + uint32_t(gain));
+        }
+    });
+    pool_.parallelFor(n_, [&](uint32_t b, uint32_t e) {  // settle
+        for (uint32_t i = b; i < e; ++i) {
+            if (role_[i] != kGiver || recvCount_[i] == 0) continue;
+            uint64_t lost = 0;
+            forNeighbours(i, c, [&](uint32_t j, const Vec3&, float r2) {
+                if (role_[j] == kReceiver && isPair(i, j, r2)) lost += taken(offer(i, j), j);
+            });
+            setWater(i, water_[i] - uint32_t(lost));
+        }
+    });
+}
+
 // ------------------------------------------------------------------ pass: absorb
 
+// A fluid particle gives all its water to the dry or wet grains within h; once it has none left it
+// is absorbed (removed by compact).
 void CpuBackend::absorb(const SimConstants& c) {
-    const float wTh = c.p.w_threshold, wMax = c.p.w_max;
-    // Receivers: dry or wet grains (w below the threshold) at the start of the pass.
+    const float h2 = c.kernels.h2;
+    transferWater(
+        c, [&](uint32_t i) { return phase_[i] == SW_PHASE_FLUID && water_[i] > 0; },
+        [&](uint32_t, uint32_t, float r2) { return r2 < h2; }, [&](uint32_t i) { return water_[i]; });
     pool_.parallelFor(n_, [&](uint32_t b, uint32_t e) {
-        for (uint32_t i = b; i < e; ++i) {
-            receiver_[i] = phase_[i] == SW_PHASE_SAND && wet_[i] < wTh;
-            accept_[i] = 0.0f;
-            recvCount_[i] = 0;
-            share_[i] = 0.0f;
-        }
-    });
-    // Count: each fluid particle counts the receivers within h and offers each an equal share.
-    pool_.parallelFor(n_, [&](uint32_t b, uint32_t e) {
-        for (uint32_t i = b; i < e; ++i) {
-            if (phase_[i] != SW_PHASE_FLUID) continue;
-            uint32_t count = 0;
-            forNeighbours(i, c, [&](uint32_t j, const Vec3&, float) { count += receiver_[j]; });
-            recvCount_[i] = count;
-            share_[i] = count ? wet_[i] / float(count) : 0.0f;
-        }
-    });
-    // Gather: each receiver sums its offers; if they would overflow w_max it takes the same fraction
-    // of every offer, filling up exactly, and the rest stays with the givers.
-    pool_.parallelFor(n_, [&](uint32_t b, uint32_t e) {
-        for (uint32_t j = b; j < e; ++j) {
-            if (!receiver_[j]) continue;
-            float incoming = 0.0f;
-            forNeighbours(j, c, [&](uint32_t i, const Vec3&, float) {
-                if (phase_[i] == SW_PHASE_FLUID) incoming += share_[i];
-            });
-            const float room = wMax - wet_[j];
-            if (incoming <= room) {
-                accept_[j] = 1.0f;
-                wet_[j] = std::min(wMax, wet_[j] + incoming);
-            } else {
-                accept_[j] = room / incoming;
-                wet_[j] = wMax;
-            }
-        }
-    });
-    // Settle: a fluid particle loses what was taken; if all of it was, it is absorbed.
-    pool_.parallelFor(n_, [&](uint32_t b, uint32_t e) {
-        for (uint32_t i = b; i < e; ++i) {
-            if (phase_[i] != SW_PHASE_FLUID || recvCount_[i] == 0) continue;
-            float lost = 0.0f;
-            bool whole = true;
-            forNeighbours(i, c, [&](uint32_t j, const Vec3&, float) {
-                if (!receiver_[j]) return;
-                lost += share_[i] * accept_[j];
-                whole = whole && accept_[j] == 1.0f;
-            });
-            if (whole) {
-                wet_[i] = 0.0f;
-                dead_[i] = 1;
-            } else {
-                wet_[i] = std::max(0.0f, wet_[i] - lost);
-            }
-        }
+        for (uint32_t i = b; i < e; ++i)
+            if (phase_[i] == SW_PHASE_FLUID && water_[i] == 0) dead_[i] = 1;
     });
 }
 
 // ------------------------------------------------------------------ pass: spread
 
+// An overwet grain gives k_p (w - w_threshold) dt (eq. 14) to the dry or wet grains it touches; an
+// excess too small to split (under one unit after the rate) is given whole, so none stays stuck.
 void CpuBackend::spread(const SimConstants& c) {
-    const float wTh = c.p.w_threshold, wMax = c.p.w_max;
-    const float rate = std::min(1.0f, c.p.k_p * c.dt);  // share of the excess given per substep (eq. 14)
-    pool_.parallelFor(n_, [&](uint32_t b, uint32_t e) {
-        for (uint32_t i = b; i < e; ++i) {
-            receiver_[i] = phase_[i] == SW_PHASE_SAND && wet_[i] < wTh;
-            accept_[i] = 0.0f;
-            recvCount_[i] = 0;
-            share_[i] = 0.0f;
-        }
-    });
-    if (rate <= 0.0f) return;
-    auto isGiver = [&](uint32_t i) { return phase_[i] == SW_PHASE_SAND && wet_[i] > wTh; };
-    auto touching = [&](uint32_t i, uint32_t j, float r2) {
-        const float contact = radius_[i] + radius_[j];
-        return r2 < contact * contact;
-    };
-    // Count: an overwet grain counts the dry or wet grains it touches.
-    pool_.parallelFor(n_, [&](uint32_t b, uint32_t e) {
-        for (uint32_t i = b; i < e; ++i) {
-            if (!isGiver(i)) continue;
-            uint32_t count = 0;
-            forNeighbours(i, c, [&](uint32_t j, const Vec3&, float r2) { count += receiver_[j] && touching(i, j, r2); });
-            recvCount_[i] = count;
-            share_[i] = count ? rate * (wet_[i] - wTh) / float(count) : 0.0f;
-        }
-    });
-    // Gather: each receiver takes its shares, limited by w_max as in absorb.
-    pool_.parallelFor(n_, [&](uint32_t b, uint32_t e) {
-        for (uint32_t j = b; j < e; ++j) {
-            if (!receiver_[j]) continue;
-            float incoming = 0.0f;
-            forNeighbours(j, c, [&](uint32_t i, const Vec3&, float r2) {
-                if (isGiver(i) && touching(i, j, r2)) incoming += share_[i];
-            });
-            if (incoming <= 0.0f) continue;
-            const float room = wMax - wet_[j];
-            if (incoming <= room) {
-                accept_[j] = 1.0f;
-                wet_[j] = std::min(wMax, wet_[j] + incoming);
-            } else {
-                accept_[j] = room / incoming;
-                wet_[j] = wMax;
-            }
-        }
-    });
-    // Settle: the giver loses what its neighbours took.
-    pool_.parallelFor(n_, [&](uint32_t b, uint32_t e) {
-        for (uint32_t i = b; i < e; ++i) {
-            if (recvCount_[i] == 0 || !isGiver(i)) continue;
-            float lost = 0.0f;
-            forNeighbours(i, c, [&](uint32_t j, const Vec3&, float r2) {
-                if (receiver_[j] && touching(i, j, r2)) lost += share_[i] * accept_[j];
-            });
-            wet_[i] = std::max(wTh, wet_[i] - lost);
-        }
-    });
+    const double rate = std::min(1.0, double(c.p.k_p) * double(c.dt));
+    if (rate <= 0.0) return;
+    const uint32_t thUnits = toWaterUnits(c.p.w_threshold);
+    transferWater(
+        c, [&](uint32_t i) { return phase_[i] == SW_PHASE_SAND && water_[i] > thUnits; },
+        [&](uint32_t i, uint32_t j, float r2) {
+            const float contact = radius_[i] + radius_[j];
+            return r2 < contact * contact;
+        },
+        [&](uint32_t i) {
+            const uint32_t excess = water_[i] - thUnits;
+            const uint32_t part = uint32_t(rate * double(excess));
+            return part ? part : excess;
+        });
 }
 
 // ------------------------------------------------------------------ pass: integrate
@@ -447,7 +448,7 @@ void CpuBackend::compact(const SimConstants&) {
         if (dead_[i]) continue;
         if (out != i) {
             pos_[out] = pos_[i]; vel_[out] = vel_[i]; acc_[out] = acc_[i];
-            wet_[out] = wet_[i]; radius_[out] = radius_[i];
+            wet_[out] = wet_[i]; water_[out] = water_[i]; radius_[out] = radius_[i];
             density_[out] = density_[i]; pressure_[out] = pressure_[i];
             phase_[out] = phase_[i]; id_[out] = id_[i]; cell_[out] = cell_[i];
         }
@@ -463,20 +464,23 @@ Reduction CpuBackend::reduce(const SimConstants& c) {
     Reduction r;
     r.particles = n_;
     float maxSpeed2 = 0.0f;
+    uint64_t total = 0, inSand = 0;
     for (uint32_t i = 0; i < n_; ++i) {
         const float w = wet_[i];
-        r.waterTotal += double(w);
+        total += water_[i];
         if (phase_[i] == SW_PHASE_FLUID) {
             ++r.fluid;
         } else {
             ++r.sand;
-            r.waterInSand += double(w);
+            inSand += water_[i];
             if (w <= 0.0f) ++r.dry;
             else if (w <= c.p.w_threshold) ++r.wet;
             else ++r.overwet;
         }
         maxSpeed2 = std::max(maxSpeed2, v3(vel_[i]).squaredNorm());
     }
+    r.waterTotal = double(total) * kWaterUnit;
+    r.waterInSand = double(inSand) * kWaterUnit;
     r.maxSpeed = std::sqrt(maxSpeed2);
     r.flags = flags_.exchange(0);
     return r;

@@ -46,6 +46,8 @@ private:
     void scanCells(uint32_t i, const SimConstants& c, Fn&& fn) const;
     template <class T>
     void permute(std::vector<T>& data, std::vector<T>& scratch);
+    template <class IsGiver, class IsPair, class GiveUnits>
+    void transferWater(const SimConstants& c, IsGiver&& isGiver, IsPair&& isPair, GiveUnits&& giveUnits);
 
     ThreadPool pool_;
     uint32_t cap_ = 0, n_ = 0;
@@ -58,10 +60,16 @@ private:
     std::vector<uint32_t> cell_, perm_, cellStart_, cellCursor_;
     static constexpr uint32_t kMaxListed = 64;  // neighbour list slots per particle
     std::vector<uint32_t> neighbours_, neighbourCount_;
-    // Wetness transfer (two-pass gathers).
-    std::vector<uint8_t> receiver_, dead_;
-    std::vector<uint32_t> recvCount_;
-    std::vector<float> share_, accept_;
+    // Wetness transfer: water in integer units (wet_ mirrors it as float), roles and offers.
+    enum : uint8_t { kNone = 0, kReceiver = 1, kGiver = 2 };
+    std::vector<uint32_t> water_;
+    std::vector<uint8_t> role_, dead_;
+    std::vector<uint32_t> recvCount_, firstReceiver_, offerShare_, offerRest_, room_;
+    std::vector<uint64_t> offered_;
+    void setWater(uint32_t i, uint32_t units) {
+        water_[i] = units;
+        wet_[i] = fromWaterUnits(units);
+    }
     // Scratch for reordering.
     std::vector<F4> scratch4_;
     std::vector<float> scratchF_;
