@@ -1,0 +1,41 @@
+# The paper's scenes as headless C programs, and the benchmark. Python samples live in python/.
+set(SANDWATER_SAMPLE_SCENES
+  pile_of_sand        # Fig. 1
+  wet_surface_sinks   # Fig. 5
+  faucet_on_sand      # Fig. 6, the README's main job
+  three_columns       # Fig. 7
+  shovel              # Fig. 8
+  water_on_sand_bed)  # Fig. 9
+
+set(SANDWATER_SAMPLE_WARNINGS)
+if(CMAKE_C_COMPILER_ID MATCHES "GNU|Clang")
+  set(SANDWATER_SAMPLE_WARNINGS -Wall -Wextra -pedantic)
+endif()
+
+foreach(scene IN LISTS SANDWATER_SAMPLE_SCENES)
+  add_executable(${scene} c/${scene}.c c/sample_common.h)
+  set_target_properties(${scene} PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
+  target_compile_options(${scene} PRIVATE ${SANDWATER_SAMPLE_WARNINGS})
+  target_link_libraries(${scene} PRIVATE sandwater::sandwater)
+  if(UNIX)
+    target_link_libraries(${scene} PRIVATE m)
+  endif()
+endforeach()
+
+add_executable(sandwater_benchmark bench/benchmark.c)
+set_target_properties(sandwater_benchmark PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
+target_compile_options(sandwater_benchmark PRIVATE ${SANDWATER_SAMPLE_WARNINGS})
+target_link_libraries(sandwater_benchmark PRIVATE sandwater::sandwater)
+if(UNIX)
+  target_link_libraries(sandwater_benchmark PRIVATE m)
+endif()
+
+# Each scene also runs as a short smoke test: a few frames, and the sample's own checks (finite state,
+# water conserved) decide its exit status.
+if(SANDWATER_BUILD_TESTS)
+  foreach(scene IN LISTS SANDWATER_SAMPLE_SCENES)
+    add_test(NAME sample_${scene} COMMAND ${scene} --frames 3)
+    set_tests_properties(sample_${scene} PROPERTIES TIMEOUT 120 LABELS samples
+                         FAIL_REGULAR_EXPRESSION "NOT conserved|error:")
+  endforeach()
+endif()

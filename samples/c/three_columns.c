@@ -1,0 +1,68 @@
+/* Fig. 7 of the paper: three equal columns of grains dropped side by side, dry, wet (0 < w <=
+ * w_threshold) and overwet (w > w_threshold). The wetness-scaled damper and friction (eqs. 11-12) and
+ * the liquid bridge (eq. 13) make three different piles: the columns give each pile's top and its
+ * spread (RMS distance of its grains from the column's axis).
+ *
+ * Default: 3 x 2.3k grains.  --full: 3 x 32k grains as in the paper.
+ *
+ *   three_columns [--frames N] [--threads N] [--full] [--every N]
+ */
+#include "sample_common.h"
+
+typedef struct Scene {
+    float cx[3], cz, pitch, wThreshold;
+} Scene;
+
+static void measure(swWorldId w, void* user, char* buf, size_t size)
+{
+    const Scene* sc = (const Scene*)user;
+    SandShape s[3];
+    int c;
+    SampleView v = sample_map(w);
+    for (c = 0; c < 3; ++c)
+        s[c] = sample_sand_shape(&v, sc->cx[c] - 0.5f * sc->pitch, sc->cx[c] + 0.5f * sc->pitch, -1e9f, 1e9f,
+                                 sc->cx[c], sc->cz, -1, sc->wThreshold);
+    sample_unmap(w);
+    snprintf(buf, size, "%7.3f %6.3f  %7.3f %6.3f  %7.3f %6.3f", (double)s[0].top, (double)s[0].spread,
+             (double)s[1].top, (double)s[1].spread, (double)s[2].top, (double)s[2].spread);
+}
+
+int main(int argc, char** argv)
+{
+    const SampleOptions o = sample_parse(argc, argv,
+        "Fig. 7: columns dropped dry, wet and overwet make three different piles", 180);
+    const int side = o.full ? 20 : 10, layers = o.full ? 80 : 23;
+    const float s = 0.021f;
+    const float pitch = o.full ? 2.0f : 1.0f; /* far enough apart that the piles do not touch */
+    const float depth = pitch;
+    const float height = s * (float)layers + 0.3f;
+    const swWorldDef def = sample_world_def(&o, sample_vec3(3.0f * pitch, height, depth), o.full ? 100000u : 8000u);
+    swWorldId w;
+    Scene sc;
+    swModelParams p;
+    float wetness[3];
+    int c, status;
+
+    SAMPLE_CHECK(swCreateWorld(&def, &w));
+    p.structSize = sizeof p;
+    SAMPLE_CHECK(swWorld_GetParams(w, &p));
+    sc.pitch = pitch;
+    sc.cz = 0.5f * depth;
+    sc.wThreshold = p.w_threshold;
+    wetness[0] = 0.0f;                                   /* dry */
+    wetness[1] = 0.6f * p.w_threshold;                   /* wet */
+    wetness[2] = 0.5f * (p.w_threshold + p.w_max);       /* overwet */
+    for (c = 0; c < 3; ++c) {
+        sc.cx[c] = pitch * ((float)c + 0.5f);
+        sample_add_jittered_sand(w, sample_vec3(sc.cx[c] - 0.5f * s * (float)side, 0.05f, sc.cz - 0.5f * s * (float)side),
+                                 sample_vec3(sc.cx[c] + 0.5f * s * (float)side, 0.05f + s * (float)layers + 1e-4f,
+                                             sc.cz + 0.5f * s * (float)side),
+                                 wetness[c], (uint32_t)(c + 1));
+    }
+    sample_print_header("three_columns (paper Fig. 7)", "dry, wet and overwet columns slump into different piles", w, &o);
+    printf("  wetness: dry %.2f, wet %.2f, overwet %.2f (w_threshold %.2f, w_max %.2f)\n", (double)wetness[0],
+           (double)wetness[1], (double)wetness[2], (double)p.w_threshold, (double)p.w_max);
+    status = sample_run(w, &o, "dry:top spread  wet:top spread  ovw:top spread", measure, NULL, &sc);
+    SAMPLE_CHECK(swDestroyWorld(w));
+    return status;
+}

@@ -1,0 +1,44 @@
+# C API conformance: one C99 source built as C and as C++ with strict warnings, and a check that the
+# library exports exactly the header's SW_API functions.
+set(SW_CAPI_STRICT_FLAGS -Wall -Wextra -Werror -pedantic)
+
+add_executable(capi_conformance_c conformance.c)
+set_target_properties(capi_conformance_c PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
+target_compile_options(capi_conformance_c PRIVATE ${SW_CAPI_STRICT_FLAGS})
+target_link_libraries(capi_conformance_c PRIVATE sandwater::sandwater)
+if(UNIX)
+  target_link_libraries(capi_conformance_c PRIVATE m)
+endif()
+
+add_executable(capi_conformance_cpp conformance_cpp.cpp)
+set_target_properties(capi_conformance_cpp PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON CXX_EXTENSIONS OFF)
+target_include_directories(capi_conformance_cpp PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_options(capi_conformance_cpp PRIVATE ${SW_CAPI_STRICT_FLAGS})
+target_link_libraries(capi_conformance_cpp PRIVATE sandwater::sandwater)
+
+# Per-thread last errors are checked where POSIX threads exist.
+find_package(Threads)
+if(CMAKE_USE_PTHREADS_INIT)
+  foreach(t capi_conformance_c capi_conformance_cpp)
+    target_compile_definitions(${t} PRIVATE SW_TEST_HAVE_PTHREADS)
+    target_link_libraries(${t} PRIVATE Threads::Threads)
+  endforeach()
+endif()
+
+add_test(NAME capi_conformance_c COMMAND capi_conformance_c)
+add_test(NAME capi_conformance_cpp COMMAND capi_conformance_cpp)
+# The backend is chosen by the test itself; an override from the caller's shell must not leak in.
+set_tests_properties(capi_conformance_c capi_conformance_cpp PROPERTIES
+  TIMEOUT 60 ENVIRONMENT_MODIFICATION "SANDWATER_BACKEND=unset:" FAIL_REGULAR_EXPRESSION "[1-9][0-9]* failed")
+
+if(UNIX AND NOT APPLE)
+  find_package(Python3 COMPONENTS Interpreter)
+  if(Python3_Interpreter_FOUND)
+    add_test(NAME capi_exported_symbols
+             COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/check_exports.py
+                     --header ${PROJECT_SOURCE_DIR}/capi/include/sandwater/sandwater.h
+                     --library $<TARGET_FILE:sandwater>
+                     --nm ${CMAKE_NM})
+    set_tests_properties(capi_exported_symbols PROPERTIES TIMEOUT 30)
+  endif()
+endif()

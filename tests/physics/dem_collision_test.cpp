@@ -1,0 +1,214 @@
+// Two grains colliding head-on without gravity, through the C API: the linear spring-dashpot's
+// analytic restitution, its (1 + w_i + w_j) wetness law, and the liquid bridge that acts only on
+// separating wet pairs (SPEC 2, the paper's eqs. 5, 11, 13).
+#include <gtest/gtest.h>
+#include <sandwater/sandwater.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "physics_util.h"
+
+namespace {
+
+using namespace swtest;
+
+constexpr double kPi = 3.14159265358979323846;
+
+// Closed form of a head-on contact of two equal grains of mass m in their relative coordinate: the
+// overlap delta obeys m* delta'' = -k_s delta - c delta' with the reduced mass m* = m/2, the damping
+// c = c1 while the grains approach and c = c2 while they separate (c2 = c1 + the liquid bridge's
+// k_bridge max(0, w_f - (w_i + w_j)/2): the bridge force on i, s (v_j - v_i), is a damper on the
+// whole relative velocity, which is normal in a head-on collision). With gamma = c / (2 m*),
+// omega0^2 = k_s / m*, omega = sqrt(omega0^2 - gamma^2), approach speed v:
+//   approach:  delta = (v / omega1) e^{-gamma1 t} sin(omega1 t), deepest at tan(omega1 t_m) = omega1/gamma1;
+//   separation from rest at delta_m: delta = delta_m e^{-gamma2 t} (cos omega2 t + gamma2/omega2 sin omega2 t),
+//   which reaches 0 at omega2 t_e = pi - atan(omega2/gamma2), with speed
+//   delta_m e^{-gamma2 t_e} (omega0^2 / omega2) sin(omega2 t_e).
+// For c1 = c2 this is e = exp(-pi gamma / omega), the textbook restitution (checked below).
+struct ContactPrediction {
+    double restitution;  // separation speed / approach speed
+    double maxOverlap;   // m
+};
+
+ContactPrediction predictContact(double mass, double ks, double c1, double c2, double approachSpeed) {
+    const double mStar = mass / 2.0;
+    const double w0 = std::sqrt(ks / mStar);
+    const double g1 = c1 / (2 * mStar), g2 = c2 / (2 * mStar);
+    const double w1 = std::sqrt(w0 * w0 - g1 * g1), w2 = std::sqrt(w0 * w0 - g2 * g2);
+    const double tm = std::atan2(w1, g1) / w1;
+    const double dm = approachSpeed / w1 * std::exp(-g1 * tm) * std::sin(w1 * tm);
+    const double te = (kPi - std::atan2(w2, g2)) / w2;
+    const double vout = dm * std::exp(-g2 * te) * (w0 * w0 / w2) * std::sin(w2 * te);
+    return {vout / approachSpeed, dm};
+}
+
+double textbookRestitution(double mass, double ks, double c) {
+    const double mStar = mass / 2.0, gamma = c / (2 * mStar), w0sq = ks / mStar;
+    return std::exp(-kPi * gamma / std::sqrt(w0sq - gamma * gamma));
+}
+
+struct CollisionResult {
+    double restitution = 0;  // measured separation speed / approach speed
+    double maxOverlap = 0;   // m, deepest overlap seen
+    bool separated = false;  // contact ended and the grains fly apart
+};
+
+// Parameters of every collision: the library's defaults (k_s = 5000 N/m, k_d set for a dry
+// restitution of 0.6, k_bridge = 4 k_d, w_f = 0.6, w_threshold = 0.5; friction is left on, head-on
+// it does nothing: v_t = 0) and the radius shrink off so that d = 2R whatever the wetness.
+swWorldDef collisionDef(float kBridge) {
+    swWorldDef def = cpuWorldDef();
+    def.gravity = vec3(0, 0, 0);
+    def.threadCount = 1;
+    def.params.k_bridge = kBridge;
+    def.params.k_r = 0.0f;
+    return def;
+}
+
+// Grain i at the left moving +x, grain j at the right moving -x, each at speed v, starting 0.05 R
+// apart. Fixed substeps of 5 us: the contact lasts pi / omega ~ 3.3 ms, ~650 substeps, where
+// symplectic Euler's restitution differs from the closed form by < 0.05% (a reference integration
+// of these equations at 10 us: 0.07 - 0.4%).
+CollisionResult collide(const swWorldDef& def, float wi, float wj, float v = 0.1f) {
+    CollisionResult out;
+    World world(def);
+    EXPECT_TRUE(world.valid()) << swGetLastError();
+    if (!world.valid()) return out;
+    const float gap = 0.05f * kR, d = 2 * kR;
+    const float pos[6] = {0.5f - kR - gap / 2, 0.5f, 0.5f, 0.5f + kR + gap / 2, 0.5f, 0.5f};
+    const float vel[6] = {v, 0, 0, -v, 0, 0};
+    const float wet[2] = {wi, wj};
+    swParticlesDef pd = swDefaultParticlesDef();
+    pd.phase = SW_PHASE_SAND;
+    pd.count = 2;
+    pd.positions = pos;
+    pd.velocities = vel;
+    pd.wetness = wet;
+    uint32_t added = 0;
+    EXPECT_EQ(swWorld_AddParticles(world.id(), &pd, &added), SW_OK) << swGetLastError();
+    EXPECT_EQ(added, 2u);
+    if (added != 2) return out;
+    // Ids are read back rather than assumed: the left grain has the smaller x at the start.
+    std::vector<Particle> ps = readParticles(world.id());
+    const uint32_t left = ps[0].x[0] < ps[1].x[0] ? ps[0].id : ps[1].id;
+    const uint32_t right = ps[0].x[0] < ps[1].x[0] ? ps[1].id : ps[0].id;
+
+    const float substep = 5e-6f;
+    // Approach 0.05 R at 0.2 m/s (2.5 ms), contact ~3.5 ms, then fly apart: 12 ms in all.
+    for (int s = 0; s < 2400; ++s) {
+        if (swWorld_Step(world.id(), substep, 1) != SW_OK) {
+            ADD_FAILURE() << swGetLastError();
+            return out;
+        }
+        ps = readParticles(world.id());
+        const Particle a = findById(ps, left), b = findById(ps, right);
+        out.maxOverlap = std::max(out.maxOverlap, double(d) - (double(b.x[0]) - a.x[0]));
+    }
+    const Particle a = findById(ps, left), b = findById(ps, right);
+    out.separated = double(b.x[0]) - a.x[0] > d && b.v[0] - a.v[0] > 0;
+    out.restitution = (double(b.v[0]) - a.v[0]) / (2.0 * v);
+    // Head-on stays head-on: no sideways motion appears.
+    EXPECT_EQ(a.v[1], 0.0f);
+    EXPECT_EQ(a.v[2], 0.0f);
+    return out;
+}
+
+double grainMass(const swWorldDef& def) {
+    World world(def);
+    return world.valid() ? info(world.id()).grainMass : 0.0;
+}
+
+// The closed form above, self-checked: with equal damping it is the textbook exp(-pi gamma/omega).
+TEST(DemCollision, ClosedFormReducesToTheTextbookRestitution) {
+    const double m = 0.0109, ks = 5000, c = 1.67;
+    EXPECT_NEAR(predictContact(m, ks, c, c, 0.2).restitution, textbookRestitution(m, ks, c), 1e-12);
+}
+
+// Dry grains: e = exp(-pi gamma / sqrt(omega0^2 - gamma^2)), gamma = k_d / m, omega0^2 = 2 k_s / m.
+// Tolerance 2%: the integration error is < 0.1% (above); a damper scaled wrongly (e.g. by the
+// full mass instead of along the normal only, or missing) misses by more than 10%.
+TEST(DemCollision, DryGrainsReboundWithTheAnalyticRestitution) {
+    const swWorldDef def = collisionDef(0.0f);
+    const double m = grainMass(def);
+    ASSERT_GT(m, 0.0);
+    const double expected = textbookRestitution(m, def.params.k_s, def.params.k_d);
+    ASSERT_GT(expected, 0.2);  // the damping is real and the rebound measurable
+    ASSERT_LT(expected, 0.9);
+    const CollisionResult r = collide(def, 0.0f, 0.0f);
+    ASSERT_TRUE(r.separated);
+    std::printf("dry: restitution %.4f, analytic %.4f; max overlap %.3g m, analytic %.3g m\n", r.restitution,
+                expected, r.maxOverlap, predictContact(m, def.params.k_s, def.params.k_d, def.params.k_d, 0.2).maxOverlap);
+    RecordProperty("restitution", std::to_string(r.restitution));
+    EXPECT_NEAR(r.restitution / expected, 1.0, 0.02);
+    // The spring too: the deepest overlap of the closed form, 1.7e-4 m (float positions near 0.5 m
+    // resolve it to 6e-8 m, 4e-4 of it).
+    const double overlap = predictContact(m, def.params.k_s, def.params.k_d, def.params.k_d, 0.2).maxOverlap;
+    EXPECT_NEAR(r.maxOverlap / overlap, 1.0, 0.02);
+}
+
+// Wet grains: the damper is k_d (1 + w_i + w_j) (eq. 11), so the same formula with c scaled gives
+// a smaller rebound: with w_i = w_j = 0.25, c = 1.5 k_d and e drops from 0.60 to 0.46. A pair of
+// one dry and one wet grain (w = 0.4) has c = 1.4 k_d. Grains stay at or below w_threshold so that
+// no water moves between them. The bridge is off here (k_bridge = 0).
+TEST(DemCollision, WetGrainsReboundLessByTheWetnessDampingLaw) {
+    const swWorldDef def = collisionDef(0.0f);
+    const double m = grainMass(def);
+    ASSERT_GT(m, 0.0);
+    ASSERT_LE(0.4f, def.params.w_threshold);
+    struct Case { float wi, wj; } cases[] = {{0.25f, 0.25f}, {0.0f, 0.4f}, {0.5f, 0.5f}};
+    const double dry = textbookRestitution(m, def.params.k_s, def.params.k_d);
+    for (const Case& c : cases) {
+        const double damping = def.params.k_d * (1.0 + c.wi + c.wj);
+        const double expected = textbookRestitution(m, def.params.k_s, damping);
+        const CollisionResult r = collide(def, c.wi, c.wj);
+        ASSERT_TRUE(r.separated);
+        std::printf("wet w = (%.2f, %.2f): restitution %.4f, analytic %.4f\n", c.wi, c.wj, r.restitution, expected);
+        EXPECT_NEAR(r.restitution / expected, 1.0, 0.02) << "w = " << c.wi << ", " << c.wj;
+        EXPECT_LT(r.restitution, 0.95 * dry) << "wet grains must rebound less than dry ones";
+    }
+}
+
+// The liquid bridge (eq. 13) acts only between two wet grains and only while they separate.
+// - Approach: identical with and without the bridge (the deepest overlap is reached before any
+//   separation; a bridge acting while approaching would damp the approach and make it shallower by
+//   ~10% here). Allowed difference: 0.2% of the overlap, a few ulps of position.
+// - Rebound: c2 = k_d (1 + 2w) + k_bridge (w_f - w) on the way out; with the defaults and w = 0.25
+//   the closed form gives 0.24 instead of 0.46. Tolerance 3% (2% as above, plus the discrete start
+//   of the separating phase).
+// - Dry grains: k_bridge changes nothing (both must be wet): rebound equal within 1e-4.
+TEST(DemCollision, LiquidBridgeActsOnlyOnSeparatingWetPairs) {
+    const swWorldDef plain = collisionDef(0.0f);
+    swWorldDef bridged = collisionDef(0.0f);
+    bridged.params.k_bridge = swDefaultModelParams(kR).k_bridge;
+    ASSERT_GT(bridged.params.k_bridge, 0.0f);
+    const double m = grainMass(plain);
+    ASSERT_GT(m, 0.0);
+    const float w = 0.25f;
+    ASSERT_LT(w, bridged.params.w_f);
+
+    const CollisionResult wetPlain = collide(plain, w, w), wetBridged = collide(bridged, w, w);
+    ASSERT_TRUE(wetPlain.separated);
+    ASSERT_TRUE(wetBridged.separated);
+    const double c1 = plain.params.k_d * (1.0 + 2.0 * w);
+    const double c2 = c1 + bridged.params.k_bridge * std::max(0.0, double(bridged.params.w_f) - w);
+    const ContactPrediction expected = predictContact(m, plain.params.k_s, c1, c2, 0.2);
+    std::printf("bridge: wet approach overlap %.6g m (plain) vs %.6g m (bridge); rebound %.4f (plain) vs %.4f "
+                "(bridge), closed form %.4f\n",
+                wetPlain.maxOverlap, wetBridged.maxOverlap, wetPlain.restitution, wetBridged.restitution,
+                expected.restitution);
+    EXPECT_NEAR(wetBridged.maxOverlap, wetPlain.maxOverlap, 2e-3 * wetPlain.maxOverlap)
+        << "the bridge acted while the grains approached";
+    EXPECT_LT(wetBridged.restitution, 0.8 * wetPlain.restitution) << "the bridge did not hold the separation back";
+    EXPECT_NEAR(wetBridged.restitution / expected.restitution, 1.0, 0.03);
+
+    const CollisionResult dryPlain = collide(plain, 0, 0), dryBridged = collide(bridged, 0, 0);
+    ASSERT_TRUE(dryBridged.separated);
+    EXPECT_NEAR(dryBridged.restitution, dryPlain.restitution, 1e-4) << "the bridge acted between dry grains";
+    // One wet and one dry grain: no bridge either.
+    const CollisionResult mixedPlain = collide(plain, 0, 0.4f), mixedBridged = collide(bridged, 0, 0.4f);
+    EXPECT_NEAR(mixedBridged.restitution, mixedPlain.restitution, 1e-4)
+        << "the bridge acted between a dry and a wet grain";
+}
+
+}  // namespace

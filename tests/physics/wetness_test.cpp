@@ -1,0 +1,270 @@
+// Wetness through the C API (SPEC 2, the paper's 4.2-4.5): water is conserved while a faucet pours
+// on sand, no grain holds more than w_max, saturated sand absorbs nothing, and a larger k_p spreads
+// overwet water faster.
+#include <gtest/gtest.h>
+#include <sandwater/sandwater.h>
+
+#include <cmath>
+#include <cstdio>
+#include <set>
+#include <vector>
+
+#include "physics_util.h"
+
+namespace {
+
+using namespace swtest;
+
+// Sums of the mapped wetness buffer, in double, per phase.
+struct WaterCount {
+    double fluid = 0, sand = 0;
+    uint32_t fluidCount = 0, sandCount = 0;
+    float sandMax = 0, sandMin = 0, fluidMax = 0, fluidMin = 0;
+    uint32_t saturated = 0;  // grains at w_max
+};
+
+WaterCount countWater(swWorldId world, float wMax) {
+    WaterCount c;
+    c.sandMin = c.fluidMin = INFINITY;
+    c.sandMax = c.fluidMax = -INFINITY;
+    for (const Particle& p : readParticles(world)) {
+        if (p.phase == SW_PHASE_SAND) {
+            c.sand += p.wetness;
+            ++c.sandCount;
+            c.sandMax = std::max(c.sandMax, p.wetness);
+            c.sandMin = std::min(c.sandMin, p.wetness);
+            if (p.wetness == wMax) ++c.saturated;
+        } else {
+            c.fluid += p.wetness;
+            ++c.fluidCount;
+            c.fluidMax = std::max(c.fluidMax, p.wetness);
+            c.fluidMin = std::min(c.fluidMin, p.wetness);
+        }
+    }
+    return c;
+}
+
+// ---------------------------------------------------------------------------------------------
+// A faucet pours on a bed of sand for 2400 substeps; after every substep the water in all particles
+// (fluid particles' water plus grains' wetness, summed in double from the mapped buffer) must equal
+// the water poured in, emitted * w_fluid, and no grain may hold more than w_max.
+//
+// w_fluid is raised to w_max (1.0) so that a single fluid particle can overfill a wet grain: the
+// w_max limit is exercised (a transfer that would overflow is limited; the rest stays in the fluid
+// particle). With the default w_fluid = 0.25 and absorption only into grains below w_threshold = 0.5,
+// no grain could ever pass 0.75 and the limit would go untested.
+//
+// Bound. Each transfer rounds the giver and the receiver to float (half an ulp, <= 6e-8 for values
+// <= 1, random sign); the scene makes ~3e5 such roundings (~80 overwet grains and their receivers
+// over 2000 substeps, plus absorption), so the drift expected is ~sqrt(3e5) * 3e-8 = 2e-5 absolute,
+// ~6e-8 of the ~290 units poured (measured: 3e-8). The bound 1e-6 relative is 15x above that and far
+// below one fluid particle's water (1 / 290 = 3e-3 of the total): losing or duplicating one particle's
+// water fails, and so does a giver that keeps 0.1% of what it spreads (measured 1.2e-5).
+TEST(Wetness, WaterIsConservedAndNoGrainExceedsWMaxUnderAFaucet) {
+    swWorldDef def = cpuWorldDef();
+    def.domainMin = vec3(0, 0, 0);
+    def.domainMax = vec3(0.16f, 0.3f, 0.16f);
+    def.params.w_fluid = def.params.w_max;
+    World world(def);
+    ASSERT_TRUE(world.valid()) << swGetLastError();
+    swModelParams params{};
+    SW_ASSERT_OK(swWorld_GetParams(world.id(), &params));
+    const float wMax = params.w_max;
+
+    // 8 x 3 x 8 = 192 dry grains on the floor.
+    uint32_t grains = 0;
+    const swBoxDef sand = boxDef(vec3(0, 0, 0), vec3(0.16f, 6 * kR, 0.16f));
+    SW_ASSERT_OK(swWorld_AddSandBox(world.id(), &sand, &grains));
+    ASSERT_EQ(grains, 192u);
+
+    // A faucet 0.09 m above the bed pours 1000 particles/s at 1 m/s (its nozzle allows 1257/s).
+    swFaucetDef faucet = swDefaultFaucetDef();
+    faucet.position = vec3(0.08f, 0.15f, 0.08f);
+    faucet.direction = vec3(0, -1, 0);
+    faucet.speed = 1.0f;
+    faucet.radius = 2 * kR;
+    faucet.rate = 1000.0f;
+    swEmitterId emitter{};
+    SW_ASSERT_OK(swWorld_CreateFaucet(world.id(), &faucet, &emitter));
+
+    // Fixed substeps of 125 us, below the automatic choice (DEM contact duration / 10 = 147 us).
+    const float substep = 1.25e-4f;
+    const int substeps = 2400;
+    double worstRelative = 0.0, worstStatsGap = 0.0;
+    float sandMax = 0.0f;
+    uint64_t emitted = 0;
+    for (int s = 0; s < substeps; ++s) {
+        SW_ASSERT_OK(swWorld_Step(world.id(), substep, 1));
+        swFaucetDef now{};
+        SW_ASSERT_OK(swEmitter_GetDef(emitter, &now, &emitted));
+        const WaterCount c = countWater(world.id(), wMax);
+        const double poured = double(emitted) * params.w_fluid;
+        const double total = c.fluid + c.sand;
+        if (poured > 0) worstRelative = std::max(worstRelative, std::fabs(total - poured) / poured);
+        const swStats st = stats(world.id());
+        worstStatsGap = std::max(worstStatsGap, std::fabs(st.waterTotal - total) / std::max(1.0, total));
+        sandMax = std::max(sandMax, c.sandMax);
+        ASSERT_LE(c.sandMax, wMax) << "a grain exceeds w_max at substep " << s;
+        ASSERT_GE(c.sandMin, 0.0f) << "negative wetness at substep " << s;
+        if (c.fluidCount > 0) {
+            ASSERT_LE(c.fluidMax, params.w_fluid) << "a fluid particle carries more than w_fluid at substep " << s;
+            ASSERT_GT(c.fluidMin, 0.0f) << "an empty fluid particle survived substep " << s;
+        }
+    }
+    const WaterCount end = countWater(world.id(), wMax);
+    const swStats st = stats(world.id());
+    std::printf("faucet on sand: %d substeps, %llu emitted, %u fluid left, water in sand %.3f, %u grains at "
+                "w_max, %u overwet;\n  worst |water - poured| / poured = %.3g, worst |stats.waterTotal - sum| "
+                "/ sum = %.3g, largest grain wetness %.7g (w_max %g)\n",
+                substeps, (unsigned long long)emitted, end.fluidCount, end.sand, end.saturated, st.overwetCount,
+                worstRelative, worstStatsGap, double(sandMax), double(wMax));
+    RecordProperty("water_relative_error", std::to_string(worstRelative));
+    EXPECT_GE(st.substepsTotal, 2000u);
+    // The scene did what it is for: water was absorbed, some grains filled up, some water is still fluid.
+    EXPECT_GT(emitted, 200u);
+    EXPECT_LT(end.fluidCount, emitted) << "no absorption happened";
+    EXPECT_GT(end.fluidCount, 0u);
+    EXPECT_GT(end.saturated, 0u) << "no grain reached w_max: the limit was not exercised";
+    EXPECT_LT(worstRelative, 1e-6);
+    EXPECT_LT(worstStatsGap, 1e-9) << "swStats.waterTotal is not the sum of the wetness buffer";
+    EXPECT_NEAR(st.waterEmitted, double(emitted) * params.w_fluid, 1e-9 * st.waterEmitted);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Sand already at w_max takes no water: a block of water resting on it keeps every particle and all
+// its water, and every grain stays exactly at w_max (spreading finds no dry or wet neighbour either).
+// The same scene with dry sand absorbs, so the water does reach the sand in this scene.
+class SaturatedSand : public ::testing::Test {
+protected:
+    struct Outcome {
+        uint32_t fluidBefore = 0, fluidAfter = 0;
+        WaterCount end;
+        double waterBefore = 0, waterAfter = 0;
+    };
+
+    static Outcome pourOnSand(float sandWetness) {
+        Outcome o;
+        swWorldDef def = cpuWorldDef();
+        def.domainMin = vec3(0, 0, 0);
+        def.domainMax = vec3(12 * kR, 0.2f, 12 * kR);
+        World world(def);
+        EXPECT_TRUE(world.valid()) << swGetLastError();
+        if (!world.valid()) return o;
+        // 6 x 2 x 6 = 72 grains; above them, touching (the lowest fluid layer is 1.5 R above the top
+        // grains' centres, within h = 2R), 12 x 4 x 12 = 576 fluid particles.
+        const swBoxDef sand = boxDef(vec3(0, 0, 0), vec3(12 * kR, 4 * kR, 12 * kR), sandWetness);
+        const swBoxDef water = boxDef(vec3(0, 4 * kR, 0), vec3(12 * kR, 8 * kR, 12 * kR));
+        uint32_t grains = 0;
+        EXPECT_EQ(swWorld_AddSandBox(world.id(), &sand, &grains), SW_OK) << swGetLastError();
+        EXPECT_EQ(swWorld_AddWaterBox(world.id(), &water, &o.fluidBefore), SW_OK) << swGetLastError();
+        EXPECT_EQ(grains, 72u);
+        EXPECT_EQ(o.fluidBefore, 576u);
+        o.waterBefore = stats(world.id()).waterTotal;
+        // 0.1 s, automatic substeps: the water settles onto the grains.
+        for (int f = 0; f < 5; ++f) EXPECT_EQ(swWorld_Step(world.id(), 0.02f, 0), SW_OK) << swGetLastError();
+        const swStats st = stats(world.id());
+        o.fluidAfter = st.fluidCount;
+        o.waterAfter = st.waterTotal;
+        swModelParams params{};
+        swWorld_GetParams(world.id(), &params);
+        o.end = countWater(world.id(), params.w_max);
+        return o;
+    }
+};
+
+TEST_F(SaturatedSand, AbsorbsNothing) {
+    const swModelParams params = swDefaultModelParams(kR);
+    const Outcome saturated = pourOnSand(params.w_max);
+    EXPECT_EQ(saturated.fluidAfter, saturated.fluidBefore) << "saturated grains absorbed water";
+    EXPECT_EQ(saturated.end.fluidCount, saturated.fluidBefore);
+    EXPECT_EQ(saturated.end.sandMin, params.w_max);
+    EXPECT_EQ(saturated.end.sandMax, params.w_max);
+    EXPECT_EQ(saturated.end.fluidMin, params.w_fluid) << "a fluid particle gave part of its water";
+    EXPECT_EQ(saturated.waterAfter, saturated.waterBefore);
+
+    const Outcome dry = pourOnSand(0.0f);
+    std::printf("water on sand for 0.1 s: saturated sand keeps %u of %u fluid particles, dry sand %u\n",
+                saturated.fluidAfter, saturated.fluidBefore, dry.fluidAfter);
+    // The 36 top grains alone take w_threshold / w_fluid = 2 particles' water each before they stop
+    // absorbing (measured: 216 of 576 absorbed, water also spreads to the lower layer).
+    EXPECT_LT(dry.fluidAfter + 36, dry.fluidBefore) << "the control scene absorbed (almost) nothing";
+}
+
+// ---------------------------------------------------------------------------------------------
+// A larger k_p spreads water faster (eq. 14: an overwet grain gives k_p (w - w_threshold) dt per
+// substep, in equal parts, to its touching dry or wet neighbours).
+//
+// Scene: a column of sand in a box that fits it exactly (6 x 6 grains across): 4 dry layers with
+// one layer at w_max = 1 on top, w_threshold = 0.2, radius shrink off (k_r = 0) so contacts do not
+// change with wetness, no bridge. Each top grain touches one dry or wet neighbour, the one below
+// (its side neighbours are overwet too), so its excess decays as exp(-k_p t) and passes to the
+// layer below: after time T the water moved is 36 * 0.8 * (1 - exp(-k_p T)), as long as the
+// layer below stays under w_threshold (it is then never overwet and the third layer stays dry).
+// - k_p = 1/s, T = 0.1 s: 36 * 0.8 * 0.0952 = 2.74, second layer at 0.076 < 0.2: closed form, 5%
+//   (the stack's contact is held by gravity throughout; what remains is discretisation, < 1%).
+// - k_p = 20/s: the second layer reaches w_threshold after 14 ms, turns overwet and wets the third
+//   one: more water moved (>= 36 * 0.2 = 7.2), more wet grains (72 instead of 36), wet grains deeper.
+// The sand first settles for 0.1 s with k_p = 0, so that every contact exists when spreading starts.
+struct SpreadOutcome {
+    double moved = 0;         // water in the grains that started dry
+    uint32_t wetGrains = 0;   // of those, grains with w > 0
+    float deepestWetY = 1e9f; // lowest centre of a wet one, m
+};
+
+SpreadOutcome spreadFor(float kP, float T) {
+    SpreadOutcome o;
+    swWorldDef def = cpuWorldDef();
+    def.domainMin = vec3(0, 0, 0);
+    def.domainMax = vec3(12 * kR, 0.2f, 12 * kR);
+    def.params.w_threshold = 0.2f;
+    def.params.k_r = 0.0f;
+    def.params.k_bridge = 0.0f;
+    def.params.k_p = 0.0f;
+    World world(def);
+    EXPECT_TRUE(world.valid()) << swGetLastError();
+    if (!world.valid()) return o;
+    const swBoxDef dryBox = boxDef(vec3(0, 0, 0), vec3(12 * kR, 8 * kR, 12 * kR), 0.0f);
+    const swBoxDef wetBox = boxDef(vec3(0, 8 * kR, 0), vec3(12 * kR, 10 * kR, 12 * kR), def.params.w_max);
+    uint32_t nDry = 0, nWet = 0;
+    EXPECT_EQ(swWorld_AddSandBox(world.id(), &dryBox, &nDry), SW_OK) << swGetLastError();
+    std::set<uint32_t> initiallyDry;
+    for (const Particle& p : readParticles(world.id())) initiallyDry.insert(p.id);
+    EXPECT_EQ(swWorld_AddSandBox(world.id(), &wetBox, &nWet), SW_OK) << swGetLastError();
+    EXPECT_EQ(nDry, 144u);
+    EXPECT_EQ(nWet, 36u);
+
+    EXPECT_EQ(swWorld_Step(world.id(), 0.1f, 0), SW_OK) << swGetLastError();  // settle, no spreading
+    swModelParams params{};
+    EXPECT_EQ(swWorld_GetParams(world.id(), &params), SW_OK);
+    params.k_p = kP;
+    EXPECT_EQ(swWorld_SetParams(world.id(), &params), SW_OK) << swGetLastError();
+    EXPECT_EQ(swWorld_Step(world.id(), T, 0), SW_OK) << swGetLastError();
+
+    for (const Particle& p : readParticles(world.id())) {
+        if (!initiallyDry.count(p.id)) continue;
+        o.moved += p.wetness;
+        if (p.wetness > 0) {
+            ++o.wetGrains;
+            o.deepestWetY = std::min(o.deepestWetY, p.x[1]);
+        }
+    }
+    return o;
+}
+
+TEST(Wetness, LargerKpSpreadsWaterFaster) {
+    const float T = 0.1f;
+    const SpreadOutcome slow = spreadFor(1.0f, T), fast = spreadFor(20.0f, T);
+    const double predictedSlow = 36 * 0.8 * (1.0 - std::exp(-1.0 * T));
+    std::printf("spreading for %.2f s: k_p = 1: %.3f moved (closed form %.3f), %u wet grains, deepest at y = %.3f; "
+                "k_p = 20: %.3f moved, %u wet grains, deepest at y = %.3f\n",
+                T, slow.moved, predictedSlow, slow.wetGrains, slow.deepestWetY, fast.moved, fast.wetGrains,
+                fast.deepestWetY);
+    EXPECT_NEAR(slow.moved / predictedSlow, 1.0, 0.05);
+    EXPECT_EQ(slow.wetGrains, 36u) << "with k_p = 1 only the layer under the overwet one should be wet";
+    EXPECT_GT(fast.moved, 2.0 * slow.moved);
+    EXPECT_GT(fast.moved, 0.9 * 36 * 0.2);
+    EXPECT_GT(fast.wetGrains, slow.wetGrains);
+    EXPECT_LT(fast.deepestWetY, slow.deepestWetY - kR) << "water did not go deeper with the larger k_p";
+}
+
+}  // namespace
