@@ -203,6 +203,10 @@ void CpuBackend::scanCells(uint32_t i, const SimConstants& c, Fn&& fn) const {
     const uint32_t cell = cell_[i];
     const int cx = int(cell % nx), cy = int((cell / nx) % ny), cz = int(cell / (nx * ny));
     const Vec3 xi = v3(pos_[i]);
+    // The reach test runs on the padded 4-float positions (4th float always 0) in one SIMD step; it
+    // is symmetric in i and j, and fn gets d and r2 from the same formula as forNeighbours.
+    using Vec4Map = Eigen::Map<const Eigen::Vector4f, Eigen::Aligned16>;
+    const Eigen::Vector4f xi4 = Vec4Map(&pos_[i].x);
     const float h2 = c.kernels.h2;
     const int x0 = std::max(cx - 1, 0), x1 = std::min(cx + 1, int(nx) - 1);
     for (int z = std::max(cz - 1, 0); z <= std::min(cz + 1, int(nz) - 1); ++z)
@@ -210,10 +214,9 @@ void CpuBackend::scanCells(uint32_t i, const SimConstants& c, Fn&& fn) const {
             const uint32_t row = nx * (uint32_t(y) + ny * uint32_t(z));
             const uint32_t b = cellStart_[row + uint32_t(x0)], e = cellStart_[row + uint32_t(x1) + 1];
             for (uint32_t j = b; j < e; ++j) {
-                if (j == i) continue;
+                if ((xi4 - Vec4Map(&pos_[j].x)).squaredNorm() >= h2 || j == i) continue;
                 const Vec3 d = xi - v3(pos_[j]);
-                const float r2 = d.squaredNorm();
-                if (r2 < h2) fn(j, d, r2);
+                fn(j, d, d.squaredNorm());
             }
         }
 }
