@@ -317,6 +317,7 @@ swWorldDef swDefaultWorldDef(void) {
     def.gravity = {0.0f, -9.81f, 0.0f};
     def.maxParticles = 200000;
     def.threadCount = 0;
+    def.maxContactsPerGrain = 16;
     def.seed = 0;
     def.params = sw::defaultParams(0.01f);
     return def;
@@ -332,7 +333,7 @@ swResult swCreateWorld(const swWorldDef* def, swWorldId* outWorld) {
         swWorldDef d = *def;
         if (d.backend != SW_BACKEND_AUTO && d.backend != SW_BACKEND_CPU && d.backend != SW_BACKEND_GL)
             return fail(SW_ERROR_INVALID_ARGUMENT, "%s: backend %d is not a swBackend", fn, int(d.backend));
-        if (d.model != SW_MODEL_DEFAULT && d.model != SW_MODEL_PAPER)
+        if (d.model != SW_MODEL_DEFAULT && d.model != SW_MODEL_PAPER && d.model != SW_MODEL_STATIC)
             return fail(SW_ERROR_INVALID_ARGUMENT, "%s: model %d is not a swModel", fn, int(d.model));
         if (d.backend == SW_BACKEND_AUTO) {
             const char* env = std::getenv("SANDWATER_BACKEND");
@@ -361,6 +362,8 @@ swResult swCreateWorld(const swWorldDef* def, swWorldId* outWorld) {
         if (d.maxParticles < 1 || d.maxParticles > (1u << 26))
             return fail(SW_ERROR_OUT_OF_RANGE, "%s: maxParticles %u is outside [1, %u]", fn, d.maxParticles, 1u << 26);
         if (d.threadCount > 256) return fail(SW_ERROR_OUT_OF_RANGE, "%s: threadCount %u exceeds 256", fn, d.threadCount);
+        if (d.maxContactsPerGrain < 1 || d.maxContactsPerGrain > 64)
+            return fail(SW_ERROR_OUT_OF_RANGE, "%s: maxContactsPerGrain %u is outside [1, 64]", fn, d.maxContactsPerGrain);
         std::string message;
         const swResult pr = sw::validateParams(d.params, d.particleRadius, message);
         if (pr != SW_OK) return fail(pr, "%s: %s", fn, message.c_str());

@@ -6,11 +6,11 @@
 namespace sw {
 
 std::unique_ptr<Backend> createBackend(swBackend requested, uint32_t capacity, uint32_t threadCount,
-                                       std::string& message) {
+                                       uint32_t maxContactsPerGrain, std::string& message) {
     switch (requested) {
         case SW_BACKEND_CPU:
             try {
-                return std::make_unique<CpuBackend>(capacity, threadCount);
+                return std::make_unique<CpuBackend>(capacity, threadCount, maxContactsPerGrain);
             } catch (const std::bad_alloc&) {
                 message = "out of memory allocating the cpu backend's buffers for " + std::to_string(capacity) +
                           " particles";

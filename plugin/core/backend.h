@@ -39,6 +39,8 @@ struct ColliderShape {
 /// Everything a pass needs that is constant over one substep.
 struct SimConstants {
     swModelParams p{};
+    swModel model = SW_MODEL_PAPER;  // resolved: PAPER or STATIC
+    float cellSize = 0;              // grid cell and neighbour reach: max(h, 2R + d_rupture)
     float R = 0, h = 0, dt = 0;
     float grainMass = 0, fluidMass = 0, grainVolume = 0, fluidRadius = 0;
     Vec3 gravity = Vec3::Zero(), domainMin = Vec3::Zero(), domainMax = Vec3::Zero();
@@ -95,6 +97,6 @@ public:
 /// Creates the backend for `requested` (never AUTO here). Returns nullptr and fills `message` if
 /// that backend is not available.
 std::unique_ptr<Backend> createBackend(swBackend requested, uint32_t capacity, uint32_t threadCount,
-                                       std::string& message);
+                                       uint32_t maxContactsPerGrain, std::string& message);
 
 }  // namespace sw

@@ -30,6 +30,13 @@ const ParamDesc kParams[] = {
     SW_PARAM(tension, "1", "share of negative pressure kept: 1 is p = k (rho - rho0) as written, 0 clamps p >= 0 (no tensile instability)", 0.0f, 1.0f),
     SW_PARAM(max_speed, "m/s", "speed cap; with sqrt(k) it sets the CFL substep", 1e-6f, 1e4f),
     SW_PARAM(cfl, "1", "CFL number: substep <= cfl * h / (sqrt(k) + max_speed)", 0.01f, 1.0f),
+    SW_PARAM(k_st, "N/m", "static model: tangential contact spring stiffness (Cundall-Strack)", 0.0f, 1e12f),
+    SW_PARAM(mu_s, "1", "static model: Coulomb friction, |F_t| <= mu_s (|F_n| + F_c)", 0.0f, 10.0f),
+    SW_PARAM(mu_r, "1", "static model: rolling friction, |torque| <= mu_r r_eff |F_n|", 0.0f, 10.0f),
+    SW_PARAM(k_c, "N", "static model: capillary cohesion force at its strongest (mean wetness w_c)", 0.0f, 1e9f),
+    SW_PARAM(w_c, "1", "static model: mean wetness of the strongest cohesion; it falls to 0 at w_f", 1e-6f, 1e3f),
+    SW_PARAM(d_rupture, "m", "static model: gap beyond contact at which a liquid bridge breaks; <= R", 0.0f, 10.0f),
+    SW_PARAM(lubrication, "1", "static model: share of Coulomb and rolling friction lost between overwet grains (all of it at w_max)", 0.0f, 1.0f),
 };
 #undef SW_PARAM
 
@@ -86,6 +93,13 @@ swModelParams defaultParams(float R) {
     p.tension = 0.0f;
     p.max_speed = float(5.0 * std::sqrt(s));
     p.cfl = 0.4f;
+    p.k_st = p.k_s * (2.0f / 7.0f);
+    p.mu_s = 0.7f;
+    p.mu_r = 0.4f;
+    p.k_c = float(5.0 * mass * 9.81);  // five grain weights: super-grains stand in for many real ones
+    p.w_c = 0.05f;
+    p.d_rupture = 0.1f * R;
+    p.lubrication = 0.8f;
     return p;
 }
 
@@ -125,6 +139,11 @@ swResult validateParams(const swModelParams& p, float R, std::string& message) {
         std::snprintf(buf, sizeof buf,
                       "k_r * w_max = %g m would make a saturated grain's radius non-positive (R = %g m)",
                       double(p.k_r) * p.w_max, double(R));
+        message = buf;
+        return SW_ERROR_OUT_OF_RANGE;
+    }
+    if (!(p.d_rupture <= R)) {
+        std::snprintf(buf, sizeof buf, "d_rupture = %g m must not exceed R = %g m", double(p.d_rupture), double(R));
         message = buf;
         return SW_ERROR_OUT_OF_RANGE;
     }

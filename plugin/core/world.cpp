@@ -31,12 +31,13 @@ std::unique_ptr<World> World::create(const swWorldDef& def, swResult& code, std:
     c.domainMin = toVec(def.domainMin);
     c.domainMax = toVec(def.domainMax);
     c.kernels = SphKernels(c.h);
-    for (int a = 0; a < 3; ++a)
-        c.gridDims[a] = std::max<uint32_t>(1, uint32_t(std::ceil((c.domainMax[a] - c.domainMin[a]) / c.h)));
+    c.model = def.model == SW_MODEL_DEFAULT ? SW_MODEL_STATIC : def.model;
     w->setParams(def.params);
 
     swBackend backend = def.backend == SW_BACKEND_AUTO ? SW_BACKEND_CPU : def.backend;
-    w->backend_ = createBackend(backend, def.maxParticles, def.threadCount, message);
+    // Contact history slots exist only in the static model.
+    const uint32_t contactSlots = c.model == SW_MODEL_STATIC ? def.maxContactsPerGrain : 0u;
+    w->backend_ = createBackend(backend, def.maxParticles, def.threadCount, contactSlots, message);
     if (!w->backend_) {
         code = SW_ERROR_BACKEND_UNAVAILABLE;
         return nullptr;
@@ -46,7 +47,7 @@ std::unique_ptr<World> World::create(const swWorldDef& def, swResult& code, std:
     swWorldInfo& info = w->info_;
     info.structSize = sizeof(swWorldInfo);
     info.backend = backend;
-    info.model = def.model == SW_MODEL_DEFAULT ? SW_MODEL_PAPER : def.model;
+    info.model = c.model;
     info.particleRadius = R;
     info.h = c.h;
     info.domainMin = def.domainMin;
@@ -54,7 +55,6 @@ std::unique_ptr<World> World::create(const swWorldDef& def, swResult& code, std:
     info.gravity = def.gravity;
     info.maxParticles = def.maxParticles;
     info.threadCount = w->backend_->threadCount();
-    for (int a = 0; a < 3; ++a) info.gridCells[a] = c.gridDims[a];
     std::snprintf(info.backendName, sizeof info.backendName, "%s", w->backend_->name());
     w->refreshReduction();
     code = SW_OK;
@@ -71,6 +71,12 @@ void World::setParams(const swModelParams& p) {
     info_.grainMass = c.grainMass;
     info_.fluidMass = c.fluidMass;
     info_.grainVolume = c.grainVolume;
+    // One grid serves SPH (reach h) and, in the static model, liquid bridges out to d_rupture.
+    c.cellSize = c.model == SW_MODEL_STATIC ? std::max(c.h, 2.0f * R + p.d_rupture) : c.h;
+    for (int a = 0; a < 3; ++a) {
+        c.gridDims[a] = std::max<uint32_t>(1, uint32_t(std::ceil((c.domainMax[a] - c.domainMin[a]) / c.cellSize)));
+        info_.gridCells[a] = c.gridDims[a];
+    }
 }
 
 swWorldInfo World::currentInfo() const {

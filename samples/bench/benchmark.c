@@ -6,7 +6,7 @@
  * per particle (swWorldInfo.bytesPerParticle). A program, not a test: it prints numbers.
  *
  *   benchmark [--sizes 16k,64k,256k] [--scenes sand,water,mixed] [--steps N] [--warmup N]
- *             [--substeps N] [--threads N] [--backend cpu|gl|auto]
+ *             [--substeps N] [--threads N] [--backend cpu|gl|auto] [--model static|paper]
  *
  * Each timed step is swWorld_Step(substeps * substepDt, substeps) with the automatic substep length
  * of the scene, so every substep is a full, stable one.
@@ -33,6 +33,7 @@ typedef struct Options {
     int scenes[SCENE_COUNT];
     int steps, warmup, substeps, threads;
     swBackend backend;
+    swModel model;
 } Options;
 
 static double now_ms(void)
@@ -68,7 +69,8 @@ static void usage(void)
            "  --warmup N      untimed steps first (default 1)\n"
            "  --substeps N    substeps per step (default 4)\n"
            "  --threads N     worker threads, 0 = all cores (default 0)\n"
-           "  --backend B     cpu, gl or auto (default cpu)\n");
+           "  --backend B     cpu, gl or auto (default cpu)\n"
+           "  --model M       static or paper (default: the library default, static)\n");
 }
 
 static uint32_t parse_count(const char* s)
@@ -115,6 +117,7 @@ static Options parse(int argc, char** argv)
     o.substeps = 4;
     o.threads = 0;
     o.backend = SW_BACKEND_CPU;
+    o.model = SW_MODEL_DEFAULT;
     for (i = 1; i < argc; ++i) {
         const char* a = argv[i];
         const char* v = i + 1 < argc ? argv[i + 1] : NULL;
@@ -156,6 +159,13 @@ static Options parse(int argc, char** argv)
                 fprintf(stderr, "error: unknown backend \"%s\"\n", v);
                 exit(2);
             }
+        } else if (strcmp(a, "--model") == 0) {
+            if (strcmp(v, "static") == 0) o.model = SW_MODEL_STATIC;
+            else if (strcmp(v, "paper") == 0) o.model = SW_MODEL_PAPER;
+            else {
+                fprintf(stderr, "error: unknown model \"%s\"\n", v);
+                exit(2);
+            }
         } else {
             fprintf(stderr, "error: unknown option \"%s\" (try --help)\n", a);
             exit(2);
@@ -186,8 +196,9 @@ static void print_machine(const Options* o)
     }
     printf("sandwater %s benchmark\n", swGetVersionString());
     printf("machine: %ld cores online (nproc), CPU \"%s\"\n", sysconf(_SC_NPROCESSORS_ONLN), model);
-    printf("settings: %d timed steps of %d substeps after %d warm-up step(s), threads %d%s\n\n", o->steps,
-           o->substeps, o->warmup, o->threads, o->threads == 0 ? " (all cores)" : "");
+    printf("settings: %d timed steps of %d substeps after %d warm-up step(s), threads %d%s, model %s\n\n", o->steps,
+           o->substeps, o->warmup, o->threads, o->threads == 0 ? " (all cores)" : "",
+           o->model == SW_MODEL_PAPER ? "paper" : "static");
 }
 
 /* Fills a world with about n particles of the scene, in a domain sized to fit, R = 0.01 m. */
@@ -212,6 +223,7 @@ static swWorldId build(const Options* o, Scene scene, uint32_t n)
         waterTop = sandTop + 0.002f + R * ceilf((float)nWater / perLayer);
     }
     def.backend = o->backend;
+    def.model = o->model;
     def.threadCount = (uint32_t)o->threads;
     def.particleRadius = R;
     def.domainMin = vec3(0.0f, 0.0f, 0.0f);

@@ -301,6 +301,8 @@ static const Field kParamFields[] = {
     PARAM_FIELD(w_threshold), PARAM_FIELD(w_max), PARAM_FIELD(w_f), PARAM_FIELD(w_fluid),
     PARAM_FIELD(mu),    PARAM_FIELD(rho0),  PARAM_FIELD(k),           PARAM_FIELD(p_g),
     PARAM_FIELD(tension), PARAM_FIELD(max_speed), PARAM_FIELD(cfl),
+    PARAM_FIELD(k_st), PARAM_FIELD(mu_s), PARAM_FIELD(mu_r), PARAM_FIELD(k_c), PARAM_FIELD(w_c),
+    PARAM_FIELD(d_rupture), PARAM_FIELD(lubrication),
 };
 #undef PARAM_FIELD
 #define PARAM_FIELD_COUNT ((int)(sizeof kParamFields / sizeof kParamFields[0]))
@@ -598,7 +600,7 @@ static void test_world_round_trip(void)
     CHECK(info.structSize == sizeof(swWorldInfo));
     CHECKF(info.backend == SW_BACKEND_CPU, "auto picks cpu without a gl backend (got %d)", (int)info.backend);
     CHECK(strcmp(info.backendName, "cpu") == 0);
-    CHECK(info.model == SW_MODEL_PAPER);
+    CHECKF(info.model == SW_MODEL_STATIC, "the default model resolves to SW_MODEL_STATIC (got %d)", (int)info.model);
     CHECK(info.particleRadius == def.particleRadius);
     CHECK(info.h == 2.0f * def.particleRadius);
     volume = 4.0 / 3.0 * pi * pow(def.particleRadius, 3.0);
@@ -608,8 +610,10 @@ static void test_world_round_trip(void)
            (double)info.fluidMass);
     CHECK(info.maxParticles == def.maxParticles);
     CHECK(info.threadCount >= 1);
-    CHECK(info.gridCells[0] >= 50 && info.gridCells[0] <= 51);
-    CHECK(info.gridCells[1] >= 50 && info.gridCells[2] >= 50);
+    /* the static model's cells reach liquid bridges: size max(h, 2R + d_rupture) = 0.021 m */
+    CHECKF(info.gridCells[0] == (uint32_t)ceil(1.0 / (2.0 * def.particleRadius + def.params.d_rupture)),
+           "gridCells %u", (unsigned)info.gridCells[0]);
+    CHECK(info.gridCells[1] == info.gridCells[0] && info.gridCells[2] == info.gridCells[0]);
     CHECK(info.domainMax.x == 1.0f && info.gravity.y == -9.81f);
     CHECK(info.bytesPerParticle > 0);
     CHECKF(info.bytesAllocated >= (uint64_t)info.bytesPerParticle * info.maxParticles,
@@ -695,7 +699,7 @@ static void test_create_errors(void)
     def.backend = SW_BACKEND_FORCE_U32;
     EXPECT_CREATE_FAILS(def, SW_ERROR_INVALID_ARGUMENT, "backend FORCE_U32");
     def = small_world_def(100);
-    def.model = (swModel)2;
+    def.model = (swModel)3;
     EXPECT_CREATE_FAILS(def, SW_ERROR_INVALID_ARGUMENT, "model 2");
     def.model = SW_MODEL_FORCE_U32;
     EXPECT_CREATE_FAILS(def, SW_ERROR_INVALID_ARGUMENT, "model FORCE_U32");
@@ -1167,9 +1171,9 @@ static void test_map_errors(const Scene* s)
     EXPECT_ERR(SW_ERROR_BUFFER_MAPPED, swWorld_Step(s->world, 0.01f, 0));
     EXPECT_ERR(SW_ERROR_BUFFER_MAPPED, swWorld_AddSandBox(s->world, &b, NULL));
     /* unmapping all but one still refuses */
-    for (t = SW_BUFFER_POSITIONS; t < SW_BUFFER_IDS; ++t) CHECK_OK(swWorld_UnmapBuffer(s->world, (swBufferType)t));
+    for (t = SW_BUFFER_POSITIONS; t < SW_BUFFER_COUNT_ - 1; ++t) CHECK_OK(swWorld_UnmapBuffer(s->world, (swBufferType)t));
     EXPECT_ERR(SW_ERROR_BUFFER_MAPPED, swWorld_Step(s->world, 0.01f, 1));
-    CHECK_OK(swWorld_UnmapBuffer(s->world, SW_BUFFER_IDS));
+    CHECK_OK(swWorld_UnmapBuffer(s->world, (swBufferType)(SW_BUFFER_COUNT_ - 1)));
     expect_unchanged_(s, &before, "calls while all buffers mapped", __FILE__, __LINE__);
     snapshot_free(&before);
 }

@@ -28,9 +28,10 @@ struct Snapshot {
 // A mixed scene: a bed of sand (10 x 4 x 10 = 400 grains), a block of water (10 x 6 x 10 = 600)
 // resting on one side of it, and a faucet pouring on the other side; 400 substeps of 125 us with
 // absorption and spreading active, and the particles re-sorted by cell every substep.
-Snapshot runMixedScene(uint32_t threads) {
+Snapshot runMixedScene(uint32_t threads, swModel model) {
     Snapshot snap;
     swWorldDef def = cpuWorldDef();
+    def.model = model;
     def.threadCount = threads;
     def.seed = 42;
     def.domainMin = vec3(0, 0, 0);
@@ -88,15 +89,19 @@ void expectBitwiseEqual(const Snapshot& a, const Snapshot& b, const char* what) 
     EXPECT_EQ(firstDifference(a.wetness, b.wetness, 4), -1) << what << ": wetness differs at this index";
 }
 
-TEST(Determinism, RunsAreBitwiseIdenticalForAnyThreadCount) {
-    const Snapshot first = runMixedScene(1);
+// Both granular models: the static one keeps per-contact history that is re-sorted with the grains.
+class Determinism : public ::testing::TestWithParam<swModel> {};
+
+TEST_P(Determinism, RunsAreBitwiseIdenticalForAnyThreadCount) {
+    const swModel model = GetParam();
+    const Snapshot first = runMixedScene(1, model);
     ASSERT_EQ(first.stats.sandCount, 400u);
     ASSERT_GT(first.stats.fluidCount, 0u);
     // The scene is not trivial: water was absorbed and emitted, so every pass had work.
     EXPECT_GT(first.stats.wetCount + first.stats.overwetCount, 0u) << "no grain got wet";
     EXPECT_GT(first.stats.waterEmitted, 0.0);
-    expectBitwiseEqual(first, runMixedScene(1), "second run, 1 thread");
-    const Snapshot two = runMixedScene(2), three = runMixedScene(3);
+    expectBitwiseEqual(first, runMixedScene(1, model), "second run, 1 thread");
+    const Snapshot two = runMixedScene(2, model), three = runMixedScene(3, model);
     std::printf("determinism: %u particles; worker threads resolved: %u, %u, %u\n", first.count, first.threads,
                 two.threads, three.threads);
     EXPECT_EQ(two.threads, 2u) << "the 2-thread run did not run on 2 threads";
@@ -105,3 +110,8 @@ TEST(Determinism, RunsAreBitwiseIdenticalForAnyThreadCount) {
 }
 
 }  // namespace
+
+INSTANTIATE_TEST_SUITE_P(Models, Determinism, ::testing::Values(SW_MODEL_PAPER, SW_MODEL_STATIC),
+                         [](const ::testing::TestParamInfo<swModel>& info) {
+                             return std::string(info.param == SW_MODEL_PAPER ? "paper" : "static_model");
+                         });

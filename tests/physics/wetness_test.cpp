@@ -60,8 +60,11 @@ WaterCount countWater(swWorldId world, float wMax) {
 // ~6e-8 of the ~290 units poured (measured: 3e-8). The bound 1e-6 relative is 15x above that and far
 // below one fluid particle's water (1 / 290 = 3e-3 of the total): losing or duplicating one particle's
 // water fails, and so does a giver that keeps 0.1% of what it spreads (measured 1.2e-5).
-TEST(Wetness, WaterIsConservedAndNoGrainExceedsWMaxUnderAFaucet) {
+class WaterBudget : public ::testing::TestWithParam<swModel> {};
+
+TEST_P(WaterBudget, WaterIsConservedAndNoGrainExceedsWMaxUnderAFaucet) {
     swWorldDef def = cpuWorldDef();
+    def.model = GetParam();
     def.domainMin = vec3(0, 0, 0);
     def.domainMax = vec3(0.16f, 0.3f, 0.16f);
     def.params.w_fluid = def.params.w_max;
@@ -268,3 +271,8 @@ TEST(Wetness, LargerKpSpreadsWaterFaster) {
 }
 
 }  // namespace
+
+INSTANTIATE_TEST_SUITE_P(Models, WaterBudget, ::testing::Values(SW_MODEL_PAPER, SW_MODEL_STATIC),
+                         [](const ::testing::TestParamInfo<swModel>& info) {
+                             return std::string(info.param == SW_MODEL_PAPER ? "paper" : "static_model");
+                         });

@@ -20,7 +20,10 @@ def test_defaults_follow_the_spec():
         assert info["gravity"] == pytest.approx((0, -9.81, 0))
         assert info["max_particles"] == 1000
         assert info["threads"] >= 1
-        assert info["grid_cells"] == (50, 50, 50)
+        assert info["model"] in ("paper", "static")
+        # The grid cell is h, grown under the static model to reach liquid bridges out to d_rupture.
+        cell = info["h"] if info["model"] == "paper" else max(info["h"], 2 * 0.01 + w.params["d_rupture"])
+        assert info["grid_cells"] == (math.ceil(1 / cell - 1e-6),) * 3
         assert info["bytes_allocated"] >= 1000 * info["bytes_per_particle"] > 0
         assert w.particle_count == 0
         assert {k: w.params[k] for k in sw.default_params()} == pytest.approx(sw.default_params(0.01))

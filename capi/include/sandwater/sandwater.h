@@ -100,8 +100,10 @@ typedef enum swBackend {
 } swBackend;
 
 typedef enum swModel {
-    SW_MODEL_DEFAULT = 0,  /**< the validated default granular model (currently SW_MODEL_PAPER) */
+    SW_MODEL_DEFAULT = 0,  /**< the validated default granular model (currently SW_MODEL_STATIC) */
     SW_MODEL_PAPER = 1,    /**< the paper's equations exactly (SPEC section 2) */
+    SW_MODEL_STATIC = 2,   /**< static strength: Cundall-Strack friction with contact history, rolling
+                                resistance, capillary cohesion; sand holds a shape */
     SW_MODEL_FORCE_U32 = 0x7FFFFFFF
 } swModel;
 
@@ -141,6 +143,14 @@ typedef struct swModelParams {
     /* stepping */
     float max_speed;    /**< speed cap, m/s; sets the CFL substep with the speed of sound sqrt(k) */
     float cfl;          /**< CFL number: substep <= cfl * h / (sqrt(k) + max_speed) */
+    /* static model (SW_MODEL_STATIC) */
+    float k_st;         /**< tangential contact spring stiffness, N/m */
+    float mu_s;         /**< Coulomb friction coefficient: |F_t| <= mu_s (|F_n| + F_c) */
+    float mu_r;         /**< rolling friction coefficient: |torque| <= mu_r r_eff |F_n| */
+    float k_c;          /**< capillary cohesion force at its strongest, N */
+    float w_c;          /**< mean wetness at which cohesion is strongest; it falls to 0 at w_f */
+    float d_rupture;    /**< gap beyond contact at which a liquid bridge breaks, m (<= R) */
+    float lubrication;  /**< share of Coulomb and rolling friction lost between overwet grains, reached at w_max */
 } swModelParams;
 
 /** Physical defaults for a world of the given base particle radius R (metres, > 0). Stiffness,
@@ -179,6 +189,7 @@ typedef struct swWorldDef {
     swVec3 gravity;           /**< m/s^2; default (0,-9.81,0) */
     uint32_t maxParticles;    /**< capacity, fluid + sand; default 200000 */
     uint32_t threadCount;     /**< worker threads for the cpu backend; 0 = all cores */
+    uint32_t maxContactsPerGrain; /**< contact history slots per grain (static model); default 16 */
     uint64_t seed;            /**< seed for emitter jitter; same seed, same results */
     swModelParams params;     /**< default swDefaultModelParams(0.01) */
 } swWorldDef;
@@ -327,7 +338,8 @@ typedef enum swBufferType {
     SW_BUFFER_RADIUS = 4,      /**< float, m: sand R - k_r w, fluid R/2 */
     SW_BUFFER_PHASE = 5,       /**< uint8 swPhase */
     SW_BUFFER_IDS = 6,         /**< uint32 stable particle id */
-    SW_BUFFER_COUNT_ = 7,
+    SW_BUFFER_ANGULAR_VELOCITIES = 7, /**< float x, y, z (stride 16), rad/s; zero under SW_MODEL_PAPER */
+    SW_BUFFER_COUNT_ = 8,      /**< one past the last buffer type of this version (grows; not ABI) */
     SW_BUFFER_FORCE_U32 = 0x7FFFFFFF
 } swBufferType;
 
@@ -351,6 +363,7 @@ typedef enum swFlags {
     SW_FLAG_PARTICLE_CAPACITY = 1u << 0,  /**< an emitter stopped because the world was full */
     SW_FLAG_EMITTER_SATURATED = 1u << 1,  /**< an emitter was asked for more than its nozzle can pour */
     SW_FLAG_SPEED_CLAMPED = 1u << 2,      /**< a particle hit max_speed and was slowed */
+    SW_FLAG_CONTACT_CAPACITY = 1u << 3,   /**< a grain had more contacts than maxContactsPerGrain */
     SW_FLAGS_FORCE_U32 = 0x7FFFFFFF
 } swFlags;
 

@@ -71,15 +71,21 @@ inline Vec3 grainWallForce(const SimConstants& c, float dist, const Vec3& n, con
 
 // Calls fn(distance, normal, surfaceVelocity) for every wall within `reach` of x: the domain's six
 // faces, then the colliders in order.
+// If wallIndex is given, it holds the index of the wall being visited (0-5 domain, 6+ colliders).
 template <class Fn>
-inline void forWalls(const SimConstants& c, const Vec3& x, float reach, Fn&& fn) {
+inline void forWalls(const SimConstants& c, const Vec3& x, float reach, Fn&& fn, uint32_t* wallIndex = nullptr) {
+    uint32_t unused = 0;
+    uint32_t& index = wallIndex ? *wallIndex : unused;
     for (int a = 0; a < 3; ++a) {
         const float below = x[a] - c.domainMin[a];
+        index = uint32_t(2 * a);
         if (below < reach) { Vec3 n = Vec3::Zero(); n[a] = 1.0f; fn(below, n, Vec3::Zero()); }
         const float above = c.domainMax[a] - x[a];
+        index = uint32_t(2 * a + 1);
         if (above < reach) { Vec3 n = Vec3::Zero(); n[a] = -1.0f; fn(above, n, Vec3::Zero()); }
     }
     for (uint32_t k = 0; k < c.colliderCount; ++k) {
+        index = 6 + k;
         const SurfaceContact s = colliderContact(c.colliders[k], x);
         if (s.distance < reach) fn(s.distance, s.normal, s.velocity);
     }
@@ -87,8 +93,19 @@ inline void forWalls(const SimConstants& c, const Vec3& x, float reach, Fn&& fn)
 
 }  // namespace
 
-CpuBackend::CpuBackend(uint32_t capacity, uint32_t threadCount) : pool_(threadCount), cap_(capacity) {
-    pos_.resize(cap_); vel_.resize(cap_); acc_.resize(cap_);
+constexpr uint32_t kNoContact = 0xFFFFFFFFu;
+constexpr uint32_t kWallKey = 0xFFFF0000u;  // + wall index: 0-5 the domain faces, 6+ the colliders
+
+CpuBackend::CpuBackend(uint32_t capacity, uint32_t threadCount, uint32_t maxContactsPerGrain)
+    : pool_(threadCount), cap_(capacity), maxContacts_(maxContactsPerGrain) {
+    pos_.resize(cap_); vel_.resize(cap_); acc_.resize(cap_); omega_.resize(cap_); torque_.resize(cap_);
+    const size_t slots = size_t(cap_) * maxContacts_;
+    contactKey_.assign(slots, kNoContact);
+    contactKeyScratch_.resize(slots);
+    contactXi_.resize(slots);
+    contactXiScratch_.resize(slots);
+    contactRoll_.resize(slots);
+    contactRollScratch_.resize(slots);
     wet_.resize(cap_); radius_.resize(cap_); density_.resize(cap_); pressure_.resize(cap_);
     phase_.resize(cap_); id_.resize(cap_);
     cell_.resize(cap_); perm_.resize(cap_);
@@ -100,8 +117,8 @@ CpuBackend::CpuBackend(uint32_t capacity, uint32_t threadCount) : pool_(threadCo
 
 uint32_t CpuBackend::bytesPerParticle() const {
     // Every per-particle array above, scratch included.
-    return uint32_t(4 * sizeof(F4) + 5 * sizeof(float) + (11 + kMaxListed) * sizeof(uint32_t) + sizeof(uint64_t) +
-                    4 * sizeof(uint8_t));
+    return uint32_t(6 * sizeof(F4) + 5 * sizeof(float) + (11 + kMaxListed) * sizeof(uint32_t) + sizeof(uint64_t) +
+                    4 * sizeof(uint8_t) + 2 * maxContacts_ * (sizeof(uint32_t) + 2 * sizeof(F4)));
 }
 
 uint64_t CpuBackend::bytesAllocated() const {
@@ -115,6 +132,9 @@ void CpuBackend::append(const NewParticles& in, const SimConstants& c) {
         pos_[i] = F4{in.positions[3 * a], in.positions[3 * a + 1], in.positions[3 * a + 2], 0.0f};
         vel_[i] = F4{in.velocities[3 * a], in.velocities[3 * a + 1], in.velocities[3 * a + 2], 0.0f};
         acc_[i] = F4{0, 0, 0, 0};
+        omega_[i] = F4{0, 0, 0, 0};
+        torque_[i] = F4{0, 0, 0, 0};
+        std::fill_n(&contactKey_[size_t(i) * maxContacts_], maxContacts_, kNoContact);
         water_[i] = toWaterUnits(in.wetness[a]);
         wet_[i] = fromWaterUnits(water_[i]);
         phase_[i] = in.phase[a];
@@ -137,6 +157,26 @@ void CpuBackend::permute(std::vector<T>& data, std::vector<T>& scratch) {
     data.swap(scratch);
 }
 
+// Moves each grain's contact slots with it (phase_ is already in the new order). Only the slots in
+// use travel, plus the end marker; fluid particles have none.
+void CpuBackend::permuteContacts() {
+    const uint32_t K = maxContacts_;
+    pool_.parallelFor(n_, [&](uint32_t b, uint32_t e) {
+        for (uint32_t k = b; k < e; ++k) {
+            if (phase_[k] != SW_PHASE_SAND) continue;
+            const size_t from = size_t(perm_[k]) * K, to = size_t(k) * K;
+            uint32_t used = 0;
+            while (used < K && contactKey_[from + used] != kNoContact) ++used;
+            std::copy_n(&contactKey_[from], std::min(used + 1, K), &contactKeyScratch_[to]);
+            std::copy_n(&contactXi_[from], used, &contactXiScratch_[to]);
+            std::copy_n(&contactRoll_[from], used, &contactRollScratch_[to]);
+        }
+    });
+    contactKey_.swap(contactKeyScratch_);
+    contactXi_.swap(contactXiScratch_);
+    contactRoll_.swap(contactRollScratch_);
+}
+
 void CpuBackend::buildGrid(const SimConstants& c) {
     const uint32_t nx = c.gridDims[0], ny = c.gridDims[1], nz = c.gridDims[2];
     const size_t cells = size_t(nx) * ny * nz;
@@ -147,9 +187,9 @@ void CpuBackend::buildGrid(const SimConstants& c) {
     pool_.parallelFor(n_, [&](uint32_t b, uint32_t e) {
         for (uint32_t i = b; i < e; ++i) {
             const F4& x = pos_[i];
-            const uint32_t cx = axisCell(x.x, c.domainMin.x(), c.h, nx);
-            const uint32_t cy = axisCell(x.y, c.domainMin.y(), c.h, ny);
-            const uint32_t cz = axisCell(x.z, c.domainMin.z(), c.h, nz);
+            const uint32_t cx = axisCell(x.x, c.domainMin.x(), c.cellSize, nx);
+            const uint32_t cy = axisCell(x.y, c.domainMin.y(), c.cellSize, ny);
+            const uint32_t cz = axisCell(x.z, c.domainMin.z(), c.cellSize, nz);
             cell_[i] = cx + nx * (cy + ny * cz);
         }
     });
@@ -167,6 +207,10 @@ void CpuBackend::buildGrid(const SimConstants& c) {
     permute(phase_, scratchB_);
     permute(id_, scratchU_);
     permute(cell_, scratchU_);
+    if (c.model == SW_MODEL_STATIC) {
+        permute(omega_, scratch4_);
+        permuteContacts();
+    }
     // Neighbour lists, valid until integrate moves the particles.
     pool_.parallelFor(n_, [&](uint32_t b, uint32_t e) {
         for (uint32_t i = b; i < e; ++i) {
@@ -207,7 +251,7 @@ void CpuBackend::scanCells(uint32_t i, const SimConstants& c, Fn&& fn) const {
     // is symmetric in i and j, and fn gets d and r2 from the same formula as forNeighbours.
     using Vec4Map = Eigen::Map<const Eigen::Vector4f, Eigen::Aligned16>;
     const Eigen::Vector4f xi4 = Vec4Map(&pos_[i].x);
-    const float h2 = c.kernels.h2;
+    const float h2 = c.cellSize * c.cellSize;
     const int x0 = std::max(cx - 1, 0), x1 = std::min(cx + 1, int(nx) - 1);
     for (int z = std::max(cz - 1, 0); z <= std::min(cz + 1, int(nz) - 1); ++z)
         for (int y = std::max(cy - 1, 0); y <= std::min(cy + 1, int(ny) - 1); ++y) {
@@ -265,6 +309,8 @@ void CpuBackend::forces(const SimConstants& c) {
                     }
                 });
                 store(acc_[i], f / c.fluidMass + c.gravity);
+            } else if (c.model == SW_MODEL_STATIC) {
+                grainForcesStatic(i, c);
             } else {
                 const float wi = wet_[i], ri = radius_[i];
                 const uint32_t idI = id_[i];
@@ -287,6 +333,140 @@ void CpuBackend::forces(const SimConstants& c) {
             }
         }
     });
+}
+
+void CpuBackend::grainForcesStatic(uint32_t i, const SimConstants& c) {
+    const swModelParams& p = c.p;
+    const uint32_t K = maxContacts_;
+    const Vec3 xi = v3(pos_[i]), vi = v3(vel_[i]), wi3 = v3(omega_[i]);
+    const float wi = wet_[i], ri = radius_[i];
+    const float inertia = 0.4f * c.grainMass * c.R * c.R;  // solid sphere, base radius
+    uint32_t* keys = &contactKey_[size_t(i) * K];
+    F4* springs = &contactXi_[size_t(i) * K];
+    F4* rolls = &contactRoll_[size_t(i) * K];
+    uint32_t oldKeys[64];
+    Vec3 oldSprings[64], oldRolls[64];
+    uint32_t oldCount = 0;
+    for (; oldCount < K && keys[oldCount] != kNoContact; ++oldCount) {
+        oldKeys[oldCount] = keys[oldCount];
+        oldSprings[oldCount] = v3(springs[oldCount]);
+        oldRolls[oldCount] = v3(rolls[oldCount]);
+    }
+    uint32_t kept = 0;
+    bool overflow = false;
+    auto history = [&](uint32_t key, Vec3& spring, Vec3& roll) {
+        for (uint32_t k = 0; k < oldCount; ++k)
+            if (oldKeys[k] == key) { spring = oldSprings[k]; roll = oldRolls[k]; return; }
+        spring = roll = Vec3::Zero();
+    };
+    auto remember = [&](uint32_t key, const Vec3& spring, const Vec3& roll) {
+        if (kept == K) { overflow = true; return; }
+        keys[kept] = key;
+        store(springs[kept], spring);
+        store(rolls[kept], roll);
+        ++kept;
+    };
+    // Turns a spring from the last substep onto the current contact plane, keeping its length.
+    auto ontoPlane = [](Vec3 v, const Vec3& n) {
+        const float len = v.norm();
+        v -= v.dot(n) * n;
+        const float projected = v.norm();
+        if (projected > 0.0f) v *= len / projected;
+        return v;
+    };
+    Vec3 f = Vec3::Zero(), torque = Vec3::Zero();
+    // One contact: n from the partner to i, overlap > 0, partner velocity/spin/radius (rj = 0 and
+    // inertia ratio for a wall), cohesion force already chosen. Written so that swapping i and j
+    // negates the force and the spring exactly.
+    // Overwet contacts are lubricated: friction falls by `lubrication` times how far the mean
+    // wetness has passed w_threshold on the way to w_max.
+    const float overwetSpan = std::max(1e-6f, p.w_max - p.w_threshold);
+    auto contact = [&](uint32_t key, const Vec3& n, float overlap, const Vec3& vj, const Vec3& wj, float rj,
+                       float wetSum, float meanWet, float cohesion, float reducedInertia) {
+        const float wetFactor = 1.0f + wetSum;
+        const float slick = 1.0f - p.lubrication * std::clamp((meanWet - p.w_threshold) / overwetSpan, 0.0f, 1.0f);
+        const Vec3 vrel = vi - vj;
+        const float vnm = vrel.dot(n);
+        const float normal = p.k_s * overlap - p.k_d * wetFactor * vnm;  // repulsive > 0
+        Vec3 force = (normal - cohesion) * n;
+        // Relative velocity of the touching surface points, spin included.
+        const Vec3 vc = vrel - (ri * wi3 + rj * wj).cross(n);
+        const Vec3 vt = vc - vc.dot(n) * n;
+        Vec3 spring, roll;
+        history(key, spring, roll);
+        spring = ontoPlane(spring, n) + vt * c.dt;
+        Vec3 ft = -p.k_st * spring - (p.k_d * wetFactor) * vt;
+        const float limit = p.mu_s * slick * (std::max(0.0f, normal) + cohesion);
+        const float ftn = ft.norm();
+        if (ftn > limit) {  // sliding: the force sits on the Coulomb limit, the spring follows it
+            ft *= limit / ftn;
+            spring = p.k_st > 0.0f ? Vec3(-ft / p.k_st) : Vec3::Zero();
+        }
+        force += ft;
+        torque += (-ri * n).cross(ft);
+        // Rolling resistance (elastic-plastic spring-dashpot, Ai et al. 2011): a rolling spring on the
+        // relative rolling angle, stiffness 2.25 k_s mu_r^2 r_eff^2, capped at mu_r r_eff (|F_n| + F_c).
+        if (p.mu_r > 0.0f) {
+            const float rEff = rj > 0.0f ? ri * rj / (ri + rj) : ri;
+            Vec3 spin = wi3 - wj;
+            spin -= spin.dot(n) * n;  // rolling only; twisting is left free
+            roll = ontoPlane(roll, n) + spin * c.dt;
+            const float kRoll = 2.25f * p.k_s * p.mu_r * p.mu_r * rEff * rEff;
+            const float damping = 2.0f * 0.3f * std::sqrt(reducedInertia * kRoll);
+            Vec3 moment = -kRoll * roll - damping * spin;
+            const float cap = p.mu_r * slick * rEff * (std::max(0.0f, normal) + cohesion);
+            const float mn = moment.norm();
+            if (mn > cap) {
+                moment *= cap / mn;
+                roll = -moment / kRoll;
+            }
+            torque += moment;
+        } else {
+            roll = Vec3::Zero();
+        }
+        remember(key, spring, roll);
+        f += force;
+    };
+    // Capillary cohesion: strongest at mean wetness w_c, none for dry pairs or at w_f and above.
+    auto cohesionStrength = [&](float wj) -> float {
+        if (!(wi > 0.0f && wj > 0.0f) || p.k_c <= 0.0f) return 0.0f;
+        const float mean = 0.5f * (wi + wj);
+        if (mean >= p.w_f) return 0.0f;
+        const float rise = std::min(1.0f, mean / p.w_c);
+        const float fall = mean <= p.w_c ? 1.0f : (p.w_f - mean) / (p.w_f - p.w_c);
+        return p.k_c * rise * fall;
+    };
+    forNeighbours(i, c, [&](uint32_t j, const Vec3& d, float r2) {
+        const Vec3 vj = v3(vel_[j]);
+        if (phase_[j] == SW_PHASE_FLUID) {
+            if (r2 < c.kernels.h2) {
+                const float r = std::sqrt(r2);
+                f -= couplingOnFluid(c, -d, r, vj, vi, pressure_[j], c.fluidMass / density_[j]);
+            }
+            return;
+        }
+        const float rj = radius_[j], touch = ri + rj;
+        const float wj = wet_[j];
+        const float reach = touch + p.d_rupture;
+        if (!(r2 < reach * reach)) return;
+        const float r = std::sqrt(r2);
+        const Vec3 n = r > 1e-9f * c.h ? Vec3(d / r) : Vec3(id_[i] < id_[j] ? Vec3::UnitY() : Vec3(-Vec3::UnitY()));
+        const float strength = cohesionStrength(wj);
+        if (r < touch) {
+            contact(id_[j], n, touch - r, vj, v3(omega_[j]), rj, wi + wj, 0.5f * (wi + wj), strength, 0.5f * inertia);
+        } else if (strength > 0.0f && p.d_rupture > 0.0f) {  // a liquid bridge across the gap
+            f -= (strength * (1.0f - (r - touch) / p.d_rupture)) * n;
+        }
+    });
+    uint32_t wall = 0;
+    forWalls(c, xi, ri, [&](float dist, const Vec3& n, const Vec3& vs) {
+        (void)wall;
+        contact(kWallKey + wall, n, ri - dist, vs, Vec3::Zero(), 0.0f, wi, wi, 0.0f, inertia);
+    }, &wall);
+    for (uint32_t k = kept; k < K; ++k) keys[k] = kNoContact;
+    if (overflow) flags_.fetch_or(SW_FLAG_CONTACT_CAPACITY, std::memory_order_relaxed);
+    store(acc_[i], f / c.grainMass + c.gravity);
+    store(torque_[i], torque / inertia);  // angular acceleration
 }
 
 // ------------------------------------------------------------------ wetness transfer
@@ -434,6 +614,7 @@ void CpuBackend::integrate(const SimConstants& c) {
                 radius_[i] = rf;
             } else {
                 radius_[i] = c.R - c.p.k_r * wet_[i];
+                if (c.model == SW_MODEL_STATIC) store(omega_[i], v3(omega_[i]) + v3(torque_[i]) * dt);
             }
             for (int a = 0; a < 3; ++a) x[a] = std::clamp(x[a], c.domainMin[a], c.domainMax[a]);
             store(pos_[i], x);
@@ -454,6 +635,13 @@ void CpuBackend::compact(const SimConstants&) {
             wet_[out] = wet_[i]; water_[out] = water_[i]; radius_[out] = radius_[i];
             density_[out] = density_[i]; pressure_[out] = pressure_[i];
             phase_[out] = phase_[i]; id_[out] = id_[i]; cell_[out] = cell_[i];
+            omega_[out] = omega_[i]; torque_[out] = torque_[i];
+            if (phase_[i] == SW_PHASE_SAND) {  // only grains have contact slots
+                const size_t from = size_t(i) * maxContacts_, to = size_t(out) * maxContacts_;
+                std::copy_n(&contactKey_[from], maxContacts_, &contactKey_[to]);
+                std::copy_n(&contactXi_[from], maxContacts_, &contactXi_[to]);
+                std::copy_n(&contactRoll_[from], maxContacts_, &contactRoll_[to]);
+            }
         }
         dead_[out] = 0;
         ++out;
@@ -498,6 +686,7 @@ swBufferView CpuBackend::map(swBufferType type) {
         case SW_BUFFER_RADIUS: v.data = radius_.data(); v.stride = sizeof(float); break;
         case SW_BUFFER_PHASE: v.data = phase_.data(); v.stride = sizeof(uint8_t); break;
         case SW_BUFFER_IDS: v.data = id_.data(); v.stride = sizeof(uint32_t); break;
+        case SW_BUFFER_ANGULAR_VELOCITIES: v.data = omega_.data(); v.stride = sizeof(F4); break;
         default: break;
     }
     return v;

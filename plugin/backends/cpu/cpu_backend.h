@@ -14,7 +14,7 @@ struct alignas(16) F4 {
 
 class CpuBackend final : public Backend {
 public:
-    CpuBackend(uint32_t capacity, uint32_t threadCount);
+    CpuBackend(uint32_t capacity, uint32_t threadCount, uint32_t maxContactsPerGrain);
 
     const char* name() const override { return "cpu"; }
     uint32_t count() const override { return n_; }
@@ -46,13 +46,15 @@ private:
     void scanCells(uint32_t i, const SimConstants& c, Fn&& fn) const;
     template <class T>
     void permute(std::vector<T>& data, std::vector<T>& scratch);
+    void permuteContacts();
+    void grainForcesStatic(uint32_t i, const SimConstants& c);
     template <class IsGiver, class IsPair, class GiveUnits>
     void transferWater(const SimConstants& c, IsGiver&& isGiver, IsPair&& isPair, GiveUnits&& giveUnits);
 
     ThreadPool pool_;
     uint32_t cap_ = 0, n_ = 0;
     // Particle state, sorted by grid cell after buildGrid.
-    std::vector<F4> pos_, vel_, acc_;
+    std::vector<F4> pos_, vel_, acc_, omega_, torque_;
     std::vector<float> wet_, radius_, density_, pressure_;
     std::vector<uint8_t> phase_;
     std::vector<uint32_t> id_;
@@ -70,6 +72,13 @@ private:
         water_[i] = units;
         wet_[i] = fromWaterUnits(units);
     }
+    // Static model: per grain, maxContacts_ slots of (partner key, tangential spring, rolling
+    // spring), kept across substeps and re-sorts; a partner key is the partner's stable id, or
+    // kWallKey + wall index.
+    uint32_t maxContacts_ = 0;
+    std::vector<uint32_t> contactKey_, contactKeyScratch_;
+    std::vector<F4> contactXi_, contactXiScratch_;      // tangential spring displacement, m
+    std::vector<F4> contactRoll_, contactRollScratch_;  // rolling spring angle, rad
     // Scratch for reordering.
     std::vector<F4> scratch4_;
     std::vector<float> scratchF_;
