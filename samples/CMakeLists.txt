@@ -5,7 +5,8 @@ set(SANDWATER_SAMPLE_SCENES
   faucet_on_sand      # Fig. 6, the README's main job
   three_columns       # Fig. 7
   shovel              # Fig. 8
-  water_on_sand_bed)  # Fig. 9
+  water_on_sand_bed   # Fig. 9
+  sandcastle)         # issue 3: a wet sandcastle stands, then a wave washes it away
 
 set(SANDWATER_SAMPLE_WARNINGS)
 if(CMAKE_C_COMPILER_ID MATCHES "GNU|Clang")
@@ -31,11 +32,19 @@ if(UNIX)
 endif()
 
 # Each scene also runs as a short smoke test: a few frames, and the sample's own checks (finite state,
-# water conserved) decide its exit status.
+# water conserved) decide its exit status. A scene's own smoke arguments go in SANDWATER_SMOKE_ARGS_<scene>:
+# the sandcastle's wave comes after two frames instead of 10 s, so the three frames see it.
+set(SANDWATER_SMOKE_ARGS_sandcastle --stand 0.03)
 if(SANDWATER_BUILD_TESTS)
   foreach(scene IN LISTS SANDWATER_SAMPLE_SCENES)
-    add_test(NAME sample_${scene} COMMAND ${scene} --frames 3)
+    add_test(NAME sample_${scene} COMMAND ${scene} --frames 3 ${SANDWATER_SMOKE_ARGS_${scene}})
     set_tests_properties(sample_${scene} PROPERTIES TIMEOUT 120 LABELS samples
+                         FAIL_REGULAR_EXPRESSION "NOT conserved|error:")
+  endforeach()
+  # Fig. 7 under both granular models, whatever the library's default is.
+  foreach(model IN ITEMS paper static)
+    add_test(NAME sample_three_columns_${model} COMMAND three_columns --frames 3 --model ${model})
+    set_tests_properties(sample_three_columns_${model} PROPERTIES TIMEOUT 120 LABELS samples
                          FAIL_REGULAR_EXPRESSION "NOT conserved|error:")
   endforeach()
 endif()

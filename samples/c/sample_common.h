@@ -8,7 +8,9 @@
  *   --every N     print every Nth frame (default 1)
  *   --dt S        frame length in seconds (default 1/60)
  *   --backend B   auto, cpu or gl
+ *   --model M     granular model: default (the library's), paper or static
  *   --help
+ * A scene may take options of its own (sample_parse_extra).
  * A sample exits 1 if an API call fails, a number goes non-finite, or water is not conserved.
  */
 #ifndef SANDWATER_SAMPLE_COMMON_H
@@ -34,7 +36,12 @@ typedef struct SampleOptions {
     int every;
     float dt;
     swBackend backend;
+    swModel model;    /* SW_MODEL_DEFAULT unless --model */
+    int framesGiven;  /* 1 if --frames was on the command line */
 } SampleOptions;
+
+/* Takes a scene's own option argv[*i] (and its value, advancing *i); returns 0 if it is not one. */
+typedef int (*SampleOptionFn)(int argc, char** argv, int* i, void* user);
 
 static inline swVec3 sample_vec3(float x, float y, float z)
 {
@@ -62,7 +69,7 @@ static inline void sample_check(swResult r, const char* what)
 }
 #define SAMPLE_CHECK(call) sample_check((call), #call)
 
-static inline void sample_usage(const char* prog, const char* about, int defaultFrames)
+static inline void sample_usage(const char* prog, const char* about, int defaultFrames, const char* extraUsage)
 {
     printf("%s: %s\n\n"
            "options:\n"
@@ -71,8 +78,32 @@ static inline void sample_usage(const char* prog, const char* about, int default
            "  --full        the paper's particle counts (slow on a small machine)\n"
            "  --every N     print every Nth frame (default 1)\n"
            "  --dt S        frame length in seconds (default 1/60)\n"
-           "  --backend B   auto, cpu or gl (default auto)\n",
-           prog, about, defaultFrames);
+           "  --backend B   auto, cpu or gl (default auto)\n"
+           "  --model M     granular model: default (the library's), paper or static (default default)\n%s",
+           prog, about, defaultFrames, extraUsage ? extraUsage : "");
+}
+
+/* The value of a float option in [lo, hi]; exits 2 if it is missing or malformed. */
+static inline float sample_float_arg(int argc, char** argv, int* i, const char* name, float lo, float hi)
+{
+    char* end = NULL;
+    double v;
+    if (*i + 1 >= argc) {
+        fprintf(stderr, "error: %s needs a value\n", name);
+        exit(2);
+    }
+    v = strtod(argv[++*i], &end);
+    if (!end || *end != '\0' || !(v >= lo && v <= hi)) {
+        fprintf(stderr, "error: %s wants a number in [%g, %g], not \"%s\"\n", name, (double)lo, (double)hi, argv[*i]);
+        exit(2);
+    }
+    return (float)v;
+}
+
+/* The model's name as the samples print it. */
+static inline const char* sample_model_name(swModel m)
+{
+    return m == SW_MODEL_PAPER ? "paper" : m == SW_MODEL_STATIC ? "static" : "default";
 }
 
 static inline int sample_int_arg(int argc, char** argv, int* i, const char* name)
@@ -91,11 +122,16 @@ static inline int sample_int_arg(int argc, char** argv, int* i, const char* name
     return (int)v;
 }
 
-static inline SampleOptions sample_parse(int argc, char** argv, const char* about, int defaultFrames)
+/* Parses the common options and, through `extra` (may be NULL), the scene's own; `extraUsage` (may be
+ * NULL) is their help text, one "  --name V   ..." line each. */
+static inline SampleOptions sample_parse_extra(int argc, char** argv, const char* about, int defaultFrames,
+                                               const char* extraUsage, SampleOptionFn extra, void* user)
 {
     SampleOptions o;
     int i;
     o.frames = defaultFrames;
+    o.framesGiven = 0;
+    o.model = SW_MODEL_DEFAULT;
     o.threads = 0;
     o.full = 0;
     o.every = 1;
@@ -105,6 +141,7 @@ static inline SampleOptions sample_parse(int argc, char** argv, const char* abou
         const char* a = argv[i];
         if (strcmp(a, "--frames") == 0) {
             o.frames = sample_int_arg(argc, argv, &i, a);
+            o.framesGiven = 1;
         } else if (strcmp(a, "--threads") == 0) {
             o.threads = sample_int_arg(argc, argv, &i, a);
         } else if (strcmp(a, "--every") == 0) {
@@ -127,9 +164,20 @@ static inline SampleOptions sample_parse(int argc, char** argv, const char* abou
                 fprintf(stderr, "error: unknown backend \"%s\" (auto, cpu, gl)\n", b);
                 exit(2);
             }
+        } else if (strcmp(a, "--model") == 0 && i + 1 < argc) {
+            const char* m = argv[++i];
+            if (strcmp(m, "default") == 0) o.model = SW_MODEL_DEFAULT;
+            else if (strcmp(m, "paper") == 0) o.model = SW_MODEL_PAPER;
+            else if (strcmp(m, "static") == 0) o.model = SW_MODEL_STATIC;
+            else {
+                fprintf(stderr, "error: unknown model \"%s\" (default, paper, static)\n", m);
+                exit(2);
+            }
         } else if (strcmp(a, "--help") == 0 || strcmp(a, "-h") == 0) {
-            sample_usage(argv[0], about, defaultFrames);
+            sample_usage(argv[0], about, defaultFrames, extraUsage);
             exit(0);
+        } else if (extra && extra(argc, argv, &i, user)) {
+            /* the scene's own option */
         } else {
             fprintf(stderr, "error: unknown option \"%s\" (try --help)\n", a);
             exit(2);
@@ -138,11 +186,17 @@ static inline SampleOptions sample_parse(int argc, char** argv, const char* abou
     return o;
 }
 
+static inline SampleOptions sample_parse(int argc, char** argv, const char* about, int defaultFrames)
+{
+    return sample_parse_extra(argc, argv, about, defaultFrames, NULL, NULL, NULL);
+}
+
 /* A world def with the options applied: R = 0.01 m, the given domain, room for maxParticles. */
 static inline swWorldDef sample_world_def(const SampleOptions* o, swVec3 domainMax, uint32_t maxParticles)
 {
     swWorldDef def = swDefaultWorldDef();
     def.backend = o->backend;
+    def.model = o->model;
     def.threadCount = (uint32_t)o->threads;
     def.domainMin = sample_vec3(0.0f, 0.0f, 0.0f);
     def.domainMax = domainMax;
@@ -176,13 +230,18 @@ static inline swWorldInfo sample_info(swWorldId w)
     return info;
 }
 
-/* Grains on a slightly loose lattice (spacing 2.1 R) with a small random jitter, filling [lo, hi]: unlike
- * swWorld_AddSandBox's exact stacking, a jittered column cannot stand as a perfect lattice, so it
- * collapses as real sand does. Deterministic for a given seed. Returns the number added. */
-static inline uint32_t sample_add_jittered_sand(swWorldId w, swVec3 lo, swVec3 hi, float wetness, uint32_t seed)
+/* Whether a lattice site (x, y, z) belongs to a shape; see sample_add_jittered_shape. */
+typedef int (*SampleInsideFn)(float x, float y, float z, const void* user);
+
+/* Grains on a lattice of the given spacing over [lo, hi] (sites half a spacing inside lo, x fastest,
+ * then y, then z), keeping the sites `inside` accepts (NULL: all), each moved by a small random jitter
+ * of up to +-0.04 R per axis: unlike swWorld_AddSandBox's exact stacking, a jittered lattice is not a
+ * perfect crystal, so it settles and fails as real sand does. Deterministic for a given seed (three
+ * draws of one LCG per kept grain; samples/python/sample_common.py uses the same). Returns the count. */
+static inline uint32_t sample_add_jittered_shape(swWorldId w, swVec3 lo, swVec3 hi, float s, SampleInsideFn inside,
+                                                 const void* user, float wetness, uint32_t seed)
 {
     const float R = sample_info(w).particleRadius;
-    const float s = 2.1f * R;
     const int nx = (int)((hi.x - lo.x) / s), ny = (int)((hi.y - lo.y) / s), nz = (int)((hi.z - lo.z) / s);
     const size_t n = nx > 0 && ny > 0 && nz > 0 ? (size_t)nx * ny * nz : 0;
     float* pos = (float*)malloc(3 * n * sizeof(float) + 1);
@@ -191,29 +250,44 @@ static inline uint32_t sample_add_jittered_sand(swWorldId w, swVec3 lo, swVec3 h
     size_t k = 0;
     int i, j, l;
     swParticlesDef d = swDefaultParticlesDef();
+    if (!pos || !wet) {
+        fprintf(stderr, "error: out of memory for %lu grains\n", (unsigned long)n);
+        exit(1);
+    }
     for (l = 0; l < nz; ++l)
         for (j = 0; j < ny; ++j)
             for (i = 0; i < nx; ++i) {
+                const float x = lo.x + ((float)i + 0.5f) * s, y = lo.y + ((float)j + 0.5f) * s,
+                            z = lo.z + ((float)l + 0.5f) * s;
                 float jitter[3];
                 int a;
+                if (inside && !inside(x, y, z, user)) continue;
                 for (a = 0; a < 3; ++a) {
                     state = state * 1664525u + 1013904223u;
                     jitter[a] = ((float)(state >> 8) / 16777216.0f - 0.5f) * 0.08f * R;
                 }
-                pos[3 * k + 0] = lo.x + ((float)i + 0.5f) * s + jitter[0];
-                pos[3 * k + 1] = lo.y + ((float)j + 0.5f) * s + jitter[1];
-                pos[3 * k + 2] = lo.z + ((float)l + 0.5f) * s + jitter[2];
+                pos[3 * k + 0] = x + jitter[0];
+                pos[3 * k + 1] = y + jitter[1];
+                pos[3 * k + 2] = z + jitter[2];
                 wet[k] = wetness;
                 ++k;
             }
     d.phase = SW_PHASE_SAND;
-    d.count = (uint32_t)n;
+    d.count = (uint32_t)k;
     d.positions = pos;
     d.wetness = wet;
-    if (n) SAMPLE_CHECK(swWorld_AddParticles(w, &d, &added));
+    if (k) SAMPLE_CHECK(swWorld_AddParticles(w, &d, &added));
     free(pos);
     free(wet);
     return added;
+}
+
+/* Grains on a slightly loose lattice (spacing 2.1 R) with a small random jitter, filling [lo, hi]: unlike
+ * swWorld_AddSandBox's exact stacking, a jittered column cannot stand as a perfect lattice, so it
+ * collapses as real sand does. Deterministic for a given seed. Returns the number added. */
+static inline uint32_t sample_add_jittered_sand(swWorldId w, swVec3 lo, swVec3 hi, float wetness, uint32_t seed)
+{
+    return sample_add_jittered_shape(w, lo, hi, 2.1f * sample_info(w).particleRadius, NULL, NULL, wetness, seed);
 }
 
 /* ---------------------------------------------------------------- reading the buffers */
@@ -292,10 +366,11 @@ static inline void sample_print_header(const char* scene, const char* shows, swW
     const swStats st = sample_stats(w);
     printf("scene: %s\n", scene);
     printf("  %s\n", shows);
-    printf("  %u grains + %u fluid particles (capacity %u), R = %.3g m, backend %s, %u threads, "
+    printf("  %u grains + %u fluid particles (capacity %u), R = %.3g m, backend %s, model %s, %u threads, "
            "substep %.3g ms, %d frames of %.4g s%s\n",
            (unsigned)st.sandCount, (unsigned)st.fluidCount, (unsigned)info.maxParticles, (double)info.particleRadius,
-           info.backendName, (unsigned)info.threadCount, (double)st.substepDt * 1e3, o->frames, (double)o->dt,
+           info.backendName, sample_model_name(info.model), (unsigned)info.threadCount, (double)st.substepDt * 1e3,
+           o->frames, (double)o->dt,
            o->full ? " (paper size)" : "");
 }
 
@@ -357,9 +432,10 @@ static inline int sample_print_summary(swWorldId w, int frames, double totalMs, 
     printf("  last frame    ");
     for (p = 0; p < SW_PASS_COUNT; ++p) printf("%s %.2f ms%s", swPassName(p), (double)s.passMs[p], p + 1 < SW_PASS_COUNT ? ", " : "\n");
     if (s.flags) {
-        printf("  flags        %s%s%s\n", (s.flags & SW_FLAG_PARTICLE_CAPACITY) ? " particle-capacity" : "",
+        printf("  flags        %s%s%s%s\n", (s.flags & SW_FLAG_PARTICLE_CAPACITY) ? " particle-capacity" : "",
                (s.flags & SW_FLAG_EMITTER_SATURATED) ? " emitter-saturated" : "",
-               (s.flags & SW_FLAG_SPEED_CLAMPED) ? " speed-clamped" : "");
+               (s.flags & SW_FLAG_SPEED_CLAMPED) ? " speed-clamped" : "",
+               (s.flags & SW_FLAG_CONTACT_CAPACITY) ? " contact-capacity" : "");
     }
     return healthy ? 0 : 1;
 }

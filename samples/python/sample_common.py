@@ -8,7 +8,8 @@ Every sample takes:
   --every N     print every Nth frame (default 1)
   --dt S        frame length in seconds (default 1/60)
   --backend B   auto, cpu or gl
-A sample exits 1 if a number goes non-finite or water is not conserved (an API error raises).
+  --model M     granular model: default (the library's), paper or static
+A scene may add options of its own (parse's extra). A sample exits 1 if a number goes non-finite or water is not conserved (an API error raises).
 """
 
 import argparse
@@ -23,15 +24,27 @@ import sandwater as sw
 WATER_TOLERANCE = 1e-4  # relative; the C samples use the same
 
 
-def parse(argv, about, default_frames):
+MODELS = ("default", "paper", "static")
+
+
+def parse(argv, about, default_frames, extra=None):
+    """The common options; extra(parser) (may be None) adds the scene's own. options.frames_given
+    says whether --frames was on the command line."""
     parser = argparse.ArgumentParser(description=about)
-    parser.add_argument("--frames", type=int, default=default_frames, help=f"frames to simulate (default {default_frames})")
+    parser.add_argument("--frames", type=int, default=None, help=f"frames to simulate (default {default_frames})")
     parser.add_argument("--threads", type=int, default=0, help="worker threads, 0 = all cores (default 0)")
     parser.add_argument("--full", action="store_true", help="the paper's particle counts (slow on a small machine)")
     parser.add_argument("--every", type=int, default=1, help="print every Nth frame (default 1)")
     parser.add_argument("--dt", type=float, default=1 / 60, help="frame length in seconds (default 1/60)")
     parser.add_argument("--backend", choices=("auto", "cpu", "gl"), default="auto", help="default auto")
+    parser.add_argument("--model", choices=MODELS, default="default",
+                        help="granular model: default (the library's), paper or static (default default)")
+    if extra:
+        extra(parser)
     options = parser.parse_args(argv)
+    options.frames_given = options.frames is not None
+    if not options.frames_given:
+        options.frames = default_frames
     if options.frames < 0 or options.threads < 0:
         parser.error("--frames and --threads want non-negative integers")
     if not 0 < options.dt <= 1:
@@ -43,7 +56,12 @@ def parse(argv, about, default_frames):
 def make_world(options, domain_max, max_particles):
     """R = 0.01 m, the domain [0, domain_max], room for max_particles, the options applied."""
     return sw.World(backend=options.backend, threads=options.threads, domain_min=(0, 0, 0),
-                    domain_max=domain_max, max_particles=max_particles)
+                    domain_max=domain_max, max_particles=max_particles, model=model_arg(options.model))
+
+
+def model_arg(name):
+    """The World(model=...) value of a --model choice: None for the library's default."""
+    return None if name in (None, "default") else name
 
 
 def add_jittered_sand(w, lo, hi, wetness, seed):
@@ -67,6 +85,41 @@ def add_jittered_sand(w, lo, hi, wetness, seed):
     lattice = np.stack([lo[0] + (i.ravel() + 0.5) * s, lo[1] + (j.ravel() + 0.5) * s, lo[2] + (l.ravel() + 0.5) * s], 1)
     positions = lattice + jitter.reshape(n, 3)
     return w.add_particles(positions, phase=sw.SAND, wetness=np.full(n, wetness))
+
+
+def _lcg_jitter(seed, count, R):
+    """(count, 3) jitter of up to +-0.04 R per axis, float32: the C samples' LCG, three draws per grain."""
+    state = (seed * 747796405 + 2891336453) & 0xFFFFFFFF
+    draws = np.empty(3 * count, dtype=np.uint32)
+    for k in range(3 * count):
+        state = (state * 1664525 + 1013904223) & 0xFFFFFFFF
+        draws[k] = state
+    f = np.float32
+    return (((draws >> 8).astype(f) / f(16777216.0) - f(0.5)) * f(0.08) * f(R)).reshape(count, 3)
+
+
+def add_jittered_shape(w, lo, hi, spacing, inside, wetness, seed):
+    """Grains on a lattice of the given spacing over [lo, hi] (sites half a spacing inside lo, x fastest,
+    then y, then z), keeping the sites inside(x, y, z) accepts (float32 arrays in, boolean array out;
+    None: all), each moved by a jitter of up to +-0.04 R per axis. The same lattice, float32 arithmetic
+    and generator as sample_add_jittered_shape in the C samples. Returns the count."""
+    f = np.float32
+    R = w.info["particle_radius"]
+    s = f(spacing)
+    nx, ny, nz = (int((f(b) - f(a)) / s) for a, b in zip(lo, hi))
+    if min(nx, ny, nz) <= 0:
+        return 0
+    l, j, i = np.meshgrid(np.arange(nz, dtype=f), np.arange(ny, dtype=f), np.arange(nx, dtype=f), indexing="ij")
+    x = f(lo[0]) + (i.ravel() + f(0.5)) * s
+    y = f(lo[1]) + (j.ravel() + f(0.5)) * s
+    z = f(lo[2]) + (l.ravel() + f(0.5)) * s
+    keep = np.ones(x.shape, bool) if inside is None else np.asarray(inside(x, y, z), bool)
+    sites = np.stack([x[keep], y[keep], z[keep]], 1)
+    n = len(sites)
+    if n == 0:
+        return 0
+    positions = sites + _lcg_jitter(seed, n, R)
+    return w.add_particles(positions, phase=sw.SAND, wetness=np.full(n, wetness, dtype=f))
 
 
 @dataclass
@@ -110,7 +163,8 @@ def print_header(scene, shows, w, options):
     print(f"scene: {scene}")
     print(f"  {shows}")
     print(f"  {s['sand']} grains + {s['fluid']} fluid particles (capacity {info['max_particles']}), "
-          f"R = {info['particle_radius']:.3g} m, backend {info['backend']}, {info['threads']} threads, "
+          f"R = {info['particle_radius']:.3g} m, backend {info['backend']}, model {info['model']}, "
+          f"{info['threads']} threads, "
           f"substep {s['substep_dt'] * 1e3:.3g} ms, {options.frames} frames of {options.dt:.4g} s"
           f"{' (paper size)' if options.full else ''}")
 

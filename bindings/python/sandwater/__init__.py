@@ -15,6 +15,7 @@ C API only. Bad arguments raise :class:`Error` (a ``ValueError``) with the libra
 """
 
 from ._core import (
+    FLAG_CONTACT_CAPACITY,
     FLAG_EMITTER_SATURATED,
     FLAG_PARTICLE_CAPACITY,
     FLAG_SPEED_CLAMPED,
@@ -34,6 +35,7 @@ from ._core import (
 __version__ = version
 
 __all__ = [
+    "FLAG_CONTACT_CAPACITY",
     "FLAG_EMITTER_SATURATED",
     "FLAG_PARTICLE_CAPACITY",
     "FLAG_SPEED_CLAMPED",

@@ -7,6 +7,7 @@ import numpy as np
 import numpy.typing as npt
 
 __all__ = [
+    "FLAG_CONTACT_CAPACITY",
     "FLAG_EMITTER_SATURATED",
     "FLAG_PARTICLE_CAPACITY",
     "FLAG_SPEED_CLAMPED",
@@ -32,6 +33,7 @@ SAND: int
 FLAG_PARTICLE_CAPACITY: int
 FLAG_EMITTER_SATURATED: int
 FLAG_SPEED_CLAMPED: int
+FLAG_CONTACT_CAPACITY: int
 PASSES: Tuple[str, ...]
 
 _Vec3 = Union[Sequence[float], npt.NDArray[np.floating[Any]]]
@@ -131,10 +133,15 @@ class World:
         threads: Optional[int] = None,
         seed: int = 0,
         model: Optional[str] = None,
+        max_contacts: int = 16,
         **model_params: float,
     ) -> None:
-        """backend: "auto", "cpu" or "gl"; model: None (the validated default) or "paper";
-        model_params: any parameter of param_info() by name, over default_params(particle_radius)."""
+        """backend: "auto", "cpu" or "gl"; model: None (the library's validated default), "static"
+        (static friction, rolling resistance and capillary cohesion: sand holds a shape) or "paper"
+        (the paper's equations only); info["model"] names the one in force. max_contacts: contact
+        history slots per grain for the static model, 1..64; a grain with more contacts raises
+        FLAG_CONTACT_CAPACITY. model_params: any parameter of param_info() by name, over
+        default_params(particle_radius)."""
     def close(self) -> None:
         """Destroys the world now; later calls on it raise Error."""
     @property
@@ -148,7 +155,7 @@ class World:
     ) -> None: ...
     @property
     def info(self) -> Dict[str, Any]:
-        """Fixed facts: backend, model, particle_radius, h, masses, domain, grid_cells, memory."""
+        """Fixed facts: backend, model ("paper" or "static"), particle_radius, h, masses, domain, grid_cells, memory."""
     @property
     def params(self) -> Dict[str, float]:
         """Every model parameter in force, plus the derived h, R, grain_mass, fluid_mass, grain_volume."""
@@ -210,6 +217,9 @@ class World:
     @property
     def velocities(self) -> npt.NDArray[np.float32]:
         """(N, 3) m/s; a read-only copy."""
+    @property
+    def angular_velocities(self) -> npt.NDArray[np.float32]:
+        """(N, 3) rad/s; zero under model "paper"; a read-only copy."""
     @property
     def wetness(self) -> npt.NDArray[np.float32]:
         """(N,) grain wetness, or the water a fluid particle carries; a read-only copy."""

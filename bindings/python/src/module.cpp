@@ -144,14 +144,17 @@ struct Named {
 };
 
 const Named kBackends[] = {{"auto", SW_BACKEND_AUTO}, {"cpu", SW_BACKEND_CPU}, {"gl", SW_BACKEND_GL}};
-const Named kModels[] = {{"default", SW_MODEL_DEFAULT}, {"paper", SW_MODEL_PAPER}};
+// model=None (or "default") is SW_MODEL_DEFAULT, which the library resolves; info["model"] names the
+// model in force, never "default" (name_of finds "paper" and "static" first).
+const Named kModels[] = {{"paper", SW_MODEL_PAPER}, {"static", SW_MODEL_STATIC}, {"default", SW_MODEL_DEFAULT}};
 const Named kShapes[] = {{"plane", SW_SHAPE_PLANE},
                          {"box", SW_SHAPE_BOX},
                          {"sphere", SW_SHAPE_SPHERE},
                          {"capsule", SW_SHAPE_CAPSULE}};
 const Named kFlags[] = {{"particle_capacity", SW_FLAG_PARTICLE_CAPACITY},
                         {"emitter_saturated", SW_FLAG_EMITTER_SATURATED},
-                        {"speed_clamped", SW_FLAG_SPEED_CLAMPED}};
+                        {"speed_clamped", SW_FLAG_SPEED_CLAMPED},
+                        {"contact_capacity", SW_FLAG_CONTACT_CAPACITY}};
 
 template <size_t N>
 int lookup(const Named (&table)[N], const std::string& text, const char* what) {
@@ -245,7 +248,7 @@ using WorldPtr = std::shared_ptr<World>;
 
 WorldPtr make_world(py::handle backend, py::handle particleRadius, py::handle domainMin, py::handle domainMax,
                     py::handle gravity, py::handle maxParticles, py::handle threads, py::handle seed,
-                    py::handle model, const py::kwargs& modelParams) {
+                    py::handle model, py::handle maxContacts, const py::kwargs& modelParams) {
     swWorldDef def = swDefaultWorldDef();
     def.backend = swBackend(lookup(kBackends, to_text(backend, "backend"), "backend"));
     def.model = model.is_none() ? SW_MODEL_DEFAULT : swModel(lookup(kModels, to_text(model, "model"), "model"));
@@ -256,6 +259,8 @@ WorldPtr make_world(py::handle backend, py::handle particleRadius, py::handle do
     def.maxParticles = uint32_t(to_int(maxParticles, "max_particles", 0, UINT32_MAX));
     def.threadCount = threads.is_none() ? 0u : uint32_t(to_int(threads, "threads", 0, UINT32_MAX));
     def.seed = uint64_t(to_int(seed, "seed", 0, std::numeric_limits<int64_t>::max()));
+    // The library checks the range (1..64); the binding only guards the uint32 conversion.
+    def.maxContactsPerGrain = uint32_t(to_int(maxContacts, "max_contacts", 0, UINT32_MAX));
     def.params = swDefaultModelParams(def.particleRadius);  // the radius-scaled defaults
     apply_params(def.params, modelParams, "World()");
     auto world = std::make_shared<World>();
@@ -628,6 +633,7 @@ PYBIND11_MODULE(_core, m) {
     m.attr("FLAG_PARTICLE_CAPACITY") = int(SW_FLAG_PARTICLE_CAPACITY);
     m.attr("FLAG_EMITTER_SATURATED") = int(SW_FLAG_EMITTER_SATURATED);
     m.attr("FLAG_SPEED_CLAMPED") = int(SW_FLAG_SPEED_CLAMPED);
+    m.attr("FLAG_CONTACT_CAPACITY") = int(SW_FLAG_CONTACT_CAPACITY);
     py::list passNames;
     for (uint32_t pass = 0; pass < SW_PASS_COUNT; ++pass) passNames.append(swPassName(pass));
     m.attr("PASSES") = py::tuple(passNames);
@@ -660,7 +666,7 @@ PYBIND11_MODULE(_core, m) {
         .def(py::init(&make_world), "backend"_a = "auto", "particle_radius"_a = 0.01,
              "domain_min"_a = py::make_tuple(0.0, 0.0, 0.0), "domain_max"_a = py::make_tuple(1.0, 1.0, 1.0),
              "gravity"_a = py::make_tuple(0.0, -9.81, 0.0), "max_particles"_a = 200000, "threads"_a = py::none(),
-             "seed"_a = 0, "model"_a = py::none())
+             "seed"_a = 0, "model"_a = py::none(), "max_contacts"_a = 16)
         .def("close", &close_world, "Destroys the world now; later calls on it raise sandwater.Error.")
         .def_property_readonly("closed", [](World& w) { return w.closed; })
         // For tests of the object's lifetime: the C handle, and whether the library still knows it.
@@ -701,6 +707,8 @@ PYBIND11_MODULE(_core, m) {
              })
         .def_property_readonly("positions", [](World& w) { return read_buffer<float>(w, SW_BUFFER_POSITIONS, 3); })
         .def_property_readonly("velocities", [](World& w) { return read_buffer<float>(w, SW_BUFFER_VELOCITIES, 3); })
+        .def_property_readonly("angular_velocities",
+                               [](World& w) { return read_buffer<float>(w, SW_BUFFER_ANGULAR_VELOCITIES, 3); })
         .def_property_readonly("wetness", [](World& w) { return read_buffer<float>(w, SW_BUFFER_WETNESS, 1); })
         .def_property_readonly("radius", [](World& w) { return read_buffer<float>(w, SW_BUFFER_RADIUS, 1); })
         .def_property_readonly("phase", [](World& w) { return read_buffer<uint8_t>(w, SW_BUFFER_PHASE, 1); })
