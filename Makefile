@@ -19,7 +19,7 @@ run: build
 	./build/release/samples/faucet_on_sand $(ARGS)
 
 test-c: build
-	ctest --preset release
+	ctest --preset release -j $(JOBS)
 
 test-python: deps
 	$(PY) -m pip install -q --disable-pip-version-check --no-build-isolation .
