@@ -174,7 +174,8 @@ SW_API uint32_t swGetParamCount(void);
 SW_API swResult swGetParamInfo(uint32_t index, swParamInfo* outInfo);
 /** Reads a parameter by name from a params struct. */
 SW_API swResult swModelParams_Get(const swModelParams* params, const char* name, float* outValue);
-/** Writes a parameter by name into a params struct (range is checked when the struct is used). */
+/** Writes a parameter by name into a params struct. NaN or infinity: SW_ERROR_NOT_FINITE; the range
+ *  is checked when the struct is used (swCreateWorld, swWorld_SetParams). */
 SW_API swResult swModelParams_Set(swModelParams* params, const char* name, float value);
 
 /* ---------------------------------------------------------------- world */
@@ -196,7 +197,9 @@ typedef struct swWorldDef {
 
 SW_API swWorldDef swDefaultWorldDef(void);
 
-/** Creates a world. On failure *outWorld is the null id. */
+/** Creates a world. On failure *outWorld is the null id. An inverted domain gives
+ *  SW_ERROR_INVALID_BOX, maxParticles outside [1, 2^26] SW_ERROR_OUT_OF_RANGE, a parameter set that
+ *  fails validation the code of its first bad value. */
 SW_API swResult swCreateWorld(const swWorldDef* def, swWorldId* outWorld);
 /** Destroys a world and everything in it. Its id (and its emitters' and colliders' ids) go stale. */
 SW_API swResult swDestroyWorld(swWorldId world);
@@ -281,7 +284,7 @@ SW_API swResult swWorld_CreateFaucet(swWorldId world, const swFaucetDef* def, sw
 SW_API swResult swDestroyEmitter(swEmitterId emitter);
 SW_API int swEmitter_IsValid(swEmitterId emitter);
 SW_API swResult swEmitter_SetEnabled(swEmitterId emitter, int enabled);
-/** Moves the nozzle and turns it. */
+/** Moves the nozzle and turns it. A zero direction gives SW_ERROR_INVALID_ARGUMENT. */
 SW_API swResult swEmitter_SetPose(swEmitterId emitter, swVec3 position, swVec3 direction);
 SW_API swResult swEmitter_SetRate(swEmitterId emitter, float speed, float rate);
 /** Current settings, and the number of particles it has emitted in all. */
@@ -303,7 +306,7 @@ typedef struct swColliderDef {
     uint32_t structSize;
     swShape shape;
     swVec3 position;         /**< m */
-    swQuat rotation;         /**< unit quaternion (normalised on use); default identity */
+    swQuat rotation;         /**< unit quaternion (normalised on use; zero: SW_ERROR_INVALID_ARGUMENT); default identity */
     swVec3 halfExtents;      /**< box, m, > 0 */
     float radius;            /**< sphere and capsule, m, > 0 */
     float halfHeight;        /**< capsule, m, >= 0 */
@@ -318,7 +321,7 @@ SW_API swResult swDestroyCollider(swColliderId collider);
 SW_API int swCollider_IsValid(swColliderId collider);
 /** Teleports the collider (its velocity is unchanged). */
 SW_API swResult swCollider_SetTransform(swColliderId collider, swVec3 position, swQuat rotation);
-/** Sets the velocities of a kinematic collider. */
+/** Sets the velocities of a kinematic collider; on a static one, SW_ERROR_INVALID_ARGUMENT. */
 SW_API swResult swCollider_SetVelocity(swColliderId collider, swVec3 linearVelocity, swVec3 angularVelocity);
 /** Current state (position and rotation move for kinematic colliders). */
 SW_API swResult swCollider_GetDef(swColliderId collider, swColliderDef* outDef);
