@@ -1,6 +1,38 @@
 #include "core/thread_pool.h"
 
+#if defined(__x86_64__) || defined(_M_X64) || defined(__i386__)
+#include <immintrin.h>
+#define SW_PAUSE() _mm_pause()
+#else
+#define SW_PAUSE() std::this_thread::yield()
+#endif
+
 namespace sw {
+namespace {
+
+constexpr int kPauseSpins = 512;  // short waits: a few microseconds of pause instructions
+constexpr int kYieldSpins = 128;  // then give the core away, up to tens of microseconds
+
+void chunk(uint32_t count, uint32_t parts, uint32_t index, uint32_t& begin, uint32_t& end) {
+    begin = uint32_t(uint64_t(count) * index / parts);
+    end = uint32_t(uint64_t(count) * (index + 1) / parts);
+}
+
+// Spins until done() holds or the spin budget runs out; returns done().
+template <class Done>
+bool spinUntil(Done&& done) {
+    for (int k = 0; k < kPauseSpins; ++k) {
+        if (done()) return true;
+        SW_PAUSE();
+    }
+    for (int k = 0; k < kYieldSpins; ++k) {
+        if (done()) return true;
+        std::this_thread::yield();
+    }
+    return done();
+}
+
+}  // namespace
 
 ThreadPool::ThreadPool(uint32_t threadCount) {
     if (threadCount == 0) {
@@ -13,17 +45,10 @@ ThreadPool::ThreadPool(uint32_t threadCount) {
 ThreadPool::~ThreadPool() {
     {
         std::lock_guard<std::mutex> lock(mutex_);
-        stop_ = true;
+        stop_.store(true);
     }
     wake_.notify_all();
     for (std::thread& t : workers_) t.join();
-}
-
-static void chunk(uint32_t count, uint32_t parts, uint32_t index, uint32_t& begin, uint32_t& end) {
-    const uint64_t b = uint64_t(count) * index / parts;
-    const uint64_t e = uint64_t(count) * (index + 1) / parts;
-    begin = uint32_t(b);
-    end = uint32_t(e);
 }
 
 void ThreadPool::parallelFor(uint32_t count, const std::function<void(uint32_t, uint32_t)>& fn) {
@@ -32,42 +57,41 @@ void ThreadPool::parallelFor(uint32_t count, const std::function<void(uint32_t, 
         if (count) fn(0, count);
         return;
     }
+    job_ = &fn;
+    jobCount_ = count;
+    pending_.store(parts - 1, std::memory_order_relaxed);
     {
+        // Under the lock, so that a worker about to block cannot miss the new generation.
         std::lock_guard<std::mutex> lock(mutex_);
-        job_ = &fn;
-        jobCount_ = count;
-        pending_ = parts - 1;
-        ++generation_;
+        generation_.fetch_add(1, std::memory_order_release);
     }
     wake_.notify_all();
     uint32_t b, e;
     chunk(count, parts, 0, b, e);
     fn(b, e);
-    std::unique_lock<std::mutex> lock(mutex_);
-    done_.wait(lock, [this] { return pending_ == 0; });
+    auto done = [this] { return pending_.load(std::memory_order_acquire) == 0; };
+    while (!spinUntil(done)) {
+    }
     job_ = nullptr;
+}
+
+bool ThreadPool::waitForJob(uint64_t seen) {
+    auto ready = [&] { return stop_.load(std::memory_order_relaxed) || generation_.load(std::memory_order_acquire) != seen; };
+    if (!spinUntil(ready)) {
+        std::unique_lock<std::mutex> lock(mutex_);
+        wake_.wait(lock, ready);
+    }
+    return !stop_.load(std::memory_order_relaxed);
 }
 
 void ThreadPool::workerLoop(uint32_t index) {
     uint64_t seen = 0;
-    for (;;) {
-        const std::function<void(uint32_t, uint32_t)>* job;
-        uint32_t count;
-        {
-            std::unique_lock<std::mutex> lock(mutex_);
-            wake_.wait(lock, [&] { return stop_ || generation_ != seen; });
-            if (stop_) return;
-            seen = generation_;
-            job = job_;
-            count = jobCount_;
-        }
+    while (waitForJob(seen)) {
+        seen = generation_.load(std::memory_order_acquire);
         uint32_t b, e;
-        chunk(count, threadCount(), index, b, e);
-        if (b < e) (*job)(b, e);
-        {
-            std::lock_guard<std::mutex> lock(mutex_);
-            if (--pending_ == 0) done_.notify_one();
-        }
+        chunk(jobCount_, threadCount(), index, b, e);
+        if (b < e) (*job_)(b, e);
+        pending_.fetch_sub(1, std::memory_order_acq_rel);
     }
 }
 

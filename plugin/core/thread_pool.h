@@ -1,8 +1,13 @@
 // A small fixed pool of worker threads for data-parallel loops. The range is cut into one
 // contiguous chunk per thread; since every pass computes each particle independently, the result
 // does not depend on the thread count.
+//
+// A substep runs some twenty loops back to back, so waking sleeping workers for each (tens of
+// microseconds) would cost as much as the work in small scenes: workers spin briefly (pausing,
+// then yielding the core) for the next loop before they block on a condition variable.
 #pragma once
 
+#include <atomic>
 #include <condition_variable>
 #include <cstdint>
 #include <functional>
@@ -26,15 +31,16 @@ public:
 
 private:
     void workerLoop(uint32_t index);
+    bool waitForJob(uint64_t seen);  // false when stopping
 
     std::vector<std::thread> workers_;
     std::mutex mutex_;
-    std::condition_variable wake_, done_;
-    const std::function<void(uint32_t, uint32_t)>* job_ = nullptr;
+    std::condition_variable wake_;
+    const std::function<void(uint32_t, uint32_t)>* job_ = nullptr;  // published by generation_
     uint32_t jobCount_ = 0;
-    uint64_t generation_ = 0;
-    uint32_t pending_ = 0;
-    bool stop_ = false;
+    std::atomic<uint64_t> generation_{0};
+    std::atomic<uint32_t> pending_{0};
+    std::atomic<bool> stop_{false};
 };
 
 }  // namespace sw
