@@ -28,3 +28,49 @@ endif()
 # Internal headers for white-box tests (kernels); not installed.
 add_library(sandwater_internal INTERFACE)
 target_include_directories(sandwater_internal INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
+
+# The gl backend's building blocks (headless EGL context, compute programs, prefix sum), built
+# where EGL is found and tested in tests/gl. Not wired into the backend factory yet.
+# GL entry points are loaded through eglGetProcAddress, so only libEGL is linked.
+option(SANDWATER_WITH_GL "Build the OpenGL 4.3 compute backend (needs EGL)" ON)
+set(SANDWATER_HAVE_GL OFF)
+if(SANDWATER_WITH_GL)
+  find_package(OpenGL COMPONENTS EGL)
+  if(OpenGL_EGL_FOUND AND TARGET OpenGL::EGL)
+    set(SANDWATER_HAVE_GL ON)
+    message(STATUS "sandwater: building the gl backend's building blocks with ${OPENGL_egl_LIBRARY}")
+  else()
+    message(STATUS "sandwater: EGL not found, building without the gl backend")
+  endif()
+else()
+  message(STATUS "sandwater: SANDWATER_WITH_GL is OFF, building without the gl backend")
+endif()
+set(SANDWATER_HAVE_GL ${SANDWATER_HAVE_GL} PARENT_SCOPE)
+
+if(SANDWATER_HAVE_GL)
+  set(gl_dir ${CMAKE_CURRENT_SOURCE_DIR}/backends/gl)
+  set(gl_shaders ${gl_dir}/shaders/scan_blocks.comp ${gl_dir}/shaders/scan_add_offsets.comp)
+  set(gl_generated ${CMAKE_CURRENT_BINARY_DIR}/generated/sandwater_gl_shaders.h)
+  string(REPLACE ";" "|" gl_shader_arg "${gl_shaders}")
+  add_custom_command(OUTPUT ${gl_generated}
+    COMMAND ${CMAKE_COMMAND} -DOUTPUT=${gl_generated} -DBINDINGS=${gl_dir}/shaders/bindings.h
+            -DSHADERS=${gl_shader_arg} -P ${gl_dir}/embed_shaders.cmake
+    DEPENDS ${gl_shaders} ${gl_dir}/shaders/bindings.h ${gl_dir}/embed_shaders.cmake
+    COMMENT "Embedding the gl backend's compute shaders" VERBATIM)
+
+  # An object library, for the sandwater library once the backend is wired (hidden symbols), and
+  # for the white-box tests in tests/gl now.
+  add_library(sandwater_gl OBJECT
+    backends/gl/gl_context.cpp
+    backends/gl/gl_compute.cpp
+    ${gl_generated})
+  target_include_directories(sandwater_gl PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)
+  target_link_libraries(sandwater_gl PUBLIC OpenGL::EGL)
+  set_target_properties(sandwater_gl PROPERTIES POSITION_INDEPENDENT_CODE ON
+    CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+  if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+    target_compile_options(sandwater_gl PRIVATE -Wall -Wextra -O3)
+  endif()
+  # Not linked into the sandwater library until the gl backend is wired into the factory, so the
+  # library gains no libEGL dependency for code it does not use; tests/gl links it directly.
+endif()

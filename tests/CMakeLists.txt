@@ -1,5 +1,9 @@
 # Each folder holds one kind of test: C API conformance (in C and C++), physics (GoogleTest),
-# and installing for a find_package consumer.
+# the gl backend's building blocks (GoogleTest, where GL is found), and installing for a find_package
+# consumer.
 add_subdirectory(capi)
 add_subdirectory(physics)
+if(SANDWATER_HAVE_GL)
+  add_subdirectory(gl)
+endif()
 add_subdirectory(install)
