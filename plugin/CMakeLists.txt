@@ -60,7 +60,7 @@ if(SANDWATER_HAVE_GL)
 
   # An object library, for the sandwater library once the backend is wired (hidden symbols), and
   # for the white-box tests in tests/gl now.
-  add_library(sandwater_gl OBJECT
+  add_library(sandwater_gl OBJECT EXCLUDE_FROM_ALL
     backends/gl/gl_context.cpp
     backends/gl/gl_compute.cpp
     ${gl_generated})
