@@ -72,7 +72,6 @@ public:
     virtual ~Backend() = default;
     virtual const char* name() const = 0;
     virtual uint32_t count() const = 0;
-    virtual uint32_t capacity() const = 0;
     virtual uint32_t threadCount() const = 0;
     virtual uint64_t bytesAllocated() const = 0;
     virtual uint32_t bytesPerParticle() const = 0;

@@ -69,25 +69,19 @@ inline Vec3 grainWallForce(const SimConstants& c, float dist, const Vec3& n, con
     return f;
 }
 
-// Calls fn(distance, normal, surfaceVelocity) for every wall within `reach` of x: the domain's six
-// faces, then the colliders in order.
-// If wallIndex is given, it holds the index of the wall being visited (0-5 domain, 6+ colliders).
+// Calls fn(distance, normal, surfaceVelocity, wallIndex) for every wall within `reach` of x: the
+// domain's six faces (index 0-5), then the colliders in order (index 6 on).
 template <class Fn>
-inline void forWalls(const SimConstants& c, const Vec3& x, float reach, Fn&& fn, uint32_t* wallIndex = nullptr) {
-    uint32_t unused = 0;
-    uint32_t& index = wallIndex ? *wallIndex : unused;
+inline void forWalls(const SimConstants& c, const Vec3& x, float reach, Fn&& fn) {
     for (int a = 0; a < 3; ++a) {
         const float below = x[a] - c.domainMin[a];
-        index = uint32_t(2 * a);
-        if (below < reach) { Vec3 n = Vec3::Zero(); n[a] = 1.0f; fn(below, n, Vec3::Zero()); }
+        if (below < reach) { Vec3 n = Vec3::Zero(); n[a] = 1.0f; fn(below, n, Vec3::Zero(), uint32_t(2 * a)); }
         const float above = c.domainMax[a] - x[a];
-        index = uint32_t(2 * a + 1);
-        if (above < reach) { Vec3 n = Vec3::Zero(); n[a] = -1.0f; fn(above, n, Vec3::Zero()); }
+        if (above < reach) { Vec3 n = Vec3::Zero(); n[a] = -1.0f; fn(above, n, Vec3::Zero(), uint32_t(2 * a + 1)); }
     }
     for (uint32_t k = 0; k < c.colliderCount; ++k) {
-        index = 6 + k;
         const SurfaceContact s = colliderContact(c.colliders[k], x);
-        if (s.distance < reach) fn(s.distance, s.normal, s.velocity);
+        if (s.distance < reach) fn(s.distance, s.normal, s.velocity, 6 + k);
     }
 }
 
@@ -98,7 +92,7 @@ constexpr uint32_t kWallKey = 0xFFFF0000u;  // + wall index: 0-5 the domain face
 
 CpuBackend::CpuBackend(uint32_t capacity, uint32_t threadCount, uint32_t maxContactsPerGrain)
     : pool_(threadCount), cap_(capacity), maxContacts_(maxContactsPerGrain) {
-    pos_.resize(cap_); vel_.resize(cap_); acc_.resize(cap_); omega_.resize(cap_); torque_.resize(cap_);
+    pos_.resize(cap_); vel_.resize(cap_); acc_.resize(cap_); omega_.resize(cap_); spinAcc_.resize(cap_);
     const size_t slots = size_t(cap_) * maxContacts_;
     contactKey_.assign(slots, kNoContact);
     contactKeyScratch_.resize(slots);
@@ -133,7 +127,7 @@ void CpuBackend::append(const NewParticles& in, const SimConstants& c) {
         vel_[i] = F4{in.velocities[3 * a], in.velocities[3 * a + 1], in.velocities[3 * a + 2], 0.0f};
         acc_[i] = F4{0, 0, 0, 0};
         omega_[i] = F4{0, 0, 0, 0};
-        torque_[i] = F4{0, 0, 0, 0};
+        spinAcc_[i] = F4{0, 0, 0, 0};
         std::fill_n(&contactKey_[size_t(i) * maxContacts_], maxContacts_, kNoContact);
         water_[i] = toWaterUnits(in.wetness[a]);
         wet_[i] = fromWaterUnits(water_[i]);
@@ -326,7 +320,7 @@ void CpuBackend::forces(const SimConstants& c) {
                         f -= couplingOnFluid(c, dFluid, r, vj, vi, pressure_[j], c.fluidMass / density_[j]);
                     }
                 });
-                forWalls(c, xi, ri, [&](float dist, const Vec3& n, const Vec3& vs) {
+                forWalls(c, xi, ri, [&](float dist, const Vec3& n, const Vec3& vs, uint32_t) {
                     f += grainWallForce(c, dist, n, vi - vs, ri, wi);
                 });
                 store(acc_[i], f / c.grainMass + c.gravity);
@@ -458,15 +452,13 @@ void CpuBackend::grainForcesStatic(uint32_t i, const SimConstants& c) {
             f -= (strength * (1.0f - (r - touch) / p.d_rupture)) * n;
         }
     });
-    uint32_t wall = 0;
-    forWalls(c, xi, ri, [&](float dist, const Vec3& n, const Vec3& vs) {
-        (void)wall;
+    forWalls(c, xi, ri, [&](float dist, const Vec3& n, const Vec3& vs, uint32_t wall) {
         contact(kWallKey + wall, n, ri - dist, vs, Vec3::Zero(), 0.0f, wi, wi, 0.0f, inertia);
-    }, &wall);
+    });
     for (uint32_t k = kept; k < K; ++k) keys[k] = kNoContact;
     if (overflow) flags_.fetch_or(SW_FLAG_CONTACT_CAPACITY, std::memory_order_relaxed);
     store(acc_[i], f / c.grainMass + c.gravity);
-    store(torque_[i], torque / inertia);  // angular acceleration
+    store(spinAcc_[i], torque / inertia);
 }
 
 // ------------------------------------------------------------------ wetness transfer
@@ -606,7 +598,7 @@ void CpuBackend::integrate(const SimConstants& c) {
             if (phase_[i] == SW_PHASE_FLUID) {
                 // Fluid boundaries: project out of walls, remove the velocity into them.
                 const float rf = c.fluidRadius;
-                forWalls(c, x, rf, [&](float dist, const Vec3& n, const Vec3& vs) {
+                forWalls(c, x, rf, [&](float dist, const Vec3& n, const Vec3& vs, uint32_t) {
                     x += (rf - dist) * n;
                     const float into = (v - vs).dot(n);
                     if (into < 0.0f) v -= into * n;
@@ -614,7 +606,7 @@ void CpuBackend::integrate(const SimConstants& c) {
                 radius_[i] = rf;
             } else {
                 radius_[i] = c.R - c.p.k_r * wet_[i];
-                if (c.model == SW_MODEL_STATIC) store(omega_[i], v3(omega_[i]) + v3(torque_[i]) * dt);
+                if (c.model == SW_MODEL_STATIC) store(omega_[i], v3(omega_[i]) + v3(spinAcc_[i]) * dt);
             }
             for (int a = 0; a < 3; ++a) x[a] = std::clamp(x[a], c.domainMin[a], c.domainMax[a]);
             store(pos_[i], x);
@@ -631,11 +623,10 @@ void CpuBackend::compact(const SimConstants&) {
     for (uint32_t i = 0; i < n_; ++i) {
         if (dead_[i]) continue;
         if (out != i) {
-            pos_[out] = pos_[i]; vel_[out] = vel_[i]; acc_[out] = acc_[i];
+            // Only the state that lives on; accelerations, densities and cells are recomputed.
+            pos_[out] = pos_[i]; vel_[out] = vel_[i]; omega_[out] = omega_[i];
             wet_[out] = wet_[i]; water_[out] = water_[i]; radius_[out] = radius_[i];
-            density_[out] = density_[i]; pressure_[out] = pressure_[i];
-            phase_[out] = phase_[i]; id_[out] = id_[i]; cell_[out] = cell_[i];
-            omega_[out] = omega_[i]; torque_[out] = torque_[i];
+            phase_[out] = phase_[i]; id_[out] = id_[i];
             if (phase_[i] == SW_PHASE_SAND) {  // only grains have contact slots
                 const size_t from = size_t(i) * maxContacts_, to = size_t(out) * maxContacts_;
                 std::copy_n(&contactKey_[from], maxContacts_, &contactKey_[to]);

@@ -18,7 +18,6 @@ public:
 
     const char* name() const override { return "cpu"; }
     uint32_t count() const override { return n_; }
-    uint32_t capacity() const override { return cap_; }
     uint32_t threadCount() const override { return pool_.threadCount(); }
     uint64_t bytesAllocated() const override;
     uint32_t bytesPerParticle() const override;
@@ -54,7 +53,7 @@ private:
     ThreadPool pool_;
     uint32_t cap_ = 0, n_ = 0;
     // Particle state, sorted by grid cell after buildGrid.
-    std::vector<F4> pos_, vel_, acc_, omega_, torque_;
+    std::vector<F4> pos_, vel_, acc_, omega_, spinAcc_;  // spinAcc_: angular acceleration, rad/s^2
     std::vector<float> wet_, radius_, density_, pressure_;
     std::vector<uint8_t> phase_;
     std::vector<uint32_t> id_;
