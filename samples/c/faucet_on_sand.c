@@ -64,8 +64,7 @@ int main(int argc, char** argv)
     int status;
 
     SAMPLE_CHECK(swCreateWorld(&def, &w));
-    p.structSize = sizeof p;
-    SAMPLE_CHECK(swWorld_GetParams(w, &p));
+    p = sample_params(w);
     sc.cx = sc.cz = 0.5f * size;
     sc.wThreshold = p.w_threshold;
     add_pile(w, sc.cx, sc.cz, bedGrains, bedLayers, pileGrains);

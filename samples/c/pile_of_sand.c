@@ -43,39 +43,25 @@ static void measure(swWorldId w, void* user, char* buf, size_t size)
              (double)r95, r95 > 0.0f ? atan2((double)s.top, (double)r95) * 57.29578 : 0.0);
 }
 
-/* Jittered grains (spacing 2.1 R) inside a cone standing on the floor. Returns the count added. */
-static uint32_t add_cone(swWorldId w, float cx, float cz, float radius, float height)
+/* A cone standing on the floor: its axis, base radius and height. */
+typedef struct Cone {
+    float cx, cz, radius, height;
+} Cone;
+
+static int inside_cone(float x, float y, float z, const void* user)
 {
-    const float R = 0.01f, s = 2.1f * R;
-    const int n = (int)(2.0f * radius / s) + 1, ny = (int)(height / s) + 1;
-    float* pos = (float*)malloc(sizeof(float) * 3 * (size_t)n * n * ny);
-    uint32_t state = 12345u, count = 0, added = 0;
-    int i, j, k;
-    swParticlesDef d = swDefaultParticlesDef();
-    for (j = 0; j < ny; ++j)
-        for (k = 0; k < n; ++k)
-            for (i = 0; i < n; ++i) {
-                const float y = ((float)j + 0.5f) * s;
-                const float x = cx - radius + ((float)i + 0.5f) * s, z = cz - radius + ((float)k + 0.5f) * s;
-                const float rmax = radius * (1.0f - y / height);
-                float jitter[3];
-                int a;
-                if ((x - cx) * (x - cx) + (z - cz) * (z - cz) > rmax * rmax) continue;
-                for (a = 0; a < 3; ++a) {
-                    state = state * 1664525u + 1013904223u;
-                    jitter[a] = ((float)(state >> 8) / 16777216.0f - 0.5f) * 0.08f * R;
-                }
-                pos[3 * count + 0] = x + jitter[0];
-                pos[3 * count + 1] = y + jitter[1];
-                pos[3 * count + 2] = z + jitter[2];
-                ++count;
-            }
-    d.phase = SW_PHASE_SAND;
-    d.count = count;
-    d.positions = pos;
-    SAMPLE_CHECK(swWorld_AddParticles(w, &d, &added));
-    free(pos);
-    return added;
+    const Cone* c = (const Cone*)user;
+    const float rmax = c->radius * (1.0f - y / c->height);
+    return (x - c->cx) * (x - c->cx) + (z - c->cz) * (z - c->cz) <= rmax * rmax;
+}
+
+/* Jittered grains (spacing 2.1 R) inside the cone. Returns the count added. */
+static uint32_t add_cone(swWorldId w, const Cone* c)
+{
+    const float s = 2.1f * sample_info(w).particleRadius;
+    return sample_add_jittered_shape(w, sample_vec3(c->cx - c->radius, 0.0f, c->cz - c->radius),
+                                     sample_vec3(c->cx + c->radius, c->height, c->cz + c->radius), s, inside_cone, c,
+                                     0.0f, 1u);
 }
 
 int main(int argc, char** argv)
@@ -91,11 +77,11 @@ int main(int argc, char** argv)
     int status;
 
     SAMPLE_CHECK(swCreateWorld(&def, &w));
-    p.structSize = sizeof p;
-    SAMPLE_CHECK(swWorld_GetParams(w, &p));
+    p = sample_params(w);
     sc.cx = sc.cz = 0.5f * size;
     sc.wThreshold = p.w_threshold;
-    add_cone(w, sc.cx, sc.cz, radius, height);
+    const Cone cone = {sc.cx, sc.cz, radius, height};
+    add_cone(w, &cone);
     sample_print_header("pile_of_sand (paper Fig. 1)", "a cone of dry grains settles (and, with the paper's friction, creeps)",
                         w, &o);
     status = sample_run(w, &o, "    top   meanY  spread     r95  slope", measure, NULL, &sc);

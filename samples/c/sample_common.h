@@ -221,6 +221,15 @@ static inline swStats sample_stats(swWorldId w)
     return s;
 }
 
+static inline swModelParams sample_params(swWorldId w)
+{
+    swModelParams p;
+    memset(&p, 0, sizeof p);
+    p.structSize = sizeof p;
+    SAMPLE_CHECK(swWorld_GetParams(w, &p));
+    return p;
+}
+
 static inline swWorldInfo sample_info(swWorldId w)
 {
     swWorldInfo info;

@@ -160,8 +160,7 @@ int main(int argc, char** argv)
 
     def = sample_world_def(&o, sample_vec3(length, height, width), o.full ? 150000u : 20000u);
     SAMPLE_CHECK(swCreateWorld(&def, &w));
-    p.structSize = sizeof p;
-    SAMPLE_CHECK(swWorld_GetParams(w, &p));
+    p = sample_params(w);
     R = sample_info(w).particleRadius;
     /* Sites 2.1 wet radii apart: the grains start 0.1 r apart, as in the other samples' 2.1 R lattice. */
     spacing = 2.1f * (R - p.k_r * sc.wetness);

@@ -72,8 +72,7 @@ int main(int argc, char** argv)
     sc.pushSpeed = 0.25f;
     def = sample_world_def(&o, sample_vec3(sc.length, 0.5f, sc.width), o.full ? 40000u : 6000u);
     SAMPLE_CHECK(swCreateWorld(&def, &w));
-    p.structSize = sizeof p;
-    SAMPLE_CHECK(swWorld_GetParams(w, &p));
+    p = sample_params(w);
     sc.wThreshold = p.w_threshold;
     bed = sample_box(0.0f, 0.0f, 0.0f, sc.length, sc.bedTop, sc.width);
     SAMPLE_CHECK(swWorld_AddSandBox(w, &bed, NULL));

@@ -55,8 +55,7 @@ int main(int argc, char** argv)
     int c, status;
 
     SAMPLE_CHECK(swCreateWorld(&def, &w));
-    p.structSize = sizeof p;
-    SAMPLE_CHECK(swWorld_GetParams(w, &p));
+    p = sample_params(w);
     sc.pitch = pitch;
     sc.cz = 0.5f * depth;
     sc.wThreshold = p.w_threshold;

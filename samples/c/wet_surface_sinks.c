@@ -42,8 +42,7 @@ int main(int argc, char** argv)
     int status;
 
     SAMPLE_CHECK(swCreateWorld(&def, &w));
-    p.structSize = sizeof p;
-    SAMPLE_CHECK(swWorld_GetParams(w, &p));
+    p = sample_params(w);
     sc.cx = sc.cz = 0.5f * size;
     sc.patch = 0.01f * (float)water;
     sc.wThreshold = p.w_threshold;
