@@ -1,5 +1,4 @@
 // The compute prefix sum equals the CPU's exclusive scan, for every length the grid will meet.
-#include <chrono>
 #include <cstdint>
 #include <random>
 #include <vector>
@@ -124,28 +123,19 @@ TEST_F(GlPrefixSumTest, MoreBlocksThanOneDispatchAllows) {
   EXPECT_EQ(readTotal(), expectedTotal);
 }
 
-// Not a benchmark (those are programs), but the one number the lead asked for: the time of a
-// 1M-cell scan here, printed; the test itself asserts only that repeated scans agree bit for bit.
-TEST_F(GlPrefixSumTest, OneMillionRepeatedScansAreIdenticalAndTimed) {
+// Repeated scans of the same input agree bit for bit (timings belong in the benchmark program).
+TEST_F(GlPrefixSumTest, OneMillionRepeatedScansAreIdentical) {
   const uint32_t n = 1000000;
   const std::vector<uint32_t> counts = randomCounts(n, 99);
   GlBuffer in, out;
   in.allocate(gl(), n * sizeof(uint32_t), counts.data());
   out.allocate(gl(), n * sizeof(uint32_t));
-  scan_.scan(in.id(), out.id(), n);  // warm-up: first dispatches compile the shaders in llvmpipe
-  gl().Finish();
+  scan_.scan(in.id(), out.id(), n);
   std::vector<uint32_t> first(n), again(n);
   out.download(0, n * sizeof(uint32_t), first.data());
-
-  constexpr int kRuns = 10;
-  const auto start = std::chrono::steady_clock::now();
-  for (int i = 0; i < kRuns; ++i) scan_.scan(in.id(), out.id(), n);
-  gl().Finish();
-  const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count() / kRuns;
+  for (int i = 0; i < 10; ++i) scan_.scan(in.id(), out.id(), n);
   out.download(0, n * sizeof(uint32_t), again.data());
   EXPECT_EQ(first, again);
-  std::printf("[ gl       ] prefix sum of 1,000,000 uints: %.3f ms per scan (mean of %d) on %s\n", ms, kRuns,
-              context_->info().renderer.c_str());
 }
 
 }  // namespace
