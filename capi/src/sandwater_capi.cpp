@@ -320,6 +320,8 @@ swWorldDef swDefaultWorldDef(void) {
     def.maxContactsPerGrain = 16;
     def.seed = 0;
     def.params = sw::defaultParams(0.01f);
+    def.glContext = SW_GL_CONTEXT_OWN;
+    def.glGetProcAddress = nullptr;
     return def;
 }
 
@@ -333,6 +335,8 @@ swResult swCreateWorld(const swWorldDef* def, swWorldId* outWorld) {
         swWorldDef d = *def;
         if (d.backend != SW_BACKEND_AUTO && d.backend != SW_BACKEND_CPU && d.backend != SW_BACKEND_GL)
             return fail(SW_ERROR_INVALID_ARGUMENT, "%s: backend %d is not a swBackend", fn, int(d.backend));
+        if (d.glContext != SW_GL_CONTEXT_OWN && d.glContext != SW_GL_CONTEXT_CURRENT)
+            return fail(SW_ERROR_INVALID_ARGUMENT, "%s: glContext %d is not a swGLContext", fn, int(d.glContext));
         if (d.model != SW_MODEL_DEFAULT && d.model != SW_MODEL_PAPER && d.model != SW_MODEL_STATIC)
             return fail(SW_ERROR_INVALID_ARGUMENT, "%s: model %d is not a swModel", fn, int(d.model));
         if (d.backend == SW_BACKEND_AUTO) {
@@ -684,6 +688,20 @@ swResult swWorld_MapBuffer(swWorldId world, swBufferType type, swBufferView* out
     if (w->mappedMask & bit) return fail(SW_ERROR_ALREADY_MAPPED, "%s: buffer %d is already mapped", fn, int(type));
     *outView = w->map(type);
     w->mappedMask |= bit;
+    return SW_OK;
+}
+
+swResult swWorld_GetGLBuffer(swWorldId world, swBufferType type, swGLBufferView* outView) {
+    const char* fn = "swWorld_GetGLBuffer";
+    SW_LOOKUP(w, world, fn);
+    SW_REQUIRE(outView, fn);
+    if (type < SW_BUFFER_POSITIONS || type >= SW_BUFFER_COUNT_)
+        return fail(SW_ERROR_INVALID_ARGUMENT, "%s: %d is not a swBufferType", fn, int(type));
+    swGLBufferView view{};
+    if (!w->glBuffer(type, view))
+        return fail(SW_ERROR_BACKEND_UNAVAILABLE, "%s: the %s backend keeps no GL buffers (use the gl backend)", fn,
+                    w->info().backendName);
+    *outView = view;
     return SW_OK;
 }
 

@@ -5,14 +5,13 @@
 
 namespace sw {
 
-std::unique_ptr<Backend> createBackend(swBackend requested, uint32_t capacity, uint32_t threadCount,
-                                       uint32_t maxContactsPerGrain, std::string& message) {
-    switch (requested) {
+std::unique_ptr<Backend> createBackend(const BackendOptions& o, std::string& message) {
+    switch (o.backend) {
         case SW_BACKEND_CPU:
             try {
-                return std::make_unique<CpuBackend>(capacity, threadCount, maxContactsPerGrain);
+                return std::make_unique<CpuBackend>(o.capacity, o.threadCount, o.maxContactsPerGrain);
             } catch (const std::bad_alloc&) {
-                message = "out of memory allocating the cpu backend's buffers for " + std::to_string(capacity) +
+                message = "out of memory allocating the cpu backend's buffers for " + std::to_string(o.capacity) +
                           " particles";
                 return nullptr;
             }

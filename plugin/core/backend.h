@@ -67,10 +67,23 @@ struct Reduction {
     uint32_t flags = 0;  // swFlags raised by passes (speed clamp)
 };
 
+/// What a backend is created with.
+struct BackendOptions {
+    swBackend backend = SW_BACKEND_CPU;  // CPU or GL, never AUTO
+    uint32_t capacity = 0, threadCount = 0;
+    uint32_t maxContactsPerGrain = 0;    // 0 outside the static model
+    swGLContext glContext = SW_GL_CONTEXT_OWN;
+    swGLGetProcAddress glGetProcAddress = nullptr;
+};
+
 class Backend {
 public:
     virtual ~Backend() = default;
     virtual const char* name() const = 0;
+    /// gl: the GL_RENDERER string; cpu: "cpu, N threads".
+    virtual std::string renderer() const = 0;
+    /// True when the backend runs on a software rasteriser (llvmpipe): `auto` then prefers cpu.
+    virtual bool software() const { return false; }
     virtual uint32_t count() const = 0;
     virtual uint32_t threadCount() const = 0;
     virtual uint64_t bytesAllocated() const = 0;
@@ -91,11 +104,18 @@ public:
     /// Host read view of a buffer; valid until unmap or the next change.
     virtual swBufferView map(swBufferType type) = 0;
     virtual void unmap(swBufferType type) = 0;
+    /// The native GL buffer of a particle array (gl backend); false where there is none.
+    virtual bool glBuffer(swBufferType, swGLBufferView&) { return false; }
+
+    /// Makes the backend's GL context current for a run of calls, saving what was current; calls
+    /// nest, and the outermost unbind restores. False with `error` if the context cannot be bound.
+    /// Every other method binds for itself as well; World::step binds once around its substeps.
+    virtual bool bind(std::string* /*error*/) { return true; }
+    virtual void unbind() {}
 };
 
-/// Creates the backend for `requested` (never AUTO here). Returns nullptr and fills `message` if
-/// that backend is not available.
-std::unique_ptr<Backend> createBackend(swBackend requested, uint32_t capacity, uint32_t threadCount,
-                                       uint32_t maxContactsPerGrain, std::string& message);
+/// Creates the backend options.backend names (never AUTO here). Returns nullptr and fills `message`
+/// if that backend is not available.
+std::unique_ptr<Backend> createBackend(const BackendOptions& options, std::string& message);
 
 }  // namespace sw

@@ -37,7 +37,14 @@ std::unique_ptr<World> World::create(const swWorldDef& def, swResult& code, std:
     swBackend backend = def.backend == SW_BACKEND_AUTO ? SW_BACKEND_CPU : def.backend;
     // Contact history slots exist only in the static model.
     const uint32_t contactSlots = c.model == SW_MODEL_STATIC ? def.maxContactsPerGrain : 0u;
-    w->backend_ = createBackend(backend, def.maxParticles, def.threadCount, contactSlots, message);
+    BackendOptions options;
+    options.backend = backend;
+    options.capacity = def.maxParticles;
+    options.threadCount = def.threadCount;
+    options.maxContactsPerGrain = contactSlots;
+    options.glContext = def.glContext;
+    options.glGetProcAddress = def.glGetProcAddress;
+    w->backend_ = createBackend(options, message);
     if (!w->backend_) {
         code = SW_ERROR_BACKEND_UNAVAILABLE;
         return nullptr;
@@ -56,6 +63,7 @@ std::unique_ptr<World> World::create(const swWorldDef& def, swResult& code, std:
     info.maxParticles = def.maxParticles;
     info.threadCount = w->backend_->threadCount();
     std::snprintf(info.backendName, sizeof info.backendName, "%s", w->backend_->name());
+    std::snprintf(info.renderer, sizeof info.renderer, "%s", w->backend_->renderer().c_str());
     w->refreshReduction();
     code = SW_OK;
     return w;
@@ -377,6 +385,8 @@ swStats World::stats() const {
     s.flags = flags_;
     s.lastStepMs = lastStepMs_;
     std::memcpy(s.passMs, passMs_, sizeof passMs_);
+    s.backend = info_.backend;
+    std::memcpy(s.renderer, info_.renderer, sizeof s.renderer);
     return s;
 }
 

@@ -89,6 +89,7 @@ public:
 
     swBufferView map(swBufferType type) { return backend_->map(type); }
     void unmap(swBufferType type) { backend_->unmap(type); }
+    bool glBuffer(swBufferType type, swGLBufferView& out) { return backend_->glBuffer(type, out); }
     uint32_t mappedMask = 0;  // bit per swBufferType, kept by the ABI layer
 
     uint32_t generation = 0;  // of this world's registry slot, set by the ABI layer

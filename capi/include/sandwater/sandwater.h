@@ -18,7 +18,11 @@
  *   any thread at any time.
  * - Calls on one world must not overlap: one thread at a time per world. Different worlds may be used
  *   from different threads at once. swWorld_Step runs the world's own worker threads internally.
- * - A world on the gl backend (when built) is used on the thread that owns its GL context.
+ * - A world on the gl backend makes GL calls. With its own context (SW_GL_CONTEXT_OWN, the default)
+ *   it makes that context current for the length of each call and restores whatever was current
+ *   before, so it may be used from any one thread at a time. With the caller's context
+ *   (SW_GL_CONTEXT_CURRENT), every call on that world is made on a thread where that context is
+ *   current (an engine's render thread).
  */
 #ifndef SANDWATER_H
 #define SANDWATER_H
@@ -95,7 +99,7 @@ typedef struct swColliderId { uint32_t index1; uint32_t generation; swWorldId wo
 typedef enum swBackend {
     SW_BACKEND_AUTO = 0,   /**< gl on a hardware GPU, else cpu; env SANDWATER_BACKEND=cpu|gl overrides */
     SW_BACKEND_CPU = 1,    /**< C++ on all cores; the reference */
-    SW_BACKEND_GL = 2,     /**< OpenGL 4.3 compute (later release) */
+    SW_BACKEND_GL = 2,     /**< OpenGL 4.3 compute shaders, headless through EGL or in the caller's context */
     SW_BACKEND_FORCE_U32 = 0x7FFFFFFF
 } swBackend;
 
@@ -180,6 +184,17 @@ SW_API swResult swModelParams_Set(swModelParams* params, const char* name, float
 
 /* ---------------------------------------------------------------- world */
 
+/** Which OpenGL context a gl world uses. */
+typedef enum swGLContext {
+    SW_GL_CONTEXT_OWN = 0,      /**< a headless context of the library's own, through EGL (default) */
+    SW_GL_CONTEXT_CURRENT = 1,  /**< the caller's context, current on the calling thread at creation
+                                     and at every later call on the world (an engine's) */
+    SW_GL_CONTEXT_FORCE_U32 = 0x7FFFFFFF
+} swGLContext;
+
+/** Resolves an OpenGL entry point by name, e.g. eglGetProcAddress or SDL_GL_GetProcAddress. */
+typedef void* (*swGLGetProcAddress)(const char* name);
+
 typedef struct swWorldDef {
     uint32_t structSize;
     swBackend backend;        /**< default SW_BACKEND_AUTO */
@@ -193,6 +208,8 @@ typedef struct swWorldDef {
     uint32_t maxContactsPerGrain; /**< contact history slots per grain (static model); default 16 */
     uint64_t seed;            /**< seed for emitter jitter; same seed, same results */
     swModelParams params;     /**< default swDefaultModelParams(0.01) */
+    swGLContext glContext;    /**< gl backend: whose context; default SW_GL_CONTEXT_OWN */
+    swGLGetProcAddress glGetProcAddress; /**< SW_GL_CONTEXT_CURRENT: entry point loader; NULL = eglGetProcAddress */
 } swWorldDef;
 
 SW_API swWorldDef swDefaultWorldDef(void);
@@ -223,6 +240,7 @@ typedef struct swWorldInfo {
     uint64_t bytesAllocated;  /**< memory the backend holds for this world, bytes */
     uint32_t bytesPerParticle;/**< of which per particle of capacity, bytes */
     char backendName[32];     /**< e.g. "cpu" */
+    char renderer[128];       /**< gl: the GL_RENDERER string, e.g. "NVIDIA H100/PCIe/SSE2"; cpu: "cpu, N threads" */
 } swWorldInfo;
 
 SW_API swResult swWorld_GetInfo(swWorldId world, swWorldInfo* outInfo);
@@ -361,6 +379,21 @@ typedef struct swBufferView {
 SW_API swResult swWorld_MapBuffer(swWorldId world, swBufferType type, swBufferView* outView);
 SW_API swResult swWorld_UnmapBuffer(swWorldId world, swBufferType type);
 
+/** A particle buffer as the GPU holds it, for drawing without a copy (gl backend only). */
+typedef struct swGLBufferView {
+    uint32_t name;    /**< GL buffer object name, in the world's context */
+    uint32_t offset;  /**< bytes to particle 0 */
+    uint32_t count;   /**< particles */
+    uint32_t stride;  /**< bytes between particles: 16 for the vec4 buffers (xyz, w = 0), 4 for the
+                           others; SW_BUFFER_PHASE is a uint32 per particle here (uint8 when mapped) */
+} swGLBufferView;
+
+/** The GL buffer that holds a particle array now. Valid until the next swWorld_Step or swWorld_Add*
+ *  (the simulation swaps buffers when it re-sorts) and only in the world's context. Read it only
+ *  (e.g. as a vertex or storage buffer); finish reading before the next step. On the cpu backend:
+ *  SW_ERROR_BACKEND_UNAVAILABLE. */
+SW_API swResult swWorld_GetGLBuffer(swWorldId world, swBufferType type, swGLBufferView* outView);
+
 /** Raised in swStats.flags; they stay raised until swWorld_ClearFlags. */
 typedef enum swFlags {
     SW_FLAG_PARTICLE_CAPACITY = 1u << 0,  /**< an emitter stopped because the world was full */
@@ -406,6 +439,8 @@ typedef struct swStats {
     uint32_t flags;           /**< swFlags */
     float lastStepMs;         /**< wall time of the last step, ms */
     float passMs[SW_PASS_COUNT];
+    swBackend backend;        /**< the backend in use (never AUTO) */
+    char renderer[128];       /**< as swWorldInfo.renderer */
 } swStats;
 
 SW_API swResult swWorld_GetStats(swWorldId world, swStats* outStats);

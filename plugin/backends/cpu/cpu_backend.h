@@ -17,6 +17,7 @@ public:
     CpuBackend(uint32_t capacity, uint32_t threadCount, uint32_t maxContactsPerGrain);
 
     const char* name() const override { return "cpu"; }
+    std::string renderer() const override { return "cpu, " + std::to_string(threadCount()) + " threads"; }
     uint32_t count() const override { return n_; }
     uint32_t threadCount() const override { return pool_.threadCount(); }
     uint64_t bytesAllocated() const override;
