@@ -60,9 +60,10 @@ if(SANDWATER_HAVE_GL)
 
   # An object library, for the sandwater library once the backend is wired (hidden symbols), and
   # for the white-box tests in tests/gl now.
-  add_library(sandwater_gl OBJECT EXCLUDE_FROM_ALL
+  add_library(sandwater_gl OBJECT
     backends/gl/gl_context.cpp
     backends/gl/gl_compute.cpp
+    backends/gl/gl_backend.cpp
     ${gl_generated})
   target_include_directories(sandwater_gl PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)
   target_link_libraries(sandwater_gl PUBLIC OpenGL::EGL)
@@ -71,6 +72,9 @@ if(SANDWATER_HAVE_GL)
   if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
     target_compile_options(sandwater_gl PRIVATE -Wall -Wextra -O3)
   endif()
-  # Not linked into the sandwater library until the gl backend is wired into the factory, so the
-  # library gains no libEGL dependency for code it does not use; tests/gl links it directly.
+  target_include_directories(sandwater_gl PRIVATE ${PROJECT_SOURCE_DIR}/capi/include)
+  target_link_libraries(sandwater_gl PUBLIC Eigen3::Eigen)
+  target_sources(sandwater PRIVATE $<TARGET_OBJECTS:sandwater_gl>)
+  target_link_libraries(sandwater PRIVATE OpenGL::EGL)
+  target_compile_definitions(sandwater PRIVATE SANDWATER_HAVE_GL=1)
 endif()

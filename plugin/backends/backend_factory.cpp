@@ -1,5 +1,8 @@
 // Picks and creates a backend. The only place that knows every backend.
 #include "backends/cpu/cpu_backend.h"
+#if SANDWATER_HAVE_GL
+#include "backends/gl/gl_backend.h"
+#endif
 
 #include <new>
 
@@ -16,8 +19,13 @@ std::unique_ptr<Backend> createBackend(const BackendOptions& o, std::string& mes
                 return nullptr;
             }
         case SW_BACKEND_GL:
-            message = "the gl backend is not built in this version of sandwater; use SW_BACKEND_CPU or AUTO";
+#if SANDWATER_HAVE_GL
+            return createGlBackend(o, message);
+#else
+            message = "the gl backend is not built in this version of sandwater (no EGL headers at build time); "
+                      "use SW_BACKEND_CPU or AUTO";
             return nullptr;
+#endif
         default:
             message = "unknown backend";
             return nullptr;
