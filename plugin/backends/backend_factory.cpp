@@ -32,4 +32,9 @@ std::unique_ptr<Backend> createBackend(const BackendOptions& o, std::string& mes
     }
 }
 
+swBackend resolveAutoBackend(std::string* why) {
+    if (why) *why = "cpu: the gl backend is not finished yet";
+    return SW_BACKEND_CPU;
+}
+
 }  // namespace sw

@@ -118,4 +118,8 @@ public:
 /// if that backend is not available.
 std::unique_ptr<Backend> createBackend(const BackendOptions& options, std::string& message);
 
+/// What SW_BACKEND_AUTO means on this machine: GL on a hardware GPU, CPU where the only GL is a
+/// software rasteriser or there is none. `why` (may be null) gets the reason in words.
+swBackend resolveAutoBackend(std::string* why);
+
 }  // namespace sw

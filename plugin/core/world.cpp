@@ -34,7 +34,7 @@ std::unique_ptr<World> World::create(const swWorldDef& def, swResult& code, std:
     c.model = def.model == SW_MODEL_DEFAULT ? SW_MODEL_STATIC : def.model;
     w->setParams(def.params);
 
-    swBackend backend = def.backend == SW_BACKEND_AUTO ? SW_BACKEND_CPU : def.backend;
+    swBackend backend = def.backend == SW_BACKEND_AUTO ? resolveAutoBackend(nullptr) : def.backend;
     // Contact history slots exist only in the static model.
     const uint32_t contactSlots = c.model == SW_MODEL_STATIC ? def.maxContactsPerGrain : 0u;
     BackendOptions options;
@@ -309,6 +309,8 @@ void World::destroyCollider(uint32_t slot) { colliders_[slot].alive = false; }
 
 void World::step(float dt, uint32_t substeps) {
     const auto t0 = Clock::now();
+    std::string bindError;
+    const bool bound = backend_->bind(&bindError);  // gl: one context switch for the whole step
     const uint32_t n = substeps ? substeps : std::max<uint32_t>(1, uint32_t(std::ceil(dt / stableSubstep() - 1e-4f)));
     std::fill(passMs_, passMs_ + SW_PASS_COUNT, 0.0f);
     const float sub = dt / float(n);
@@ -316,6 +318,7 @@ void World::step(float dt, uint32_t substeps) {
     time_ += double(dt);
     lastSubsteps_ = n;
     refreshReduction();
+    if (bound) backend_->unbind();
     lastStepMs_ = msSince(t0);
 }
 
