@@ -49,13 +49,20 @@ set(SANDWATER_HAVE_GL ${SANDWATER_HAVE_GL} PARENT_SCOPE)
 
 if(SANDWATER_HAVE_GL)
   set(gl_dir ${CMAKE_CURRENT_SOURCE_DIR}/backends/gl)
-  set(gl_shaders ${gl_dir}/shaders/scan_blocks.comp ${gl_dir}/shaders/scan_add_offsets.comp)
+  set(gl_shader_names scan_blocks scan_add_offsets grid neighbour_lists move density forces forces_static
+      transfer integrate reduce)
+  list(TRANSFORM gl_shader_names PREPEND ${gl_dir}/shaders/ OUTPUT_VARIABLE gl_shaders)
+  list(TRANSFORM gl_shaders APPEND .comp)
+  # Included by the .comp files; common.glsl first (the others use it).
+  set(gl_includes ${gl_dir}/shaders/common.glsl ${gl_dir}/shaders/neighbours.glsl ${gl_dir}/shaders/walls.glsl
+      ${gl_dir}/shaders/coupling.glsl)
   set(gl_generated ${CMAKE_CURRENT_BINARY_DIR}/generated/sandwater_gl_shaders.h)
   string(REPLACE ";" "|" gl_shader_arg "${gl_shaders}")
+  string(REPLACE ";" "|" gl_include_arg "${gl_includes}")
   add_custom_command(OUTPUT ${gl_generated}
     COMMAND ${CMAKE_COMMAND} -DOUTPUT=${gl_generated} -DBINDINGS=${gl_dir}/shaders/bindings.h
-            -DSHADERS=${gl_shader_arg} -P ${gl_dir}/embed_shaders.cmake
-    DEPENDS ${gl_shaders} ${gl_dir}/shaders/bindings.h ${gl_dir}/embed_shaders.cmake
+            -DSHADERS=${gl_shader_arg} -DINCLUDES=${gl_include_arg} -P ${gl_dir}/embed_shaders.cmake
+    DEPENDS ${gl_shaders} ${gl_includes} ${gl_dir}/shaders/bindings.h ${gl_dir}/embed_shaders.cmake
     COMMENT "Embedding the gl backend's compute shaders" VERBATIM)
 
   # An object library, for the sandwater library once the backend is wired (hidden symbols), and

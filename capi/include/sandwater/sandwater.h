@@ -384,9 +384,12 @@ typedef struct swGLBufferView {
     uint32_t name;    /**< GL buffer object name, in the world's context */
     uint32_t offset;  /**< bytes to particle 0 */
     uint32_t count;   /**< particles */
-    uint32_t stride;  /**< bytes between particles: 16 for the vec4 buffers (xyz, w = 0), 4 for the
-                           others; SW_BUFFER_PHASE is a uint32 per particle here (uint8 when mapped) */
+    uint32_t stride;  /**< bytes between particles */
 } swGLBufferView;
+/* Layout on the GPU: positions are vec4 (x, y, z, radius) and velocities vec4 (vx, vy, vz, wetness),
+ * so SW_BUFFER_RADIUS and SW_BUFFER_WETNESS name those buffers at offset 12, stride 16; angular
+ * velocities are vec4 (w = 0); phase and ids share one buffer of uint32 pairs (phase, id): offset 0
+ * and 4, stride 8 (phase is uint8 only when mapped). */
 
 /** The GL buffer that holds a particle array now. Valid until the next swWorld_Step or swWorld_Add*
  *  (the simulation swaps buffers when it re-sorts) and only in the world's context. Read it only

@@ -1,17 +1,48 @@
 # Build step: turns each .comp shader into a C++ string in one generated header. Each source gets
 # "#version 430 core", then shaders/bindings.h (the binding layout shared with the C++), then
-# "#line 1" so that compiler messages give the line numbers of the .comp file itself.
-# Called with -DOUTPUT=<header> -DBINDINGS=<bindings.h> -DSHADERS=<a.comp|b.comp|...>.
+# "#line 1" so that compiler messages give the line numbers of the .comp file itself. A line
+# `#include "name.glsl"` is replaced by that file from INCLUDES, between #line directives: its lines
+# report as source string k (the k-th include, from 1), the .comp's as source string 0.
+# Called with -DOUTPUT=<header> -DBINDINGS=<bindings.h> -DSHADERS=<a.comp|b.comp|...>
+#             -DINCLUDES=<x.glsl|y.glsl|...>.
 string(REPLACE "|" ";" shader_list "${SHADERS}")
+string(REPLACE "|" ";" include_list "${INCLUDES}")
 file(READ "${BINDINGS}" bindings_text)
 set(delimiter "sw_glsl")
 set(body "// Generated from plugin/backends/gl/shaders by embed_shaders.cmake; do not edit.\n")
 string(APPEND body "#pragma once\n\nnamespace sw::gl::shaders {\n\n")
 set(table "")
+
+# Expands the includes of `text` into `out`; `string_number` counts includes for #line.
+function(expand_includes text out)
+  set(result "${text}")
+  set(number 0)
+  foreach(include IN LISTS include_list)
+    math(EXPR number "${number} + 1")
+    get_filename_component(include_name "${include}" NAME)
+    set(directive "#include \"${include_name}\"")
+    string(FIND "${text}" "${directive}" at)  # line numbers from the .comp as written
+    if(at EQUAL -1)
+      continue()
+    endif()
+    string(SUBSTRING "${text}" 0 ${at} before)
+    string(REGEX MATCHALL "\n" newlines "${before}")
+    list(LENGTH newlines line)  # lines before the directive; the directive is line + 1
+    math(EXPR next "${line} + 2")
+    file(READ "${include}" include_text)
+    string(REPLACE "${directive}" "#line 1 ${number}\n${include_text}#line ${next} 0" result "${result}")
+  endforeach()
+  if(result MATCHES "#include")
+    message(FATAL_ERROR "an #include in a shader names no file of INCLUDES: ${INCLUDES}")
+  endif()
+  set(${out} "${result}" PARENT_SCOPE)
+endfunction()
+
 foreach(shader IN LISTS shader_list)
   get_filename_component(name "${shader}" NAME_WE)
   file(READ "${shader}" shader_text)
-  set(source "#version 430 core\n${bindings_text}#line 1\n${shader_text}")
+  expand_includes("${shader_text}" shader_text)
+  set(source "#version 430 core\n${bindings_text}#line 1 0\n${shader_text}")
   string(FIND "${source}" ")${delimiter}\"" clash)
   if(NOT clash EQUAL -1)
     message(FATAL_ERROR "${shader} contains the raw string delimiter )${delimiter}\"")

@@ -40,6 +40,9 @@ constexpr GLenum GL_COMPILE_STATUS = 0x8B81;
 constexpr GLenum GL_LINK_STATUS = 0x8B82;
 constexpr GLenum GL_INFO_LOG_LENGTH = 0x8B84;
 constexpr GLenum GL_SHADER_STORAGE_BUFFER = 0x90D2;
+constexpr GLenum GL_UNIFORM_BUFFER = 0x8A11;
+constexpr GLenum GL_MAX_SHADER_STORAGE_BLOCK_SIZE = 0x90DE;
+constexpr GLenum GL_OUT_OF_MEMORY = 0x0505;
 constexpr GLenum GL_COPY_READ_BUFFER = 0x8F36;
 constexpr GLenum GL_COPY_WRITE_BUFFER = 0x8F37;
 constexpr GLenum GL_STATIC_DRAW = 0x88E4;
@@ -70,6 +73,7 @@ using GLsync = GLsyncObject*;
   X(const GLubyte*, GetString, (GLenum name))                                                      \
   X(void, GetIntegerv, (GLenum pname, GLint * data))                                               \
   X(void, GetIntegeri_v, (GLenum target, GLuint index, GLint * data))                              \
+  X(void, GetInteger64v, (GLenum pname, GLint64 * data))                                           \
   X(GLenum, GetError, (void))                                                                      \
   X(void, Finish, (void))                                                                          \
   X(void, Flush, (void))                                                                           \

@@ -1,10 +1,657 @@
+// The gl backend: the cpu backend's passes as compute shaders (shaders/*.comp), one dispatch or a
+// few per pass, with a barrier between dispatches. Particle state lives in GPU buffers; the host
+// keeps only the particle count, which it reads back after compaction. Every result is computed
+// without float atomics, so two runs give the same bits.
 #include "backends/gl/gl_backend.h"
 
-namespace sw {
+#include "backends/gl/gl_compute.h"
+#include "backends/gl/gl_context.h"
+#include "backends/gl/shaders/bindings.h"
+#include "sandwater_gl_shaders.h"
 
-std::unique_ptr<Backend> createGlBackend(const BackendOptions&, std::string& message) {
-    message = "the gl backend's passes are not finished yet";
-    return nullptr;
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <cstring>
+#include <new>
+
+namespace sw {
+namespace {
+
+using namespace gl;
+
+// The substep's constants as the shaders' uniform block (common.glsl, std140): four 16-byte
+// vectors, then 4-byte scalars in the same order.
+struct GlConstants {
+    float gravity[4], domainMin[4], domainMax[4];
+    uint32_t gridDims[4];  // w: particle count
+    float params[26];      // swModelParams from k_s to lubrication, in the header's order
+    float R, h, h2, dt, cellSize;
+    float grainMass, fluidMass, grainVolume, fluidRadius;
+    float poly6Coef, spikyGradCoef, viscLapCoef;
+    uint32_t model, colliderCount, maxContacts, pad[3];
+};
+static_assert(offsetof(swModelParams, lubrication) - offsetof(swModelParams, k_s) == 25 * sizeof(float),
+              "swModelParams' floats from k_s to lubrication are the uniform block's params");
+static_assert(sizeof(GlConstants) % 16 == 0, "std140 block size");
+
+struct GlCollider {
+    float position[4];         // w: shape
+    float rotation[4];         // x, y, z, w
+    float halfExtents[4];      // w: radius
+    float linearVelocity[4];   // w: halfHeight
+    float angularVelocity[4];
+};
+
+// The particle state that buildGrid reorders and compact shrinks, one buffer each.
+struct StateSet {
+    GlBuffer pos, vel, omega, water, info;
+};
+
+constexpr GLbitfield kStorageBarrier = GL_SHADER_STORAGE_BARRIER_BIT;
+constexpr GLbitfield kReadBarrier = GL_SHADER_STORAGE_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT;
+
+class GlBackend final : public Backend {
+public:
+    GlBackend(std::unique_ptr<GlContext> context, const BackendOptions& o)
+        : ctx_(std::move(context)), gl_(ctx_->gl()), cap_(o.capacity), maxContacts_(o.maxContactsPerGrain) {}
+
+    bool init(std::string& message);
+
+    const char* name() const override { return "gl"; }
+    std::string renderer() const override { return ctx_->info().renderer; }
+    bool software() const override { return ctx_->info().software; }
+    uint32_t count() const override { return n_; }
+    uint32_t threadCount() const override { return 1; }
+    uint64_t bytesAllocated() const override { return bytes_; }
+    uint32_t bytesPerParticle() const override { return perParticle_; }
+
+    void append(const NewParticles& particles, const SimConstants& c) override;
+    void buildGrid(const SimConstants& c) override;
+    void density(const SimConstants& c) override;
+    void forces(const SimConstants& c) override;
+    void absorb(const SimConstants& c) override;
+    void spread(const SimConstants& c) override;
+    void integrate(const SimConstants& c) override;
+    void compact(const SimConstants& c) override;
+    Reduction reduce(const SimConstants& c) override;
+    swBufferView map(swBufferType type) override;
+    void unmap(swBufferType) override {}
+    bool glBuffer(swBufferType type, swGLBufferView& out) override;
+
+    bool bind(std::string* error) override;
+    void unbind() override;
+
+private:
+    struct Bound {  // binds the context for one method
+        GlBackend& b;
+        bool ok;
+        explicit Bound(GlBackend& backend) : b(backend), ok(backend.bind(nullptr)) {}
+        ~Bound() {
+            if (ok) b.unbind();
+        }
+    };
+    struct Program {
+        ComputeProgram program;
+        GLint count = -1, stage = -1, mode = -1, contacts = -1;
+    };
+    bool build(Program& p, const char* name, const char* source, std::string& message);
+    void use(const Program& p, uint32_t stage = 0, uint32_t mode = 0) const;
+    void dispatch(const Program& p, uint32_t count) const;  // then a storage barrier
+    void ssbo(GLuint binding, const GlBuffer& buffer) const {
+        gl_.BindBufferBase(GL_SHADER_STORAGE_BUFFER, binding, buffer.id());
+    }
+    void uploadConstants(const SimConstants& c);
+    void bindState(const StateSet& s) const;
+    bool allocate(GlBuffer& buffer, size_t bytes, std::string* message);
+    void moveState(const Program& p, uint32_t stage, const GlBuffer& order);
+    void transfer(uint32_t mode, uint32_t lastStage);
+    bool isStatic() const { return maxContacts_ > 0; }
+
+    std::unique_ptr<GlContext> ctx_;
+    const GlFunctions& gl_;
+    uint32_t cap_ = 0, n_ = 0, fluid_ = 0, maxContacts_ = 0;
+    uint32_t bindDepth_ = 0;
+    uint64_t bytes_ = 0;
+    uint32_t perParticle_ = 0;
+
+    Program grid_, lists_, move_, density_, forces_, forcesStatic_, transfer_, integrate_, reduce_;
+    GlPrefixSum scan_;
+
+    StateSet state_[2];
+    uint32_t cur_ = 0;           // state_[cur_] holds the particles
+    GlBuffer xi_[2], roll_[2];   // contact slots; [curC_] current, [1 - curC_] history
+    uint32_t curC_ = 0;
+    GlBuffer acc_, spinAcc_, densityPressure_, nbr_, cellStart_, cell_, cellLocal_, perm_, permRaw_;
+    GlBuffer role_, offer_, offered_, keep_, dest_, colliders_, flags_, partials_, ubo_;
+    uint32_t cells_ = 0;
+    bool absorbed_ = false;  // absorb ran this substep: compact has work to check
+    GlConstants constants_{};
+
+    // Host copies for map(), one per buffer type so several can be mapped at once.
+    std::vector<float> mapped4_[SW_BUFFER_COUNT_];
+    std::vector<float> mappedF_[SW_BUFFER_COUNT_];
+    std::vector<uint8_t> mappedPhase_;
+    std::vector<uint32_t> mappedIds_, scratchU_;
+};
+
+bool GlBackend::build(Program& p, const char* name, const char* source, std::string& message) {
+    std::string error;
+    if (!p.program.build(gl_, name, source, &error)) {
+        message = "the gl backend's shader " + std::string(name) + " does not build on " + ctx_->info().renderer +
+                  ": " + error;
+        return false;
+    }
+    p.count = p.program.uniform("uCount");
+    p.stage = p.program.uniform("uStage");
+    p.mode = p.program.uniform("uMode");
+    p.contacts = p.program.uniform("uContacts");
+    return true;
+}
+
+bool GlBackend::allocate(GlBuffer& buffer, size_t bytes, std::string* message) {
+    while (gl_.GetError() != GL_NO_ERROR) {
+    }
+    buffer.allocate(gl_, bytes);
+    const GLenum e = gl_.GetError();
+    if (e != GL_NO_ERROR) {
+        if (message)
+            *message = "the gl backend could not allocate " + std::to_string(bytes) + " bytes of GPU memory (GL error 0x" +
+                       std::to_string(e) + ") for " + std::to_string(cap_) + " particles";
+        return false;
+    }
+    bytes_ += bytes;
+    return true;
+}
+
+bool GlBackend::init(std::string& message) {
+    Bound bound(*this);
+    namespace s = gl::shaders;
+    if (!build(grid_, "grid", s::grid, message) || !build(lists_, "neighbour_lists", s::neighbour_lists, message) ||
+        !build(move_, "move", s::move, message) || !build(density_, "density", s::density, message) ||
+        !build(forces_, "forces", s::forces, message) ||
+        !build(forcesStatic_, "forces_static", s::forces_static, message) ||
+        !build(transfer_, "transfer", s::transfer, message) || !build(integrate_, "integrate", s::integrate, message) ||
+        !build(reduce_, "reduce", s::reduce, message))
+        return false;
+    std::string error;
+    if (!scan_.init(gl_, &error)) {
+        message = "the gl backend's prefix sum does not build: " + error;
+        return false;
+    }
+    // Every per-particle buffer must fit in one shader storage block.
+    GLint64 maxBlock = 0;
+    gl_.GetInteger64v(GL_MAX_SHADER_STORAGE_BLOCK_SIZE, &maxBlock);
+    const size_t n = std::max<uint32_t>(cap_, 1);
+    const size_t K = std::max<uint32_t>(maxContacts_, 1);
+    const size_t largest = std::max(n * SW_NBR_STRIDE * 4, isStatic() ? n * K * 16 : 0);
+    if (maxBlock > 0 && largest > size_t(maxBlock)) {
+        message = "maxParticles " + std::to_string(cap_) + " is too many for the gl backend on " +
+                  ctx_->info().renderer + ": a buffer of " + std::to_string(largest) +
+                  " bytes exceeds GL_MAX_SHADER_STORAGE_BLOCK_SIZE (" + std::to_string(maxBlock) + ")";
+        return false;
+    }
+    size_t perParticle = 0;
+    auto per = [&](GlBuffer& b, size_t bytesEach) {
+        perParticle += bytesEach;
+        return allocate(b, n * bytesEach, &message);
+    };
+    for (StateSet& set : state_)
+        if (!per(set.pos, 16) || !per(set.vel, 16) || !per(set.omega, 16) || !per(set.water, 4) || !per(set.info, 8))
+            return false;
+    const size_t slotBytes = isStatic() ? K * 16 : 0;
+    for (int k = 0; k < 2; ++k)
+        if (!per(xi_[k], slotBytes) || !per(roll_[k], slotBytes)) return false;
+    if (!per(acc_, 16) || !per(spinAcc_, 16) || !per(densityPressure_, 8) || !per(nbr_, SW_NBR_STRIDE * 4) ||
+        !per(cell_, 4) || !per(cellLocal_, 4) || !per(perm_, 4) || !per(permRaw_, 4) || !per(role_, 4) ||
+        !per(offer_, 16) || !per(offered_, 16) || !per(keep_, 4) || !per(dest_, 4))
+        return false;
+    perParticle_ = uint32_t(perParticle);
+    const size_t groups = (n + SW_WG_SIZE - 1) / SW_WG_SIZE;
+    if (!allocate(flags_, 16, &message) || !allocate(partials_, groups * SW_REDUCE_WORDS * 4, &message) ||
+        !allocate(ubo_, sizeof(GlConstants), &message) || !allocate(colliders_, sizeof(GlCollider), &message))
+        return false;
+    const uint32_t zero[4] = {0, 0, 0, 0};
+    flags_.upload(0, sizeof zero, zero);
+    return true;
+}
+
+void GlBackend::use(const Program& p, uint32_t stage, uint32_t mode) const {
+    gl_.UseProgram(p.program.id());
+    if (p.stage >= 0) gl_.Uniform1ui(p.stage, stage);
+    if (p.mode >= 0) gl_.Uniform1ui(p.mode, mode);
+    if (p.contacts >= 0) gl_.Uniform1ui(p.contacts, isStatic() ? 1u : 0u);
+}
+
+void GlBackend::dispatch(const Program& p, uint32_t count) const {
+    if (count == 0) return;
+    if (p.count >= 0) gl_.Uniform1ui(p.count, count);
+    const uint32_t groups = (count + SW_WG_SIZE - 1) / SW_WG_SIZE;
+    const uint32_t x = std::min<uint32_t>(groups, 65535), y = (groups + x - 1) / x;
+    gl_.DispatchCompute(x, y, 1);
+    gl_.MemoryBarrier(kStorageBarrier);
+}
+
+bool GlBackend::bind(std::string* error) {
+    if (bindDepth_++ > 0) return true;
+    if (!ctx_->makeCurrent(error)) {
+        bindDepth_ = 0;
+        return false;
+    }
+    return true;
+}
+
+void GlBackend::unbind() {
+    if (bindDepth_ > 0) --bindDepth_;
+}
+
+void GlBackend::bindState(const StateSet& s) const {
+    ssbo(SW_BIND_POS, s.pos);
+    ssbo(SW_BIND_VEL, s.vel);
+    ssbo(SW_BIND_OMEGA, s.omega);
+    ssbo(SW_BIND_WATER, s.water);
+    ssbo(SW_BIND_INFO, s.info);
+}
+
+void GlBackend::uploadConstants(const SimConstants& c) {
+    GlConstants k{};
+    for (int a = 0; a < 3; ++a) {
+        k.gravity[a] = c.gravity[a];
+        k.domainMin[a] = c.domainMin[a];
+        k.domainMax[a] = c.domainMax[a];
+        k.gridDims[a] = c.gridDims[a];
+    }
+    k.gridDims[3] = n_;
+    std::memcpy(k.params, &c.p.k_s, sizeof k.params);
+    k.R = c.R;
+    k.h = c.h;
+    k.h2 = c.kernels.h2;
+    k.dt = c.dt;
+    k.cellSize = c.cellSize;
+    k.grainMass = c.grainMass;
+    k.fluidMass = c.fluidMass;
+    k.grainVolume = c.grainVolume;
+    k.fluidRadius = c.fluidRadius;
+    k.poly6Coef = c.kernels.poly6Coef;
+    k.spikyGradCoef = c.kernels.spikyGradCoef;
+    k.viscLapCoef = c.kernels.viscLapCoef;
+    k.model = uint32_t(c.model);
+    k.colliderCount = c.colliderCount;
+    k.maxContacts = maxContacts_;
+    if (std::memcmp(&k, &constants_, sizeof k) != 0) {
+        constants_ = k;
+        ubo_.upload(0, sizeof k, &k);
+    }
+    gl_.BindBufferBase(GL_UNIFORM_BUFFER, SW_UBO_CONSTANTS, ubo_.id());
+    // Colliders, every substep (kinematic ones move).
+    std::vector<GlCollider> shapes(c.colliderCount);
+    for (uint32_t i = 0; i < c.colliderCount; ++i) {
+        const ColliderShape& s = c.colliders[i];
+        GlCollider& g = shapes[i];
+        for (int a = 0; a < 3; ++a) {
+            g.position[a] = s.position[a];
+            g.halfExtents[a] = s.halfExtents[a];
+            g.linearVelocity[a] = s.linearVelocity[a];
+            g.angularVelocity[a] = s.angularVelocity[a];
+        }
+        g.position[3] = float(s.shape);
+        g.rotation[0] = s.rotation.x();
+        g.rotation[1] = s.rotation.y();
+        g.rotation[2] = s.rotation.z();
+        g.rotation[3] = s.rotation.w();
+        g.halfExtents[3] = s.radius;
+        g.linearVelocity[3] = s.halfHeight;
+        g.angularVelocity[3] = 0.0f;
+    }
+    if (!shapes.empty()) {
+        const size_t bytes = shapes.size() * sizeof(GlCollider);
+        if (colliders_.size() < bytes) allocate(colliders_, bytes, nullptr);
+        colliders_.upload(0, bytes, shapes.data());
+    }
+}
+
+// ------------------------------------------------------------------ emit
+
+void GlBackend::append(const NewParticles& in, const SimConstants& c) {
+    const uint32_t k = in.size();
+    if (k == 0) return;
+    Bound bound(*this);
+    std::vector<float> pos(4 * size_t(k)), vel(4 * size_t(k)), omega(4 * size_t(k), 0.0f);
+    std::vector<uint32_t> water(k), info(2 * size_t(k));
+    for (uint32_t a = 0; a < k; ++a) {
+        const uint32_t units = toWaterUnits(in.wetness[a]);
+        const float wet = fromWaterUnits(units);
+        const bool fluid = in.phase[a] == SW_PHASE_FLUID;
+        for (int d = 0; d < 3; ++d) {
+            pos[4 * a + d] = in.positions[3 * a + d];
+            vel[4 * a + d] = in.velocities[3 * a + d];
+        }
+        pos[4 * a + 3] = fluid ? c.fluidRadius : c.R - c.p.k_r * wet;
+        vel[4 * a + 3] = wet;
+        water[a] = units;
+        info[2 * a] = in.phase[a];
+        info[2 * a + 1] = in.ids[a];
+        fluid_ += fluid ? 1u : 0u;
+    }
+    StateSet& s = state_[cur_];
+    s.pos.upload(size_t(n_) * 16, pos.size() * 4, pos.data());
+    s.vel.upload(size_t(n_) * 16, vel.size() * 4, vel.data());
+    s.omega.upload(size_t(n_) * 16, omega.size() * 4, omega.data());
+    s.water.upload(size_t(n_) * 4, water.size() * 4, water.data());
+    s.info.upload(size_t(n_) * 8, info.size() * 4, info.data());
+    if (isStatic()) {  // empty contact lists: the end marker in every slot
+        std::vector<uint32_t> slots(size_t(k) * maxContacts_ * 4, 0u);
+        for (size_t q = 3; q < slots.size(); q += 4) slots[q] = SW_NO_CONTACT;
+        xi_[curC_].upload(size_t(n_) * maxContacts_ * 16, slots.size() * 4, slots.data());
+    }
+    n_ += k;
+}
+
+// ------------------------------------------------------------------ pass: build grid
+
+void GlBackend::moveState(const Program& p, uint32_t stage, const GlBuffer& order) {
+    const StateSet& from = state_[cur_];
+    const StateSet& to = state_[1 - cur_];
+    bindState(from);
+    ssbo(SW_BIND_POS_OUT, to.pos);
+    ssbo(SW_BIND_VEL_OUT, to.vel);
+    ssbo(SW_BIND_OMEGA_OUT, to.omega);
+    ssbo(SW_BIND_WATER_OUT, to.water);
+    ssbo(SW_BIND_INFO_OUT, to.info);
+    ssbo(SW_BIND_ORDER, order);
+    ssbo(SW_BIND_KEEP, keep_);
+    ssbo(SW_BIND_CUR_XI, xi_[curC_]);
+    ssbo(SW_BIND_CUR_ROLL, roll_[curC_]);
+    ssbo(SW_BIND_HIST_XI, xi_[1 - curC_]);
+    ssbo(SW_BIND_HIST_ROLL, roll_[1 - curC_]);
+    use(p, stage);
+    dispatch(p, n_);
+    cur_ = 1 - cur_;
+}
+
+void GlBackend::buildGrid(const SimConstants& c) {
+    Bound bound(*this);
+    uploadConstants(c);
+    if (n_ == 0) return;
+    const uint32_t cells = c.gridDims[0] * c.gridDims[1] * c.gridDims[2];
+    if (cells != cells_ || cellStart_.size() == 0) {
+        bytes_ -= cellStart_.size();
+        allocate(cellStart_, (size_t(cells) + 1) * 4, nullptr);
+        cells_ = cells;
+    }
+    const uint32_t zero = 0;
+    gl_.BindBuffer(GL_SHADER_STORAGE_BUFFER, cellStart_.id());
+    gl_.ClearBufferData(GL_SHADER_STORAGE_BUFFER, GL_R32UI, GL_RED_INTEGER, GL_UNSIGNED_INT, &zero);
+    gl_.BindBuffer(GL_SHADER_STORAGE_BUFFER, 0);
+    ssbo(SW_BIND_POS, state_[cur_].pos);
+    ssbo(SW_BIND_CELL, cell_);
+    ssbo(SW_BIND_CELL_LOCAL, cellLocal_);
+    ssbo(SW_BIND_PERM, perm_);
+    ssbo(SW_BIND_PERM_RAW, permRaw_);
+    ssbo(SW_BIND_CELL_START, cellStart_);
+    use(grid_, 0);
+    dispatch(grid_, n_);  // cells and counts
+    scan_.scan(cellStart_.id(), cellStart_.id(), cells + 1);
+    ssbo(SW_BIND_CELL_START, cellStart_);  // the scan rebinds the low binding points
+    ssbo(SW_BIND_POS, state_[cur_].pos);
+    ssbo(SW_BIND_CELL, cell_);
+    ssbo(SW_BIND_CELL_LOCAL, cellLocal_);
+    use(grid_, 1);
+    dispatch(grid_, n_);  // unordered scatter
+    use(grid_, 2);
+    dispatch(grid_, n_);  // stable ranks
+    moveState(move_, 0, perm_);
+    ssbo(SW_BIND_POS, state_[cur_].pos);
+    ssbo(SW_BIND_NBR, nbr_);
+    ssbo(SW_BIND_CELL_START, cellStart_);
+    use(lists_);
+    dispatch(lists_, n_);
+}
+
+// ------------------------------------------------------------------ passes: density, forces
+
+void GlBackend::density(const SimConstants&) {
+    if (n_ == 0 || fluid_ == 0) return;
+    Bound bound(*this);
+    bindState(state_[cur_]);
+    ssbo(SW_BIND_DENSITY, densityPressure_);
+    ssbo(SW_BIND_NBR, nbr_);
+    ssbo(SW_BIND_CELL_START, cellStart_);
+    use(density_);
+    dispatch(density_, n_);
+}
+
+void GlBackend::forces(const SimConstants& c) {
+    if (n_ == 0) return;
+    Bound bound(*this);
+    bindState(state_[cur_]);
+    ssbo(SW_BIND_ACC, acc_);
+    ssbo(SW_BIND_SPIN_ACC, spinAcc_);
+    ssbo(SW_BIND_DENSITY, densityPressure_);
+    ssbo(SW_BIND_NBR, nbr_);
+    ssbo(SW_BIND_CELL_START, cellStart_);
+    ssbo(SW_BIND_COLLIDERS, colliders_);
+    ssbo(SW_BIND_FLAGS, flags_);
+    ssbo(SW_BIND_HIST_XI, xi_[1 - curC_]);
+    ssbo(SW_BIND_HIST_ROLL, roll_[1 - curC_]);
+    ssbo(SW_BIND_CUR_XI, xi_[curC_]);
+    ssbo(SW_BIND_CUR_ROLL, roll_[curC_]);
+    use(forces_);
+    dispatch(forces_, n_);
+    if (c.model == SW_MODEL_STATIC && isStatic()) {
+        use(forcesStatic_);
+        dispatch(forcesStatic_, n_);
+    }
+}
+
+// ------------------------------------------------------------------ passes: absorb, spread
+
+void GlBackend::transfer(uint32_t mode, uint32_t lastStage) {
+    bindState(state_[cur_]);
+    ssbo(SW_BIND_ROLE, role_);
+    ssbo(SW_BIND_OFFER, offer_);
+    ssbo(SW_BIND_OFFERED, offered_);
+    ssbo(SW_BIND_NBR, nbr_);
+    ssbo(SW_BIND_CELL_START, cellStart_);
+    ssbo(SW_BIND_KEEP_T, keep_);
+    for (uint32_t stage = 0; stage <= lastStage; ++stage) {
+        use(transfer_, stage, mode);
+        dispatch(transfer_, n_);
+    }
+}
+
+void GlBackend::absorb(const SimConstants&) {
+    absorbed_ = false;
+    if (n_ == 0 || fluid_ == 0) return;
+    Bound bound(*this);
+    transfer(0, 4);  // roles, count, gather, settle, keep
+    absorbed_ = true;
+}
+
+void GlBackend::spread(const SimConstants& c) {
+    const double rate = std::min(1.0, double(c.p.k_p) * double(c.dt));
+    if (n_ == 0 || rate <= 0.0 || fluid_ == n_) return;
+    Bound bound(*this);
+    transfer(1, 3);
+}
+
+// ------------------------------------------------------------------ pass: integrate
+
+void GlBackend::integrate(const SimConstants&) {
+    if (n_ == 0) return;
+    Bound bound(*this);
+    bindState(state_[cur_]);
+    ssbo(SW_BIND_ACC, acc_);
+    ssbo(SW_BIND_SPIN_ACC, spinAcc_);
+    ssbo(SW_BIND_COLLIDERS, colliders_);
+    ssbo(SW_BIND_FLAGS, flags_);
+    use(integrate_);
+    dispatch(integrate_, n_);
+}
+
+// ------------------------------------------------------------------ pass: compact
+
+void GlBackend::compact(const SimConstants&) {
+    if (!absorbed_) return;
+    absorbed_ = false;
+    Bound bound(*this);
+    scan_.scan(keep_.id(), dest_.id(), n_);
+    uint32_t kept = n_;
+    gl_.BindBuffer(GL_SHADER_STORAGE_BUFFER, scan_.totalBuffer());
+    gl_.GetBufferSubData(GL_SHADER_STORAGE_BUFFER, GLintptr(scan_.totalOffset()), sizeof kept, &kept);
+    gl_.BindBuffer(GL_SHADER_STORAGE_BUFFER, 0);
+    if (kept == n_) return;
+    moveState(move_, 1, dest_);
+    curC_ = 1 - curC_;  // the moved slots are in the history buffers: they become current
+    fluid_ -= n_ - kept;
+    n_ = kept;
+}
+
+// ------------------------------------------------------------------ reduction and views
+
+Reduction GlBackend::reduce(const SimConstants& c) {
+    Reduction r;
+    r.particles = n_;
+    Bound bound(*this);
+    if (!bound.ok) return r;
+    uploadConstants(c);  // w_threshold and the count as of now
+    uint32_t flags[4] = {0, 0, 0, 0};
+    flags_.download(0, sizeof flags, flags);
+    const uint32_t zero[4] = {0, 0, 0, 0};
+    flags_.upload(0, sizeof zero, zero);
+    r.flags = flags[0];
+    if (n_ == 0) return r;
+    bindState(state_[cur_]);
+    ssbo(SW_BIND_PARTIALS, partials_);
+    use(reduce_);
+    gl_.Uniform1ui(reduce_.count, n_);
+    const uint32_t groups = (n_ + SW_WG_SIZE - 1) / SW_WG_SIZE;
+    const uint32_t x = std::min<uint32_t>(groups, 65535), y = (groups + x - 1) / x;
+    gl_.DispatchCompute(x, y, 1);
+    gl_.MemoryBarrier(kReadBarrier);
+    std::vector<uint32_t> rows(size_t(groups) * SW_REDUCE_WORDS);
+    partials_.download(0, rows.size() * 4, rows.data());
+    uint64_t total = 0, inSand = 0;
+    float maxSpeed2 = 0.0f;
+    for (uint32_t g = 0; g < groups; ++g) {
+        const uint32_t* w = &rows[size_t(g) * SW_REDUCE_WORDS];
+        r.fluid += w[0];
+        r.sand += w[1];
+        r.dry += w[2];
+        r.wet += w[3];
+        r.overwet += w[4];
+        total += uint64_t(w[5]) | (uint64_t(w[6]) << 32);
+        inSand += uint64_t(w[7]) | (uint64_t(w[8]) << 32);
+        float s2;
+        std::memcpy(&s2, &w[9], 4);
+        maxSpeed2 = std::max(maxSpeed2, s2);
+    }
+    fluid_ = r.fluid;
+    r.waterTotal = double(total) * kWaterUnit;
+    r.waterInSand = double(inSand) * kWaterUnit;
+    r.maxSpeed = std::sqrt(maxSpeed2);
+    return r;
+}
+
+swBufferView GlBackend::map(swBufferType type) {
+    swBufferView v{nullptr, n_, 0};
+    Bound bound(*this);
+    if (!bound.ok) return v;
+    gl_.MemoryBarrier(kReadBarrier);
+    const StateSet& s = state_[cur_];
+    const size_t t = size_t(type);
+    auto vec4s = [&](const GlBuffer& b, bool zeroW) {
+        std::vector<float>& out = mapped4_[t];
+        out.resize(size_t(n_) * 4 + 4);  // never empty: data stays non-null
+        b.download(0, size_t(n_) * 16, out.data());
+        if (zeroW)
+            for (uint32_t i = 0; i < n_; ++i) out[4 * size_t(i) + 3] = 0.0f;
+        v.data = out.data();
+        v.stride = 16;
+    };
+    auto wOf = [&](const GlBuffer& b) {  // the 4th float of each vec4
+        std::vector<float>& tmp = mapped4_[t];
+        tmp.resize(size_t(n_) * 4 + 4);
+        b.download(0, size_t(n_) * 16, tmp.data());
+        std::vector<float>& out = mappedF_[t];
+        out.resize(size_t(n_) + 1);
+        for (uint32_t i = 0; i < n_; ++i) out[i] = tmp[4 * size_t(i) + 3];
+        v.data = out.data();
+        v.stride = 4;
+    };
+    auto infoWord = [&](uint32_t word) {
+        scratchU_.resize(size_t(n_) * 2 + 2);
+        s.info.download(0, size_t(n_) * 8, scratchU_.data());
+        if (word == 0) {
+            mappedPhase_.resize(size_t(n_) + 1);
+            for (uint32_t i = 0; i < n_; ++i) mappedPhase_[i] = uint8_t(scratchU_[2 * size_t(i)]);
+            v.data = mappedPhase_.data();
+            v.stride = 1;
+        } else {
+            mappedIds_.resize(size_t(n_) + 1);
+            for (uint32_t i = 0; i < n_; ++i) mappedIds_[i] = scratchU_[2 * size_t(i) + 1];
+            v.data = mappedIds_.data();
+            v.stride = 4;
+        }
+    };
+    switch (type) {
+        case SW_BUFFER_POSITIONS: vec4s(s.pos, true); break;
+        case SW_BUFFER_VELOCITIES: vec4s(s.vel, true); break;
+        case SW_BUFFER_ANGULAR_VELOCITIES: vec4s(s.omega, true); break;
+        case SW_BUFFER_WETNESS: wOf(s.vel); break;
+        case SW_BUFFER_RADIUS: wOf(s.pos); break;
+        case SW_BUFFER_PHASE: infoWord(0); break;
+        case SW_BUFFER_IDS: infoWord(1); break;
+        default: break;
+    }
+    return v;
+}
+
+bool GlBackend::glBuffer(swBufferType type, swGLBufferView& out) {
+    const StateSet& s = state_[cur_];
+    out = swGLBufferView{0, 0, n_, 16};
+    switch (type) {
+        case SW_BUFFER_POSITIONS: out.name = s.pos.id(); break;
+        case SW_BUFFER_VELOCITIES: out.name = s.vel.id(); break;
+        case SW_BUFFER_ANGULAR_VELOCITIES: out.name = s.omega.id(); break;
+        case SW_BUFFER_WETNESS: out.name = s.vel.id(); out.offset = 12; break;
+        case SW_BUFFER_RADIUS: out.name = s.pos.id(); out.offset = 12; break;
+        case SW_BUFFER_PHASE: out.name = s.info.id(); out.stride = 8; break;
+        case SW_BUFFER_IDS: out.name = s.info.id(); out.offset = 4; out.stride = 8; break;
+        default: return false;
+    }
+    // Work still in flight finishes before anyone reads the buffer.
+    Bound bound(*this);
+    if (bound.ok) gl_.MemoryBarrier(GL_ALL_BARRIER_BITS);
+    return true;
+}
+
+}  // namespace
+
+std::unique_ptr<Backend> createGlBackend(const BackendOptions& options, std::string& message) {
+    std::string error;
+    std::unique_ptr<GlContext> context;
+    if (options.glContext == SW_GL_CONTEXT_CURRENT) {
+        context = GlContext::adoptCurrent(options.glGetProcAddress, &error);
+        if (!context) {
+            message = "the gl backend cannot use the caller's context: " + error;
+            return nullptr;
+        }
+    } else {
+        context = GlContext::createHeadless(&error);
+        if (!context) {
+            message = "the gl backend has no OpenGL 4.3 context: " + error;
+            return nullptr;
+        }
+    }
+    try {
+        auto backend = std::make_unique<GlBackend>(std::move(context), options);
+        if (!backend->init(message)) return nullptr;
+        return backend;
+    } catch (const std::bad_alloc&) {
+        message = "out of memory creating the gl backend for " + std::to_string(options.capacity) + " particles";
+        return nullptr;
+    }
 }
 
 }  // namespace sw

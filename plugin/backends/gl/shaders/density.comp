@@ -1,0 +1,24 @@
+// Pass density: SPH density and pressure of each fluid particle (CpuBackend::density).
+#include "common.glsl"
+
+layout(std430, binding = SW_BIND_POS) readonly buffer Pos { vec4 pos[]; };
+layout(std430, binding = SW_BIND_INFO) readonly buffer Info { uvec2 info[]; };
+layout(std430, binding = SW_BIND_DENSITY) writeonly buffer Density { vec2 densityPressure[]; };
+
+#include "neighbours.glsl"
+
+float gSum;
+
+void visit(uint j, vec3 d, float r2) {
+  if (info[j].x == PHASE_FLUID) gSum += poly6(r2);
+}
+
+void main() {
+  uint i = globalIndex();
+  if (i >= uCount || info[i].x != PHASE_FLUID) return;
+  gSum = poly6(0.0);
+  forNeighbours(i, pos[i].xyz);
+  float rho = C.fluidMass * gSum;
+  float excess = rho - C.rho0;
+  densityPressure[i] = vec2(rho, C.k * (excess >= 0.0 ? excess : C.tension * excess));
+}
