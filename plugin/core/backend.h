@@ -104,6 +104,9 @@ public:
     /// Host read view of a buffer; valid until unmap or the next change.
     virtual swBufferView map(swBufferType type) = 0;
     virtual void unmap(swBufferType type) = 0;
+    /// GPU milliseconds of each pass (swPass order) since the last call, where the host's clock
+    /// cannot see them (the gl backend's work runs asynchronously); false where it can.
+    virtual bool passTimes(float* /*ms*/) { return false; }
     /// The native GL buffer of a particle array (gl backend); false where there is none.
     virtual bool glBuffer(swBufferType, swGLBufferView&) { return false; }
 

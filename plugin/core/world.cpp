@@ -318,6 +318,9 @@ void World::step(float dt, uint32_t substeps) {
     time_ += double(dt);
     lastSubsteps_ = n;
     refreshReduction();
+    float gpuMs[SW_PASS_COUNT];
+    if (backend_->passTimes(gpuMs))  // the GPU's own clock; emit stays the host's (it is host work)
+        for (uint32_t p = SW_PASS_BUILD_GRID; p < SW_PASS_COUNT; ++p) passMs_[p] = gpuMs[p];
     if (bound) backend_->unbind();
     lastStepMs_ = msSince(t0);
 }

@@ -43,6 +43,8 @@ constexpr GLenum GL_SHADER_STORAGE_BUFFER = 0x90D2;
 constexpr GLenum GL_UNIFORM_BUFFER = 0x8A11;
 constexpr GLenum GL_MAX_SHADER_STORAGE_BLOCK_SIZE = 0x90DE;
 constexpr GLenum GL_OUT_OF_MEMORY = 0x0505;
+constexpr GLenum GL_TIMESTAMP = 0x8E28;
+constexpr GLenum GL_QUERY_RESULT = 0x8866;
 constexpr GLenum GL_COPY_READ_BUFFER = 0x8F36;
 constexpr GLenum GL_COPY_WRITE_BUFFER = 0x8F37;
 constexpr GLenum GL_STATIC_DRAW = 0x88E4;
@@ -108,7 +110,11 @@ using GLsync = GLsyncObject*;
   X(void, ClearBufferData, (GLenum target, GLenum internalformat, GLenum format, GLenum type, const void* data)) \
   X(GLsync, FenceSync, (GLenum condition, GLbitfield flags))                                       \
   X(GLenum, ClientWaitSync, (GLsync sync, GLbitfield flags, GLuint64 timeout))                     \
-  X(void, DeleteSync, (GLsync sync))
+  X(void, DeleteSync, (GLsync sync))                                                               \
+  X(void, GenQueries, (GLsizei n, GLuint * ids))                                                   \
+  X(void, DeleteQueries, (GLsizei n, const GLuint* ids))                                           \
+  X(void, QueryCounter, (GLuint id, GLenum target))                                                \
+  X(void, GetQueryObjectui64v, (GLuint id, GLenum pname, GLuint64 * params))
 
 #define SW_GL_DECLARE_POINTER(ret, name, args) ret(SW_GL_APIENTRY* name) args = nullptr;
 

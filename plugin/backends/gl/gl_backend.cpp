@@ -78,6 +78,8 @@ public:
     swBufferView map(swBufferType type) override;
     void unmap(swBufferType) override {}
     bool glBuffer(swBufferType type, swGLBufferView& out) override;
+    bool passTimes(float* ms) override;
+    ~GlBackend() override;
 
     bool bind(std::string* error) override;
     void unbind() override;
@@ -106,7 +108,9 @@ private:
     bool allocate(GlBuffer& buffer, size_t bytes, std::string* message);
     void moveState(const Program& p, uint32_t stage, const GlBuffer& order);
     void transfer(uint32_t mode, uint32_t lastStage);
+    void removeAbsorbed();
     bool isStatic() const { return maxContacts_ > 0; }
+    void stamp(uint32_t pass);  // a GPU timestamp: pass starts now (SW_PASS_COUNT: substep ends)
 
     std::unique_ptr<GlContext> ctx_;
     const GlFunctions& gl_;
@@ -127,6 +131,9 @@ private:
     uint32_t cells_ = 0;
     bool absorbed_ = false;  // absorb ran this substep: compact has work to check
     GlConstants constants_{};
+    // GPU timestamps: query names, and which pass each one starts, since the last passTimes().
+    std::vector<GLuint> queries_;
+    std::vector<uint32_t> stampPass_;
 
     // Host copies for map(), one per buffer type so several can be mapped at once.
     std::vector<float> mapped4_[SW_BUFFER_COUNT_];
@@ -310,6 +317,39 @@ void GlBackend::uploadConstants(const SimConstants& c) {
     }
 }
 
+GlBackend::~GlBackend() {
+    Bound bound(*this);
+    if (bound.ok && !queries_.empty()) gl_.DeleteQueries(GLsizei(queries_.size()), queries_.data());
+}
+
+void GlBackend::stamp(uint32_t pass) {
+    const size_t k = stampPass_.size();
+    if (k >= 1u << 16) return;  // a very long step: later passes are not timed
+    if (k == queries_.size()) {
+        const size_t grow = std::max<size_t>(64, queries_.size());
+        queries_.resize(queries_.size() + grow);
+        gl_.GenQueries(GLsizei(grow), &queries_[k]);
+    }
+    gl_.QueryCounter(queries_[k], GL_TIMESTAMP);
+    stampPass_.push_back(pass);
+}
+
+bool GlBackend::passTimes(float* ms) {
+    std::fill(ms, ms + SW_PASS_COUNT, 0.0f);
+    Bound bound(*this);
+    if (!bound.ok) return false;
+    GLuint64 previous = 0;
+    for (size_t k = 0; k < stampPass_.size(); ++k) {
+        GLuint64 t = 0;
+        gl_.GetQueryObjectui64v(queries_[k], GL_QUERY_RESULT, &t);
+        if (k > 0 && stampPass_[k - 1] < SW_PASS_COUNT && t >= previous)
+            ms[stampPass_[k - 1]] += float(double(t - previous) * 1e-6);
+        previous = t;
+    }
+    stampPass_.clear();
+    return true;
+}
+
 // ------------------------------------------------------------------ emit
 
 void GlBackend::append(const NewParticles& in, const SimConstants& c) {
@@ -371,6 +411,7 @@ void GlBackend::moveState(const Program& p, uint32_t stage, const GlBuffer& orde
 
 void GlBackend::buildGrid(const SimConstants& c) {
     Bound bound(*this);
+    stamp(SW_PASS_BUILD_GRID);
     uploadConstants(c);
     if (n_ == 0) return;
     const uint32_t cells = c.gridDims[0] * c.gridDims[1] * c.gridDims[2];
@@ -411,8 +452,9 @@ void GlBackend::buildGrid(const SimConstants& c) {
 // ------------------------------------------------------------------ passes: density, forces
 
 void GlBackend::density(const SimConstants&) {
-    if (n_ == 0 || fluid_ == 0) return;
     Bound bound(*this);
+    stamp(SW_PASS_DENSITY);
+    if (n_ == 0 || fluid_ == 0) return;
     bindState(state_[cur_]);
     ssbo(SW_BIND_DENSITY, densityPressure_);
     ssbo(SW_BIND_NBR, nbr_);
@@ -422,8 +464,9 @@ void GlBackend::density(const SimConstants&) {
 }
 
 void GlBackend::forces(const SimConstants& c) {
-    if (n_ == 0) return;
     Bound bound(*this);
+    stamp(SW_PASS_FORCES);
+    if (n_ == 0) return;
     bindState(state_[cur_]);
     ssbo(SW_BIND_ACC, acc_);
     ssbo(SW_BIND_SPIN_ACC, spinAcc_);
@@ -462,24 +505,27 @@ void GlBackend::transfer(uint32_t mode, uint32_t lastStage) {
 
 void GlBackend::absorb(const SimConstants&) {
     absorbed_ = false;
-    if (n_ == 0 || fluid_ == 0) return;
     Bound bound(*this);
+    stamp(SW_PASS_ABSORB);
+    if (n_ == 0 || fluid_ == 0) return;
     transfer(0, 4);  // roles, count, gather, settle, keep
     absorbed_ = true;
 }
 
 void GlBackend::spread(const SimConstants& c) {
     const double rate = std::min(1.0, double(c.p.k_p) * double(c.dt));
-    if (n_ == 0 || rate <= 0.0 || fluid_ == n_) return;
     Bound bound(*this);
+    stamp(SW_PASS_SPREAD);
+    if (n_ == 0 || rate <= 0.0 || fluid_ == n_) return;
     transfer(1, 3);
 }
 
 // ------------------------------------------------------------------ pass: integrate
 
 void GlBackend::integrate(const SimConstants&) {
-    if (n_ == 0) return;
     Bound bound(*this);
+    stamp(SW_PASS_INTEGRATE);
+    if (n_ == 0) return;
     bindState(state_[cur_]);
     ssbo(SW_BIND_ACC, acc_);
     ssbo(SW_BIND_SPIN_ACC, spinAcc_);
@@ -492,9 +538,14 @@ void GlBackend::integrate(const SimConstants&) {
 // ------------------------------------------------------------------ pass: compact
 
 void GlBackend::compact(const SimConstants&) {
-    if (!absorbed_) return;
-    absorbed_ = false;
     Bound bound(*this);
+    stamp(SW_PASS_COMPACT);
+    if (absorbed_) removeAbsorbed();
+    stamp(SW_PASS_COUNT);
+}
+
+void GlBackend::removeAbsorbed() {
+    absorbed_ = false;
     scan_.scan(keep_.id(), dest_.id(), n_);
     uint32_t kept = n_;
     gl_.BindBuffer(GL_SHADER_STORAGE_BUFFER, scan_.totalBuffer());
