@@ -29,18 +29,20 @@ endif()
 add_library(sandwater_internal INTERFACE)
 target_include_directories(sandwater_internal INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
 
-# The gl backend's building blocks (headless EGL context, compute programs, prefix sum), built
-# where EGL is found and tested in tests/gl. Not wired into the backend factory yet.
-# GL entry points are loaded through eglGetProcAddress, so only libEGL is linked.
-option(SANDWATER_WITH_GL "Build the OpenGL 4.3 compute backend (needs EGL)" ON)
+# The gl backend (headless EGL context, compute programs, prefix sum, passes), built where the EGL
+# headers are found. libEGL itself is loaded at run time (backends/gl/egl_loader.cpp) and GL entry
+# points come through eglGetProcAddress, so the library links neither: it loads and runs on the cpu
+# backend on a machine without EGL. The headers give types and constants only.
+option(SANDWATER_WITH_GL "Build the OpenGL 4.3 compute backend (needs the EGL headers)" ON)
 set(SANDWATER_HAVE_GL OFF)
 if(SANDWATER_WITH_GL)
-  find_package(OpenGL COMPONENTS EGL)
-  if(OpenGL_EGL_FOUND AND TARGET OpenGL::EGL)
+  find_path(SANDWATER_EGL_INCLUDE_DIR EGL/egl.h DOC "Folder holding EGL/egl.h (and KHR/khrplatform.h)")
+  if(SANDWATER_EGL_INCLUDE_DIR AND EXISTS "${SANDWATER_EGL_INCLUDE_DIR}/KHR/khrplatform.h")
     set(SANDWATER_HAVE_GL ON)
-    message(STATUS "sandwater: building the gl backend's building blocks with ${OPENGL_egl_LIBRARY}")
+    message(STATUS "sandwater: building the gl backend with the EGL headers in ${SANDWATER_EGL_INCLUDE_DIR} "
+                   "(libEGL is loaded at run time)")
   else()
-    message(STATUS "sandwater: EGL not found, building without the gl backend")
+    message(STATUS "sandwater: EGL headers (EGL/egl.h, KHR/khrplatform.h) not found, building without the gl backend")
   endif()
 else()
   message(STATUS "sandwater: SANDWATER_WITH_GL is OFF, building without the gl backend")
@@ -61,12 +63,14 @@ if(SANDWATER_HAVE_GL)
   # An object library, for the sandwater library once the backend is wired (hidden symbols), and
   # for the white-box tests in tests/gl now.
   add_library(sandwater_gl OBJECT
+    backends/gl/egl_loader.cpp
     backends/gl/gl_context.cpp
     backends/gl/gl_compute.cpp
     backends/gl/gl_backend.cpp
     ${gl_generated})
   target_include_directories(sandwater_gl PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)
-  target_link_libraries(sandwater_gl PUBLIC OpenGL::EGL)
+  target_include_directories(sandwater_gl SYSTEM PUBLIC ${SANDWATER_EGL_INCLUDE_DIR})
+  target_link_libraries(sandwater_gl PUBLIC ${CMAKE_DL_LIBS})
   set_target_properties(sandwater_gl PROPERTIES POSITION_INDEPENDENT_CODE ON
     CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
   if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
@@ -75,6 +79,6 @@ if(SANDWATER_HAVE_GL)
   target_include_directories(sandwater_gl PRIVATE ${PROJECT_SOURCE_DIR}/capi/include)
   target_link_libraries(sandwater_gl PUBLIC Eigen3::Eigen)
   target_sources(sandwater PRIVATE $<TARGET_OBJECTS:sandwater_gl>)
-  target_link_libraries(sandwater PRIVATE OpenGL::EGL)
+  target_link_libraries(sandwater PRIVATE ${CMAKE_DL_LIBS})
   target_compile_definitions(sandwater PRIVATE SANDWATER_HAVE_GL=1)
 endif()

@@ -40,5 +40,18 @@ if(UNIX AND NOT APPLE)
                      --library $<TARGET_FILE:sandwater>
                      --nm ${CMAKE_NM})
     set_tests_properties(capi_exported_symbols PROPERTIES TIMEOUT 30)
+
+    # libEGL is dlopen'ed, never linked: the library must load where EGL is not installed.
+    if(CMAKE_READELF)
+      set(sw_elf_tool --readelf ${CMAKE_READELF})
+    elseif(CMAKE_OBJDUMP)
+      set(sw_elf_tool --objdump ${CMAKE_OBJDUMP})
+    endif()
+    if(sw_elf_tool)
+      add_test(NAME capi_no_egl_needed
+               COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/check_needed.py
+                       --library $<TARGET_FILE:sandwater> ${sw_elf_tool})
+      set_tests_properties(capi_no_egl_needed PROPERTIES TIMEOUT 30)
+    endif()
   endif()
 endif()

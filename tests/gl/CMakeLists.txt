@@ -11,3 +11,10 @@ if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
 endif()
 gtest_discover_tests(sandwater_gl_test DISCOVERY_MODE PRE_TEST
                      PROPERTIES LABELS gl TIMEOUT 300)
+
+# The same binary in a process where libEGL cannot be loaded (SANDWATER_LIBEGL names a file that does
+# not exist): contexts fail with the loader's message, nothing aborts. A skip here is a failure.
+add_test(NAME gl_without_libegl COMMAND sandwater_gl_test --gtest_filter=GlWithoutEgl.*)
+set_tests_properties(gl_without_libegl PROPERTIES LABELS gl TIMEOUT 60
+  ENVIRONMENT "SANDWATER_LIBEGL=libsandwater-test-no-such-egl.so.1;SANDWATER_GL_REQUIRED=0"
+  FAIL_REGULAR_EXPRESSION "SKIPPED|PASSED  \\] 0 tests")

@@ -1,6 +1,9 @@
-// The headless context comes up, says what it is, and every failure is an error message.
+// The headless context comes up, says what it is, and every failure is an error message; libEGL
+// is loaded at run time.
+#include <cstdlib>
 #include <cstring>
 
+#include "backends/gl/egl_loader.h"
 #include "backends/gl/gl_compute.h"
 #include "backends/gl/shaders/bindings.h"
 #include "gl_test_util.h"
@@ -124,6 +127,57 @@ TEST_F(GlContextTest, ABrokenShaderGivesTheCompilersLog) {
   const char* noMain = "#version 430 core\nlayout(local_size_x = 64) in;\nvoid helper() {}\n";
   EXPECT_FALSE(program.build(gl(), "no_main", noMain, &error));
   EXPECT_NE(error.find("no_main"), std::string::npos) << error;
+}
+
+// ---------------------------------------------------------------- libEGL at run time
+
+TEST(EglLoader, AMissingLibraryIsAnErrorThatSaysWhatToInstall) {
+  const EglLibrary lib = loadEglLibrary("libsandwater-test-no-such-egl.so.1");
+  EXPECT_FALSE(lib.ok());
+  EXPECT_EQ(lib.handle, nullptr);
+  EXPECT_EQ(lib.MakeCurrent, nullptr);
+  EXPECT_NE(lib.error.find("libsandwater-test-no-such-egl.so.1 not found"), std::string::npos) << lib.error;
+  EXPECT_NE(lib.error.find("install libegl1"), std::string::npos) << lib.error;
+}
+
+TEST(EglLoader, ALibraryWithoutTheFunctionsNamesWhatIsMissing) {
+  const EglLibrary lib = loadEglLibrary("libm.so.6");  // loads, has no egl* at all
+  EXPECT_FALSE(lib.ok());
+  EXPECT_NE(lib.error.find("lacks eglGetError"), std::string::npos) << lib.error;
+  EXPECT_NE(lib.error.find("eglGetCurrentSurface"), std::string::npos) << lib.error;
+  EXPECT_EQ(lib.GetError, nullptr) << "a partial table is never handed out";
+}
+
+TEST(EglLoader, TheProcessLibraryIsLoadedOnceAndComplete) {
+  const EglLibrary& lib = eglLibrary();
+  EXPECT_EQ(&lib, &eglLibrary());
+  if (!lib.ok()) {
+    if (glRequired()) FAIL() << "SANDWATER_GL_REQUIRED=1 but: " << lib.error;
+    GTEST_SKIP() << lib.error;
+  }
+  EXPECT_NE(lib.handle, nullptr);
+  EXPECT_NE(lib.GetProcAddress, nullptr);
+  EXPECT_NE(lib.GetCurrentSurface, nullptr);
+  EXPECT_FALSE(lib.path.empty());
+}
+
+// Run by the ctest gl_without_libegl with SANDWATER_LIBEGL naming a library that does not exist:
+// the process then has no EGL, and every entry point says so instead of crashing.
+TEST(GlWithoutEgl, ContextsFailWithTheLoadersMessage) {
+  const char* forced = std::getenv("SANDWATER_LIBEGL");
+  if (!forced || !*forced) GTEST_SKIP() << "run by the ctest gl_without_libegl (SANDWATER_LIBEGL=<missing>)";
+  ASSERT_FALSE(eglLibrary().ok()) << "SANDWATER_LIBEGL=" << forced << " loaded: it must name a missing file";
+  std::string error;
+  EXPECT_FALSE(GlContext::createHeadless(&error));
+  EXPECT_NE(error.find(std::string(forced) + " not found"), std::string::npos) << error;
+  EXPECT_FALSE(GlContext::createHeadless(nullptr, HeadlessPlatform::Surfaceless));
+  error.clear();
+  EXPECT_FALSE(GlContext::adoptCurrent(nullptr, &error));
+  EXPECT_NE(error.find("eglGetProcAddress is unavailable"), std::string::npos) << error;
+  // A loader of the caller's own still works without libEGL; here nothing is current, and it says so.
+  error.clear();
+  EXPECT_FALSE(GlContext::adoptCurrent([](const char*) -> void* { return nullptr; }, &error));
+  EXPECT_NE(error.find("entry points missing"), std::string::npos) << error;
 }
 
 }  // namespace

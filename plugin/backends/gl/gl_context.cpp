@@ -1,6 +1,7 @@
 #include "backends/gl/gl_context.h"
 
-#include <EGL/egl.h>
+#include "backends/gl/egl_loader.h"
+
 #include <EGL/eglext.h>
 
 #include <cstdio>
@@ -53,14 +54,15 @@ const char* eglErrorName(EGLint code) {
   }
 }
 
-std::string eglErrorText(const char* what) {
-  const EGLint code = eglGetError();
+std::string eglErrorText(const EglLibrary& egl, const char* what) {
+  const EGLint code = egl.GetError();
   char buf[160];
   std::snprintf(buf, sizeof buf, "%s failed (%s, 0x%04X)", what, eglErrorName(code), static_cast<unsigned>(code));
   return buf;
 }
 
-void* eglLoader(const char* name) { return reinterpret_cast<void*>(eglGetProcAddress(name)); }
+// Only called once eglLibrary() loaded: createHeadless and adoptCurrent check first.
+void* eglLoader(const char* name) { return reinterpret_cast<void*>(eglLibrary().GetProcAddress(name)); }
 
 struct EglAttempt {
   EGLDisplay display = EGL_NO_DISPLAY;
@@ -70,11 +72,11 @@ struct EglAttempt {
 // Initialises the display and creates a current 4.3 core context on it, or explains why not.
 // The display is not terminated on failure: EGL displays are shared per process, and another
 // GlContext may be using this one.
-bool createOn(EGLDisplay display, EglAttempt* out, std::string* why) {
+bool createOn(const EglLibrary& egl, EGLDisplay display, EglAttempt* out, std::string* why) {
   EGLint major = 0, minor = 0;
   if (display == EGL_NO_DISPLAY) { *why = "no display"; return false; }
-  if (!eglInitialize(display, &major, &minor)) { *why = eglErrorText("eglInitialize"); return false; }
-  const char* extensions = eglQueryString(display, EGL_EXTENSIONS);
+  if (!egl.Initialize(display, &major, &minor)) { *why = eglErrorText(egl, "eglInitialize"); return false; }
+  const char* extensions = egl.QueryString(display, EGL_EXTENSIONS);
   const bool egl15 = major > 1 || (major == 1 && minor >= 5);
   if (!egl15 && !hasExtension(extensions, "EGL_KHR_create_context")) {
     *why = "EGL " + std::to_string(major) + "." + std::to_string(minor) + " without EGL_KHR_create_context";
@@ -84,24 +86,24 @@ bool createOn(EGLDisplay display, EglAttempt* out, std::string* why) {
     *why = "no EGL_KHR_surfaceless_context";
     return false;
   }
-  if (!eglBindAPI(EGL_OPENGL_API)) { *why = eglErrorText("eglBindAPI(EGL_OPENGL_API)"); return false; }
+  if (!egl.BindAPI(EGL_OPENGL_API)) { *why = eglErrorText(egl, "eglBindAPI(EGL_OPENGL_API)"); return false; }
 
   EGLConfig config = nullptr;  // EGL_NO_CONFIG_KHR where the display allows it
   if (!hasExtension(extensions, "EGL_KHR_no_config_context")) {
     const EGLint configAttribs[] = {EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_SURFACE_TYPE, 0, EGL_NONE};
     EGLint count = 0;
-    if (!eglChooseConfig(display, configAttribs, &config, 1, &count) || count < 1) {
+    if (!egl.ChooseConfig(display, configAttribs, &config, 1, &count) || count < 1) {
       *why = "no EGL config for desktop OpenGL";
       return false;
     }
   }
   const EGLint contextAttribs[] = {kContextMajorVersion, 4, kContextMinorVersion, 3,
                                    kContextProfileMask, kContextCoreProfileBit, EGL_NONE};
-  EGLContext context = eglCreateContext(display, config, EGL_NO_CONTEXT, contextAttribs);
-  if (context == EGL_NO_CONTEXT) { *why = eglErrorText("eglCreateContext(OpenGL 4.3 core)"); return false; }
-  if (!eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, context)) {
-    *why = eglErrorText("eglMakeCurrent(no surface)");
-    eglDestroyContext(display, context);
+  EGLContext context = egl.CreateContext(display, config, EGL_NO_CONTEXT, contextAttribs);
+  if (context == EGL_NO_CONTEXT) { *why = eglErrorText(egl, "eglCreateContext(OpenGL 4.3 core)"); return false; }
+  if (!egl.MakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, context)) {
+    *why = eglErrorText(egl, "eglMakeCurrent(no surface)");
+    egl.DestroyContext(display, context);
     return false;
   }
   out->display = display;
@@ -128,12 +130,17 @@ const char* toString(GlContextSource source) {
 std::unique_ptr<GlContext> GlContext::createHeadless(std::string* error, HeadlessPlatform platform) {
   std::string scratch;
   if (!error) error = &scratch;
-  const char* clientExtensions = eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
+  const EglLibrary& egl = eglLibrary();
+  if (!egl.ok()) {
+    error->assign("no headless OpenGL context: " + egl.error);
+    return nullptr;
+  }
+  const char* clientExtensions = egl.QueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
   if (!clientExtensions) {
     error->assign("EGL client extensions unavailable (EGL 1.5 or EGL_EXT_client_extensions needed)");
     return nullptr;
   }
-  auto getPlatformDisplay = reinterpret_cast<GetPlatformDisplayFn>(eglGetProcAddress("eglGetPlatformDisplayEXT"));
+  auto getPlatformDisplay = reinterpret_cast<GetPlatformDisplayFn>(egl.GetProcAddress("eglGetPlatformDisplayEXT"));
   if (!getPlatformDisplay || !hasExtension(clientExtensions, "EGL_EXT_platform_base")) {
     error->assign(std::string("EGL has no EGL_EXT_platform_base (is an EGL driver such as libegl-mesa0 installed?"
                               " client extensions: \"") + clientExtensions + "\")");
@@ -151,8 +158,8 @@ std::unique_ptr<GlContext> GlContext::createHeadless(std::string* error, Headles
   if (platform == HeadlessPlatform::Surfaceless) {
     note("EGL device platform", "not asked for");
   } else if (hasExtension(clientExtensions, "EGL_EXT_platform_device")) {
-    auto queryDevices = reinterpret_cast<QueryDevicesFn>(eglGetProcAddress("eglQueryDevicesEXT"));
-    auto queryDeviceString = reinterpret_cast<QueryDeviceStringFn>(eglGetProcAddress("eglQueryDeviceStringEXT"));
+    auto queryDevices = reinterpret_cast<QueryDevicesFn>(egl.GetProcAddress("eglQueryDevicesEXT"));
+    auto queryDeviceString = reinterpret_cast<QueryDeviceStringFn>(egl.GetProcAddress("eglQueryDeviceStringEXT"));
     EGLint count = 0;
     if (queryDevices && queryDevices(0, nullptr, &count) && count > 0) {
       std::vector<void*> devices(static_cast<size_t>(count));
@@ -170,7 +177,7 @@ std::unique_ptr<GlContext> GlContext::createHeadless(std::string* error, Headles
       }
       for (size_t i = 0; i < ordered.size() && !created; ++i) {
         std::string why;
-        created = createOn(getPlatformDisplay(kPlatformDevice, ordered[i], nullptr), &attempt, &why);
+        created = createOn(egl, getPlatformDisplay(kPlatformDevice, ordered[i], nullptr), &attempt, &why);
         if (!created) note("EGL device " + std::to_string(i), why);
       }
     } else {
@@ -186,7 +193,7 @@ std::unique_ptr<GlContext> GlContext::createHeadless(std::string* error, Headles
       note("EGL surfaceless platform", "not asked for");
     } else if (hasExtension(clientExtensions, "EGL_MESA_platform_surfaceless")) {
       std::string why;
-      created = createOn(getPlatformDisplay(kPlatformSurfaceless, EGL_DEFAULT_DISPLAY, nullptr), &attempt, &why);
+      created = createOn(egl, getPlatformDisplay(kPlatformSurfaceless, EGL_DEFAULT_DISPLAY, nullptr), &attempt, &why);
       if (!created) note("EGL surfaceless platform", why);
     } else {
       note("EGL surfaceless platform", "not supported");
@@ -208,6 +215,10 @@ std::unique_ptr<GlContext> GlContext::createHeadless(std::string* error, Headles
 std::unique_ptr<GlContext> GlContext::adoptCurrent(GlGetProcAddress getProc, std::string* error) {
   std::string scratch;
   if (!error) error = &scratch;
+  if (!getProc && !eglLibrary().ok()) {
+    error->assign("no entry point loader given and eglGetProcAddress is unavailable: " + eglLibrary().error);
+    return nullptr;
+  }
   std::unique_ptr<GlContext> context(new GlContext());
   context->info_.source = GlContextSource::Host;
   if (!context->loadAndCheck(getProc ? getProc : eglLoader, error)) return nullptr;
@@ -253,25 +264,27 @@ bool GlContext::loadAndCheck(GlGetProcAddress getProc, std::string* error) {
 
 bool GlContext::makeCurrent(std::string* error) {
   if (!owned()) return true;
-  eglBindAPI(EGL_OPENGL_API);  // per thread: eglMakeCurrent and eglGetCurrentContext act on the bound API
-  if (eglMakeCurrent(static_cast<EGLDisplay>(display_), EGL_NO_SURFACE, EGL_NO_SURFACE,
-                     static_cast<EGLContext>(context_)))
+  const EglLibrary& egl = eglLibrary();  // loaded: an owned context exists
+  egl.BindAPI(EGL_OPENGL_API);  // per thread: eglMakeCurrent and eglGetCurrentContext act on the bound API
+  if (egl.MakeCurrent(static_cast<EGLDisplay>(display_), EGL_NO_SURFACE, EGL_NO_SURFACE,
+                      static_cast<EGLContext>(context_)))
     return true;
-  if (error) error->assign(eglErrorText("eglMakeCurrent"));
+  if (error) error->assign(eglErrorText(egl, "eglMakeCurrent"));
   return false;
 }
 
 bool GlContext::release() {
   if (!owned()) return true;
-  eglBindAPI(EGL_OPENGL_API);
-  if (eglGetCurrentContext() != static_cast<EGLContext>(context_)) return true;
-  return eglMakeCurrent(static_cast<EGLDisplay>(display_), EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+  const EglLibrary& egl = eglLibrary();
+  egl.BindAPI(EGL_OPENGL_API);
+  if (egl.GetCurrentContext() != static_cast<EGLContext>(context_)) return true;
+  return egl.MakeCurrent(static_cast<EGLDisplay>(display_), EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
 }
 
 GlContext::~GlContext() {
   if (!owned() || context_ == nullptr) return;
   release();
-  eglDestroyContext(static_cast<EGLDisplay>(display_), static_cast<EGLContext>(context_));
+  eglLibrary().DestroyContext(static_cast<EGLDisplay>(display_), static_cast<EGLContext>(context_));
   // No eglTerminate: the display is shared by every context of this process on that platform.
 }
 

@@ -6,6 +6,8 @@
 // GlContext (and anything built on it: programs, buffers, passes) is made on the thread where it
 // is current. An owned context is made current on the thread that creates it; to move it, call
 // release() on the old thread and makeCurrent() on the new one.
+//
+// libEGL is loaded at run time (egl_loader.h): without it createHeadless fails with the reason.
 #pragma once
 
 #include <memory>
