@@ -1,7 +1,9 @@
-// The headless context comes up, says what it is, and every failure is an error message; libEGL
-// is loaded at run time.
+// The headless context comes up, says what it is, and every failure is an error message; bind()
+// puts back what was current; a context moves between threads; libEGL is loaded at run time.
 #include <cstdlib>
 #include <cstring>
+#include <thread>
+#include <vector>
 
 #include "backends/gl/egl_loader.h"
 #include "backends/gl/gl_compute.h"
@@ -129,6 +131,167 @@ TEST_F(GlContextTest, ABrokenShaderGivesTheCompilersLog) {
   EXPECT_NE(error.find("no_main"), std::string::npos) << error;
 }
 
+// ---------------------------------------------------------------- bind / unbind
+
+TEST_F(GlContextTest, BindMakesOursCurrentAndUnbindRestoresTheContextThatWasCurrent) {
+  std::string error;
+  auto other = GlContext::createHeadless(&error);  // now current instead of context_
+  ASSERT_TRUE(other) << error;
+  ASSERT_TRUE(other->isCurrent());
+  ASSERT_FALSE(context_->isCurrent());
+
+  ASSERT_TRUE(context_->bind(&error)) << error;
+  EXPECT_EQ(context_->bindDepth(), 1);
+  EXPECT_TRUE(context_->isCurrent());
+  EXPECT_FALSE(other->isCurrent());
+  EXPECT_EQ(eglLibrary().GetCurrentContext(), context_->eglContext());
+  EXPECT_NE(gl().GetString(GL_VERSION), nullptr);
+
+  {
+    GlBindScope nested(*context_, &error);  // nothing switches
+    EXPECT_TRUE(nested.bound()) << error;
+    EXPECT_EQ(context_->bindDepth(), 2);
+  }
+  EXPECT_EQ(context_->bindDepth(), 1);
+  EXPECT_TRUE(context_->isCurrent()) << "an inner unbind keeps ours current";
+
+  context_->unbind();
+  EXPECT_EQ(context_->bindDepth(), 0);
+  EXPECT_TRUE(other->isCurrent()) << "the outermost unbind puts back the context that was current";
+  EXPECT_FALSE(context_->isCurrent());
+  EXPECT_EQ(eglLibrary().GetCurrentContext(), other->eglContext());
+  EXPECT_EQ(eglLibrary().GetCurrentDisplay(), other->eglDisplay());
+
+  context_->unbind();  // one too many: ignored
+  EXPECT_EQ(context_->bindDepth(), 0);
+  EXPECT_TRUE(other->isCurrent());
+  other.reset();
+  ASSERT_TRUE(context_->makeCurrent(&error)) << error;
+}
+
+TEST_F(GlContextTest, UnbindReleasesWhenNothingWasCurrentAndKeepsOursWhenItWas) {
+  std::string error;
+  ASSERT_TRUE(context_->release());
+  ASSERT_EQ(eglLibrary().GetCurrentContext(), EGL_NO_CONTEXT);
+  ASSERT_TRUE(context_->bind(&error)) << error;
+  EXPECT_TRUE(context_->isCurrent());
+  EXPECT_NE(gl().GetString(GL_RENDERER), nullptr);
+  context_->unbind();
+  EXPECT_EQ(eglLibrary().GetCurrentContext(), EGL_NO_CONTEXT);
+  EXPECT_FALSE(GlContext::adoptCurrent(nullptr, &error)) << "nothing is current after the unbind";
+
+  // Ours current already: bind switches nothing and unbind leaves it current.
+  ASSERT_TRUE(context_->makeCurrent(&error)) << error;
+  ASSERT_TRUE(context_->bind(&error)) << error;
+  EXPECT_TRUE(context_->isCurrent());
+  context_->unbind();
+  EXPECT_TRUE(context_->isCurrent());
+  EXPECT_NE(gl().GetString(GL_VERSION), nullptr);
+}
+
+TEST_F(GlContextTest, UnbindPutsBackTheBoundClientApi) {
+  const EglLibrary& egl = eglLibrary();
+  std::string error;
+  ASSERT_TRUE(context_->release());
+  if (!egl.BindAPI(EGL_OPENGL_ES_API)) GTEST_SKIP() << "this EGL has no OpenGL ES API to bind";
+  ASSERT_TRUE(context_->bind(&error)) << error;
+  EXPECT_EQ(egl.QueryAPI(), static_cast<EGLenum>(EGL_OPENGL_API)) << "GL calls follow a bind";
+  context_->unbind();
+  EXPECT_EQ(egl.QueryAPI(), static_cast<EGLenum>(EGL_OPENGL_ES_API));
+  egl.BindAPI(EGL_OPENGL_API);
+  EXPECT_EQ(egl.GetCurrentContext(), EGL_NO_CONTEXT);
+  ASSERT_TRUE(context_->makeCurrent(&error)) << error;
+}
+
+TEST_F(GlContextTest, AHostContextsBindAndUnbindChangeNothing) {
+  std::string error;
+  auto host = GlContext::adoptCurrent(nullptr, &error);
+  ASSERT_TRUE(host) << error;
+  ASSERT_TRUE(context_->release());  // the host's rule: it keeps its context current, not us
+  EXPECT_TRUE(host->bind(&error));
+  EXPECT_EQ(host->bindDepth(), 0);
+  EXPECT_EQ(eglLibrary().GetCurrentContext(), EGL_NO_CONTEXT) << "a host bind makes nothing current";
+  host->unbind();
+  ASSERT_TRUE(context_->makeCurrent(&error)) << error;
+  EXPECT_TRUE(host->bind(&error));
+  host->unbind();
+  EXPECT_TRUE(context_->isCurrent()) << "a host unbind releases nothing";
+}
+
+TEST_F(GlContextTest, ThreadStateCaptureAndRestoreAroundANewContext) {
+  // What resolveAutoBackend does around its probe: the caller's context is current again after.
+  const EglThreadState before = EglThreadState::capture();
+  EXPECT_TRUE(before.hadContext());
+  std::string error;
+  auto probe = GlContext::createHeadless(&error);
+  ASSERT_TRUE(probe) << error;
+  EXPECT_FALSE(context_->isCurrent());
+  probe.reset();
+  ASSERT_TRUE(before.restore(&error)) << error;
+  EXPECT_TRUE(context_->isCurrent());
+}
+
+// Makes a context on one thread, releases it there, and returns it (or null with *error).
+std::unique_ptr<GlContext> contextMadeOnAnotherThread(std::string* error) {
+  std::unique_ptr<GlContext> context;
+  std::thread maker([&] {
+    context = GlContext::createHeadless(error);
+    if (context && !context->release()) *error = "release() failed on the creating thread";
+  });
+  maker.join();
+  return context;
+}
+
+TEST(GlContextThreads, AContextMadeOnOneThreadIsBoundAndComputesOnAnother) {
+  std::string error;
+  std::unique_ptr<GlContext> context = contextMadeOnAnotherThread(&error);
+  if (!context) {
+    if (glRequired()) FAIL() << "SANDWATER_GL_REQUIRED=1 but: " << error;
+    GTEST_SKIP() << "no OpenGL 4.3 context: " << error;
+  }
+  EXPECT_FALSE(context->isCurrent()) << "made current only on the thread that created it";
+
+  constexpr uint32_t n = 1500;  // three scan blocks and a second level
+  std::vector<uint32_t> result(n, 0xFFFFFFFFu);
+  std::string renderer, workerError;
+  bool bound = false, scanned = false, currentAfter = true;
+  std::thread worker([&] {
+    bound = context->bind(&workerError);
+    if (!bound) return;
+    const GlFunctions& gl = context->gl();
+    const GLubyte* text = gl.GetString(GL_RENDERER);
+    renderer = text ? reinterpret_cast<const char*>(text) : "";
+    {
+      GlPrefixSum scan;
+      if (scan.init(gl, &workerError)) {
+        const std::vector<uint32_t> ones(n, 1u);
+        GlBuffer buffer;
+        buffer.allocate(gl, n * sizeof(uint32_t), ones.data());
+        scan.scan(buffer.id(), buffer.id(), n);
+        buffer.download(0, n * sizeof(uint32_t), result.data());
+        scanned = gl.GetError() == GL_NO_ERROR;
+      }
+    }  // GL objects go while the context is current here
+    context->unbind();
+    currentAfter = context->isCurrent();
+  });
+  worker.join();
+
+  ASSERT_TRUE(bound) << workerError;
+  EXPECT_EQ(renderer, context->info().renderer);
+  ASSERT_TRUE(scanned) << workerError;
+  size_t wrong = 0;
+  for (uint32_t i = 0; i < n; ++i) wrong += result[i] != i;
+  EXPECT_EQ(wrong, 0u) << "exclusive scan of ones on the second thread; result[" << n - 1 << "] = " << result[n - 1];
+  EXPECT_FALSE(currentAfter) << "the worker's unbind released it there";
+
+  // Free again: this thread may take it in turn.
+  ASSERT_TRUE(context->bind(&error)) << error;
+  EXPECT_NE(context->gl().GetString(GL_VERSION), nullptr);
+  context->unbind();
+  EXPECT_FALSE(context->isCurrent());
+}
+
 // ---------------------------------------------------------------- libEGL at run time
 
 TEST(EglLoader, AMissingLibraryIsAnErrorThatSaysWhatToInstall) {
@@ -178,6 +341,9 @@ TEST(GlWithoutEgl, ContextsFailWithTheLoadersMessage) {
   error.clear();
   EXPECT_FALSE(GlContext::adoptCurrent([](const char*) -> void* { return nullptr; }, &error));
   EXPECT_NE(error.find("entry points missing"), std::string::npos) << error;
+  const EglThreadState state = EglThreadState::capture();  // no EGL: empty, and restoring is a no-op
+  EXPECT_FALSE(state.hadContext());
+  EXPECT_TRUE(state.restore(&error));
 }
 
 }  // namespace

@@ -61,6 +61,11 @@ std::string eglErrorText(const EglLibrary& egl, const char* what) {
   return buf;
 }
 
+// Puts back an API that eglQueryAPI reported; EGL_NONE (no client API at all) is left alone.
+void rebindApi(const EglLibrary& egl, EGLenum api) {
+  if (api != EGL_NONE) egl.BindAPI(api);
+}
+
 // Only called once eglLibrary() loaded: createHeadless and adoptCurrent check first.
 void* eglLoader(const char* name) { return reinterpret_cast<void*>(eglLibrary().GetProcAddress(name)); }
 
@@ -279,6 +284,96 @@ bool GlContext::release() {
   egl.BindAPI(EGL_OPENGL_API);
   if (egl.GetCurrentContext() != static_cast<EGLContext>(context_)) return true;
   return egl.MakeCurrent(static_cast<EGLDisplay>(display_), EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+}
+
+bool GlContext::isCurrent() const {
+  if (!owned()) return gl_.GetString && gl_.GetString(GL_VERSION) != nullptr;
+  const EglLibrary& egl = eglLibrary();
+  const EGLenum api = egl.QueryAPI();
+  egl.BindAPI(EGL_OPENGL_API);
+  const bool current = egl.GetCurrentContext() == static_cast<EGLContext>(context_);
+  rebindApi(egl, api);
+  return current;
+}
+
+bool GlContext::bind(std::string* error) {
+  if (!owned()) return true;
+  if (bindDepth_ > 0) {
+    ++bindDepth_;
+    return true;
+  }
+  const EglThreadState before = EglThreadState::capture();
+  const bool alreadyOurs = before.state_.context == context_;
+  if (!alreadyOurs && !makeCurrent(error)) {
+    std::string ignored;
+    before.restore(&ignored);  // put the bound API (and anything else) back: nothing changed
+    return false;
+  }
+  if (alreadyOurs) eglLibrary().BindAPI(EGL_OPENGL_API);  // GL calls follow; restored by unbind
+  saved_ = before.state_;
+  bindSwitched_ = !alreadyOurs;
+  bindDepth_ = 1;
+  return true;
+}
+
+void GlContext::unbind() {
+  if (!owned() || bindDepth_ == 0) return;
+  if (--bindDepth_ > 0) return;
+  EglThreadState previous;
+  previous.state_ = saved_;
+  if (bindSwitched_) {
+    previous.restore(nullptr);
+  } else {
+    rebindApi(eglLibrary(), static_cast<EGLenum>(saved_.boundApi));  // ours was current before: keep it
+  }
+  saved_ = SavedState();
+  bindSwitched_ = false;
+}
+
+EglThreadState EglThreadState::capture() {
+  EglThreadState s;
+  const EglLibrary& egl = eglLibrary();
+  if (!egl.ok()) return s;
+  GlContext::SavedState& st = s.state_;
+  st.valid = true;
+  st.boundApi = egl.QueryAPI();
+  // The context current under the bound API; failing that, a desktop GL one (the API we bind).
+  st.contextApi = st.boundApi;
+  EGLContext context = egl.GetCurrentContext();
+  if (context == EGL_NO_CONTEXT && st.boundApi != EGL_OPENGL_API) {
+    egl.BindAPI(EGL_OPENGL_API);
+    context = egl.GetCurrentContext();
+    if (context != EGL_NO_CONTEXT) st.contextApi = EGL_OPENGL_API;
+  }
+  if (context != EGL_NO_CONTEXT) {
+    st.context = context;
+    st.display = egl.GetCurrentDisplay();
+    st.draw = egl.GetCurrentSurface(EGL_DRAW);
+    st.read = egl.GetCurrentSurface(EGL_READ);
+  }
+  rebindApi(egl, static_cast<EGLenum>(st.boundApi));
+  return s;
+}
+
+bool EglThreadState::restore(std::string* error) const {
+  if (!state_.valid) return true;
+  const EglLibrary& egl = eglLibrary();
+  bool ok = true;
+  if (state_.context) {
+    rebindApi(egl, static_cast<EGLenum>(state_.contextApi));
+    ok = egl.MakeCurrent(static_cast<EGLDisplay>(state_.display), static_cast<EGLSurface>(state_.draw),
+                         static_cast<EGLSurface>(state_.read), static_cast<EGLContext>(state_.context));
+    if (!ok && error) error->assign(eglErrorText(egl, "eglMakeCurrent(the context current before)"));
+  } else {
+    // Nothing was current: release whatever is now (ours, made current under the GL API).
+    egl.BindAPI(EGL_OPENGL_API);
+    EGLDisplay display = egl.GetCurrentDisplay();
+    if (egl.GetCurrentContext() != EGL_NO_CONTEXT && display != EGL_NO_DISPLAY)
+      ok = egl.MakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+    if (!ok && error) error->assign(eglErrorText(egl, "eglMakeCurrent(release)"));
+  }
+  rebindApi(egl, static_cast<EGLenum>(state_.boundApi));
+  return ok;
 }
 
 GlContext::~GlContext() {
