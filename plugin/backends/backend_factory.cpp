@@ -2,6 +2,7 @@
 #include "backends/cpu/cpu_backend.h"
 #if SANDWATER_HAVE_GL
 #include "backends/gl/gl_backend.h"
+#include "backends/gl/gl_context.h"
 #endif
 
 #include <new>
@@ -32,9 +33,53 @@ std::unique_ptr<Backend> createBackend(const BackendOptions& o, std::string& mes
     }
 }
 
+namespace {
+
+struct AutoChoice {
+    swBackend backend;
+    std::string why;
+};
+
+#if SANDWATER_HAVE_GL
+// The first clause of a context error: "no headless OpenGL context: libEGL.so.1 not found (...)"
+// becomes "no headless OpenGL context: libEGL.so.1 not found", short enough for swWorldInfo.renderer.
+std::string firstClause(const std::string& text) {
+    const size_t cut = text.find(" (");
+    return cut == std::string::npos ? text : text.substr(0, cut);
+}
+#endif
+
+// Creates a headless context to read its renderer, destroys it, and puts back whatever the calling
+// thread had current.
+AutoChoice probeAuto() {
+#if SANDWATER_HAVE_GL
+    const gl::EglThreadState before = gl::EglThreadState::capture();
+    std::string error;
+    std::unique_ptr<gl::GlContext> context = gl::GlContext::createHeadless(&error);
+    AutoChoice choice{SW_BACKEND_CPU, {}};
+    if (!context) {
+        choice.why = "cpu: " + firstClause(error);
+    } else if (context->info().software) {
+        choice.why = "cpu: the only OpenGL is " + context->info().renderer + ", a software rasteriser";
+    } else {
+        choice = {SW_BACKEND_GL, "gl: " + context->info().renderer + ", a hardware GPU"};
+    }
+    context.reset();
+    before.restore(nullptr);
+    return choice;
+#else
+    return {SW_BACKEND_CPU, "cpu: this build has no gl backend (no EGL headers at build time)"};
+#endif
+}
+
+}  // namespace
+
 swBackend resolveAutoBackend(std::string* why) {
-    if (why) *why = "cpu: the gl backend is not finished yet";
-    return SW_BACKEND_CPU;
+    // Once per process: the answer does not change while it runs, and a context costs milliseconds.
+    // A function-local static is initialised once even when worlds are created on several threads.
+    static const AutoChoice choice = probeAuto();
+    if (why) *why = choice.why;
+    return choice.backend;
 }
 
 }  // namespace sw

@@ -119,7 +119,10 @@ public:
 std::unique_ptr<Backend> createBackend(const BackendOptions& options, std::string& message);
 
 /// What SW_BACKEND_AUTO means on this machine: GL on a hardware GPU, CPU where the only GL is a
-/// software rasteriser or there is none. `why` (may be null) gets the reason in words.
+/// software rasteriser or there is none. Probed once per process (a headless context is created
+/// and destroyed; the calling thread's current context is put back). `why` (may be null) gets the
+/// reason in a few words, starting with the backend: "cpu: the only OpenGL is llvmpipe (...), a
+/// software rasteriser".
 swBackend resolveAutoBackend(std::string* why);
 
 }  // namespace sw

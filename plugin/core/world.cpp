@@ -34,7 +34,9 @@ std::unique_ptr<World> World::create(const swWorldDef& def, swResult& code, std:
     c.model = def.model == SW_MODEL_DEFAULT ? SW_MODEL_STATIC : def.model;
     w->setParams(def.params);
 
-    swBackend backend = def.backend == SW_BACKEND_AUTO ? resolveAutoBackend(nullptr) : def.backend;
+    const bool byAuto = def.backend == SW_BACKEND_AUTO;
+    std::string autoWhy;  // "cpu: ..." or "gl: ...", from the once-per-process probe
+    swBackend backend = byAuto ? resolveAutoBackend(&autoWhy) : def.backend;
     // Contact history slots exist only in the static model.
     const uint32_t contactSlots = c.model == SW_MODEL_STATIC ? def.maxContactsPerGrain : 0u;
     BackendOptions options;
@@ -45,6 +47,14 @@ std::unique_ptr<World> World::create(const swWorldDef& def, swResult& code, std:
     options.glContext = def.glContext;
     options.glGetProcAddress = def.glGetProcAddress;
     w->backend_ = createBackend(options, message);
+    if (!w->backend_ && byAuto && backend == SW_BACKEND_GL) {
+        // auto does not fail where cpu works: a gl backend that cannot start here (GPU memory, a
+        // shader the driver refuses) gives way to cpu, and the renderer string says why.
+        autoWhy = "cpu: the gl backend failed: " + message;
+        backend = options.backend = SW_BACKEND_CPU;
+        message.clear();
+        w->backend_ = createBackend(options, message);
+    }
     if (!w->backend_) {
         code = SW_ERROR_BACKEND_UNAVAILABLE;
         return nullptr;
@@ -63,7 +73,13 @@ std::unique_ptr<World> World::create(const swWorldDef& def, swResult& code, std:
     info.maxParticles = def.maxParticles;
     info.threadCount = w->backend_->threadCount();
     std::snprintf(info.backendName, sizeof info.backendName, "%s", w->backend_->name());
-    std::snprintf(info.renderer, sizeof info.renderer, "%s", w->backend_->renderer().c_str());
+    std::string renderer = w->backend_->renderer();
+    // On cpu by auto, the reason follows: "cpu, 2 threads (auto: the only OpenGL is llvmpipe ...)".
+    if (byAuto && backend == SW_BACKEND_CPU && autoWhy.rfind("cpu: ", 0) == 0)
+        renderer += " (auto: " + autoWhy.substr(5) + ")";
+    if (renderer.size() >= sizeof info.renderer)  // cut whole, marked, and the parenthesis closed
+        renderer = renderer.substr(0, sizeof info.renderer - 5) + (byAuto ? "...)" : "...");
+    std::snprintf(info.renderer, sizeof info.renderer, "%s", renderer.c_str());
     w->refreshReduction();
     code = SW_OK;
     return w;

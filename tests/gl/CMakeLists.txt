@@ -1,11 +1,13 @@
 # The gl backend's building blocks, white-box: the headless EGL context, compute programs and the
-# prefix sum, compiled straight from the sandwater_gl objects. Where EGL gives no context the tests
-# skip with the reason, unless SANDWATER_GL_REQUIRED=1 makes that a failure.
+# prefix sum, compiled straight from the sandwater_gl objects; and the auto probe, through the
+# library. Where EGL gives no context the tests skip with the reason, unless SANDWATER_GL_REQUIRED=1
+# makes that a failure.
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
 add_executable(sandwater_gl_test gl_context_test.cpp gl_prefix_sum_test.cpp)
-target_link_libraries(sandwater_gl_test PRIVATE sandwater_gl GTest::gtest_main)
+# The library too, for one test through the C API (its objects are hidden, so nothing clashes).
+target_link_libraries(sandwater_gl_test PRIVATE sandwater_gl sandwater::sandwater GTest::gtest_main)
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   target_compile_options(sandwater_gl_test PRIVATE -Wall -Wextra)
 endif()

@@ -5,6 +5,8 @@
 #include <thread>
 #include <vector>
 
+#include <sandwater/sandwater.h>
+
 #include "backends/gl/egl_loader.h"
 #include "backends/gl/gl_compute.h"
 #include "backends/gl/shaders/bindings.h"
@@ -228,6 +230,30 @@ TEST_F(GlContextTest, ThreadStateCaptureAndRestoreAroundANewContext) {
   EXPECT_FALSE(context_->isCurrent());
   probe.reset();
   ASSERT_TRUE(before.restore(&error)) << error;
+  EXPECT_TRUE(context_->isCurrent());
+}
+
+TEST_F(GlContextTest, AnAutoWorldProbesWithoutDisturbingTheCallersContext) {
+  // Through the library (its own copy of the loader, the same libEGL): SW_BACKEND_AUTO creates and
+  // destroys a probe context the first time, then puts back what this thread had current.
+  swWorldDef def = swDefaultWorldDef();
+  def.maxParticles = 100;
+  swWorldId world{};
+  ASSERT_EQ(swCreateWorld(&def, &world), SW_OK) << swGetLastError();
+  EXPECT_TRUE(context_->isCurrent()) << "the probe left another context (or none) current";
+  EXPECT_NE(gl().GetString(GL_VERSION), nullptr);
+  swWorldInfo info{};
+  info.structSize = sizeof info;
+  ASSERT_EQ(swWorld_GetInfo(world, &info), SW_OK) << swGetLastError();
+  std::printf("[ gl       ] auto: %s, \"%s\"\n", info.backendName, info.renderer);
+  const char* forced = std::getenv("SANDWATER_BACKEND");
+  if (context_->info().software && !(forced && *forced)) {
+    // The probe sees what this context sees: a software rasteriser, so cpu, and the reason.
+    EXPECT_EQ(info.backend, SW_BACKEND_CPU);
+    EXPECT_NE(std::strstr(info.renderer, "(auto: the only OpenGL is "), nullptr) << info.renderer;
+    EXPECT_NE(std::strstr(info.renderer, "software rasteriser)"), nullptr) << info.renderer;
+  }
+  EXPECT_EQ(swDestroyWorld(world), SW_OK);
   EXPECT_TRUE(context_->isCurrent());
 }
 

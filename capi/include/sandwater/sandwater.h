@@ -97,7 +97,9 @@ typedef struct swEmitterId { uint32_t index1; uint32_t generation; swWorldId wor
 typedef struct swColliderId { uint32_t index1; uint32_t generation; swWorldId world; } swColliderId;
 
 typedef enum swBackend {
-    SW_BACKEND_AUTO = 0,   /**< gl on a hardware GPU, else cpu; env SANDWATER_BACKEND=cpu|gl overrides */
+    SW_BACKEND_AUTO = 0,   /**< gl on a hardware GPU, cpu where the only GL is a software rasteriser
+                                (llvmpipe) or none, or where gl fails to start; env
+                                SANDWATER_BACKEND=cpu|gl|auto overrides; swWorldInfo.renderer says why */
     SW_BACKEND_CPU = 1,    /**< C++ on all cores; the reference */
     SW_BACKEND_GL = 2,     /**< OpenGL 4.3 compute shaders, headless through EGL or in the caller's context */
     SW_BACKEND_FORCE_U32 = 0x7FFFFFFF
@@ -240,7 +242,9 @@ typedef struct swWorldInfo {
     uint64_t bytesAllocated;  /**< memory the backend holds for this world, bytes */
     uint32_t bytesPerParticle;/**< of which per particle of capacity, bytes */
     char backendName[32];     /**< e.g. "cpu" */
-    char renderer[128];       /**< gl: the GL_RENDERER string, e.g. "NVIDIA H100/PCIe/SSE2"; cpu: "cpu, N threads" */
+    char renderer[128];       /**< gl: the GL_RENDERER string, e.g. "NVIDIA H100/PCIe/SSE2"; cpu: "cpu, N threads",
+                                   and when AUTO chose cpu, why: "cpu, 2 threads (auto: the only OpenGL is
+                                   llvmpipe (...), a software rasteriser)" */
 } swWorldInfo;
 
 SW_API swResult swWorld_GetInfo(swWorldId world, swWorldInfo* outInfo);
