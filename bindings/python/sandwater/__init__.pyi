@@ -119,6 +119,12 @@ class Collider:
         """Velocities of a kinematic collider: m/s, and rad/s about its position."""
     def destroy(self) -> None: ...
 
+class _GLBuffer(TypedDict):
+    name: int
+    offset: int
+    count: int
+    stride: int
+
 class World:
     """A simulation world: sand grains (DEM) and water (SPH), in SI units."""
 
@@ -134,13 +140,20 @@ class World:
         seed: int = 0,
         model: Optional[str] = None,
         max_contacts: int = 16,
+        gl_context: str = "own",
+        gl_get_proc_address: Optional[int] = None,
         **model_params: float,
     ) -> None:
         """backend: "auto", "cpu" or "gl"; model: None (the library's validated default), "static"
         (static friction, rolling resistance and capillary cohesion: sand holds a shape) or "paper"
         (the paper's equations only); info["model"] names the one in force. max_contacts: contact
         history slots per grain for the static model, 1..64; a grain with more contacts raises
-        FLAG_CONTACT_CAPACITY. model_params: any parameter of param_info() by name, over
+        FLAG_CONTACT_CAPACITY. gl_context (gl backend): "own" (a headless EGL context of the
+        library's, made current for each call and the caller's put back) or "current" (the caller's
+        context, current on the calling thread at creation and at every later call).
+        gl_get_proc_address: with "current", the address of a C function void* (*)(const char*)
+        that resolves GL entry points (e.g. ctypes.cast(f, ctypes.c_void_p).value); None uses
+        eglGetProcAddress. model_params: any parameter of param_info() by name, over
         default_params(particle_radius)."""
     def close(self) -> None:
         """Destroys the world now; later calls on it raise Error."""
@@ -155,7 +168,9 @@ class World:
     ) -> None: ...
     @property
     def info(self) -> Dict[str, Any]:
-        """Fixed facts: backend, model ("paper" or "static"), particle_radius, h, masses, domain, grid_cells, memory."""
+        """Fixed facts: backend ("cpu" or "gl"), renderer (gl: GL_RENDERER; cpu: "cpu, N threads", and
+        the reason when backend="auto" chose cpu), model ("paper" or "static"), particle_radius, h,
+        masses, domain, grid_cells, memory."""
     @property
     def params(self) -> Dict[str, float]:
         """Every model parameter in force, plus the derived h, R, grain_mass, fluid_mass, grain_volume."""
@@ -209,8 +224,15 @@ class World:
     def stats(self) -> Dict[str, Any]:
         """Counts per phase (fluid, sand, dry, wet, overwet), water (water_total, water_in_sand,
         water_emitted, water_added), time, substeps, last_substeps, substep_dt, max_speed, flags,
-        flag_names, step_ms and pass_ms {pass: ms}."""
+        flag_names, step_ms and pass_ms {pass: ms}, backend and renderer (as in info)."""
     def clear_flags(self) -> None: ...
+    def gl_buffer(self, name: str) -> _GLBuffer:
+        """The GL buffer that holds a particle array now (name as the array properties:
+        "positions", "velocities", "angular_velocities", "wetness", "radius", "phase", "ids"):
+        name (a buffer object of the world's context), offset (bytes to particle 0), count
+        (particles) and stride (bytes: 16 for the vec4 arrays, 4 for the others; phase is a uint32
+        per particle on the GPU). Valid until the next step or add. The gl backend only: on cpu it
+        raises Error with code SW_ERROR_BACKEND_UNAVAILABLE."""
     @property
     def positions(self) -> npt.NDArray[np.float32]:
         """(N, 3) metres; a read-only copy."""

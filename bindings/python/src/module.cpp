@@ -144,6 +144,12 @@ struct Named {
 };
 
 const Named kBackends[] = {{"auto", SW_BACKEND_AUTO}, {"cpu", SW_BACKEND_CPU}, {"gl", SW_BACKEND_GL}};
+const Named kGlContexts[] = {{"own", SW_GL_CONTEXT_OWN}, {"current", SW_GL_CONTEXT_CURRENT}};
+// The names of the array properties, for gl_buffer().
+const Named kBuffers[] = {{"positions", SW_BUFFER_POSITIONS},   {"velocities", SW_BUFFER_VELOCITIES},
+                          {"angular_velocities", SW_BUFFER_ANGULAR_VELOCITIES},
+                          {"wetness", SW_BUFFER_WETNESS},       {"radius", SW_BUFFER_RADIUS},
+                          {"phase", SW_BUFFER_PHASE},           {"ids", SW_BUFFER_IDS}};
 // model=None (or "default") is SW_MODEL_DEFAULT, which the library resolves; info["model"] names the
 // model in force, never "default" (name_of finds "paper" and "static" first).
 const Named kModels[] = {{"paper", SW_MODEL_PAPER}, {"static", SW_MODEL_STATIC}, {"default", SW_MODEL_DEFAULT}};
@@ -248,7 +254,8 @@ using WorldPtr = std::shared_ptr<World>;
 
 WorldPtr make_world(py::handle backend, py::handle particleRadius, py::handle domainMin, py::handle domainMax,
                     py::handle gravity, py::handle maxParticles, py::handle threads, py::handle seed,
-                    py::handle model, py::handle maxContacts, const py::kwargs& modelParams) {
+                    py::handle model, py::handle maxContacts, py::handle glContext, py::handle glGetProcAddress,
+                    const py::kwargs& modelParams) {
     swWorldDef def = swDefaultWorldDef();
     def.backend = swBackend(lookup(kBackends, to_text(backend, "backend"), "backend"));
     def.model = model.is_none() ? SW_MODEL_DEFAULT : swModel(lookup(kModels, to_text(model, "model"), "model"));
@@ -261,6 +268,13 @@ WorldPtr make_world(py::handle backend, py::handle particleRadius, py::handle do
     def.seed = uint64_t(to_int(seed, "seed", 0, std::numeric_limits<int64_t>::max()));
     // The library checks the range (1..64); the binding only guards the uint32 conversion.
     def.maxContactsPerGrain = uint32_t(to_int(maxContacts, "max_contacts", 0, UINT32_MAX));
+    def.glContext = swGLContext(lookup(kGlContexts, to_text(glContext, "gl_context"), "gl_context"));
+    // The address of a C function void* (*)(const char*), e.g. ctypes.cast(f, ctypes.c_void_p).value.
+    if (!glGetProcAddress.is_none()) {
+        const auto address =
+            uint64_t(to_int(glGetProcAddress, "gl_get_proc_address", 0, std::numeric_limits<int64_t>::max()));
+        def.glGetProcAddress = reinterpret_cast<swGLGetProcAddress>(static_cast<uintptr_t>(address));
+    }
     def.params = swDefaultModelParams(def.particleRadius);  // the radius-scaled defaults
     apply_params(def.params, modelParams, "World()");
     auto world = std::make_shared<World>();
@@ -287,6 +301,7 @@ py::dict info_dict(World& world) {
     const swWorldInfo info = world_info(world);
     py::dict out;
     out["backend"] = std::string(info.backendName);
+    out["renderer"] = std::string(info.renderer);
     out["model"] = name_of(kModels, info.model);
     out["particle_radius"] = info.particleRadius;
     out["h"] = info.h;
@@ -487,7 +502,17 @@ py::dict stats_of(World& world) {
     py::dict passMs;
     for (uint32_t pass = 0; pass < SW_PASS_COUNT; ++pass) passMs[swPassName(pass)] = s.passMs[pass];
     out["pass_ms"] = passMs;
+    out["backend"] = name_of(kBackends, s.backend);
+    out["renderer"] = std::string(s.renderer);
     return out;
+}
+
+py::dict gl_buffer(World& world, py::handle name) {
+    const auto type = swBufferType(lookup(kBuffers, to_text(name, "name"), "buffer"));
+    WorldLock lock(world);
+    swGLBufferView view{};
+    check(swWorld_GetGLBuffer(world.id, type, &view));
+    return py::dict("name"_a = view.name, "offset"_a = view.offset, "count"_a = view.count, "stride"_a = view.stride);
 }
 
 uint32_t particle_count(World& world) {
@@ -666,7 +691,8 @@ PYBIND11_MODULE(_core, m) {
         .def(py::init(&make_world), "backend"_a = "auto", "particle_radius"_a = 0.01,
              "domain_min"_a = py::make_tuple(0.0, 0.0, 0.0), "domain_max"_a = py::make_tuple(1.0, 1.0, 1.0),
              "gravity"_a = py::make_tuple(0.0, -9.81, 0.0), "max_particles"_a = 200000, "threads"_a = py::none(),
-             "seed"_a = 0, "model"_a = py::none(), "max_contacts"_a = 16)
+             "seed"_a = 0, "model"_a = py::none(), "max_contacts"_a = 16, "gl_context"_a = "own",
+             "gl_get_proc_address"_a = py::none())
         .def("close", &close_world, "Destroys the world now; later calls on it raise sandwater.Error.")
         .def_property_readonly("closed", [](World& w) { return w.closed; })
         // For tests of the object's lifetime: the C handle, and whether the library still knows it.
@@ -700,6 +726,8 @@ PYBIND11_MODULE(_core, m) {
              "velocity"_a = py::make_tuple(0.0, 0.0, 0.0), "angular_velocity"_a = py::make_tuple(0.0, 0.0, 0.0))
         .def("step", &step, "dt"_a, "substeps"_a = py::none())
         .def("stats", &stats_of)
+        .def("gl_buffer", &gl_buffer, "name"_a,
+             "The GL buffer holding a particle array (gl backend): {'name', 'offset', 'count', 'stride'}.")
         .def("clear_flags",
              [](World& w) {
                  WorldLock lock(w);
