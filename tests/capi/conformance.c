@@ -538,6 +538,8 @@ static void test_defaults(void)
     CHECK(def.maxParticles == 200000u);
     CHECK(def.threadCount == 0u);
     CHECK(same_bits(&def.params, &p, sizeof p));
+    CHECK(def.glContext == SW_GL_CONTEXT_OWN);
+    CHECK(def.glGetProcAddress == NULL);
 
     /* model parameters: finite, physical, consistent */
     CHECK(p.structSize == sizeof(swModelParams));
@@ -581,6 +583,20 @@ static void test_defaults(void)
     CHECK(pd.count == 0 && pd.positions == NULL && pd.velocities == NULL && pd.wetness == NULL);
 }
 
+/* info and stats name the same backend and renderer; the strings are non-empty and terminated */
+static void check_renderer(const swWorldInfo* info, swStats stats)
+{
+    CHECKF(stats.backend == info->backend, "stats.backend %d, info.backend %d", (int)stats.backend,
+           (int)info->backend);
+    CHECK(stats.backend != SW_BACKEND_AUTO);
+    CHECK(memchr(info->renderer, '\0', sizeof info->renderer) != NULL);
+    CHECK(memchr(stats.renderer, '\0', sizeof stats.renderer) != NULL);
+    CHECK(memchr(info->backendName, '\0', sizeof info->backendName) != NULL);
+    CHECK(info->renderer[0] != '\0' && stats.renderer[0] != '\0');
+    CHECKF(strncmp(info->renderer, stats.renderer, sizeof info->renderer) == 0, "info \"%.127s\", stats \"%.127s\"",
+           info->renderer, stats.renderer);
+}
+
 static void test_world_round_trip(void)
 {
     swWorldDef def = swDefaultWorldDef();
@@ -598,8 +614,14 @@ static void test_world_round_trip(void)
     CHECKF(same_bits(&got, &def.params, sizeof got), "swWorld_GetParams equals def.params");
     info = get_info(w);
     CHECK(info.structSize == sizeof(swWorldInfo));
-    CHECKF(info.backend == SW_BACKEND_CPU, "auto picks cpu without a gl backend (got %d)", (int)info.backend);
-    CHECK(strcmp(info.backendName, "cpu") == 0);
+    /* auto resolves to a real backend, never AUTO; on cpu the renderer says why auto chose it */
+    CHECKF(info.backend == SW_BACKEND_CPU || info.backend == SW_BACKEND_GL, "auto gives cpu or gl (got %d)",
+           (int)info.backend);
+    CHECK(strcmp(info.backendName, info.backend == SW_BACKEND_GL ? "gl" : "cpu") == 0);
+    check_renderer(&info, get_stats(w));
+    if (info.backend == SW_BACKEND_CPU)
+        CHECKF(strncmp(info.renderer, "cpu, ", 5) == 0 && strstr(info.renderer, " (auto: ") != NULL,
+               "a cpu world by auto says why: \"%s\"", info.renderer);
     CHECKF(info.model == SW_MODEL_STATIC, "the default model resolves to SW_MODEL_STATIC (got %d)", (int)info.model);
     CHECK(info.particleRadius == def.particleRadius);
     CHECK(info.h == 2.0f * def.particleRadius);
@@ -649,6 +671,17 @@ static void test_world_round_trip(void)
     info = get_info(w);
     CHECK(info.threadCount == 2);
     CHECK(info.h == 0.04f);
+    /* asked for cpu by name: "cpu, 2 threads", no auto reason */
+    CHECK(info.backend == SW_BACKEND_CPU);
+    check_renderer(&info, get_stats(w));
+    CHECKF(strcmp(info.renderer, "cpu, 2 threads") == 0, "renderer \"%s\"", info.renderer);
+    CHECK_OK(swDestroyWorld(w));
+
+    /* SW_GL_CONTEXT_CURRENT (with or without a loader) means nothing to cpu: the world is made */
+    def = small_world_def(100);
+    def.glContext = SW_GL_CONTEXT_CURRENT;
+    CHECK_OK(swCreateWorld(&def, &w));
+    CHECK(get_info(w).backend == SW_BACKEND_CPU);
     CHECK_OK(swDestroyWorld(w));
 }
 
@@ -698,6 +731,11 @@ static void test_create_errors(void)
     EXPECT_CREATE_FAILS(def, SW_ERROR_INVALID_ARGUMENT, "backend 3");
     def.backend = SW_BACKEND_FORCE_U32;
     EXPECT_CREATE_FAILS(def, SW_ERROR_INVALID_ARGUMENT, "backend FORCE_U32");
+    def = small_world_def(100);
+    def.glContext = (swGLContext)2;
+    EXPECT_CREATE_FAILS(def, SW_ERROR_INVALID_ARGUMENT, "glContext 2");
+    def.glContext = SW_GL_CONTEXT_FORCE_U32;
+    EXPECT_CREATE_FAILS(def, SW_ERROR_INVALID_ARGUMENT, "glContext FORCE_U32");
     def = small_world_def(100);
     def.model = (swModel)3;
     EXPECT_CREATE_FAILS(def, SW_ERROR_INVALID_ARGUMENT, "model 2");
@@ -1178,6 +1216,39 @@ static void test_map_errors(const Scene* s)
     snapshot_free(&before);
 }
 
+/* swWorld_GetGLBuffer: every bad argument is refused and the out view is left as it was; on cpu
+ * there are no GL buffers at all */
+static void test_gl_buffer_errors(const Scene* s)
+{
+    swGLBufferView v, pattern;
+    int t;
+    memset(&pattern, 0xAB, sizeof pattern);
+    v = pattern;
+
+    EXPECT_REFUSED(s, SW_ERROR_NULL_POINTER, swWorld_GetGLBuffer(s->world, SW_BUFFER_POSITIONS, NULL));
+    EXPECT_REFUSED(s, SW_ERROR_NULL_POINTER, swWorld_GetGLBuffer(s->world, (swBufferType)0, NULL));
+    EXPECT_REFUSED(s, SW_ERROR_INVALID_ARGUMENT, swWorld_GetGLBuffer(s->world, (swBufferType)0, &v));
+    EXPECT_REFUSED(s, SW_ERROR_INVALID_ARGUMENT, swWorld_GetGLBuffer(s->world, SW_BUFFER_COUNT_, &v));
+    EXPECT_REFUSED(s, SW_ERROR_INVALID_ARGUMENT, swWorld_GetGLBuffer(s->world, (swBufferType)99, &v));
+    EXPECT_REFUSED(s, SW_ERROR_INVALID_ARGUMENT, swWorld_GetGLBuffer(s->world, SW_BUFFER_FORCE_U32, &v));
+    CHECKF(same_bits(&v, &pattern, sizeof v), "a refused swWorld_GetGLBuffer leaves *outView untouched");
+    for (t = SW_BUFFER_POSITIONS; t < SW_BUFFER_COUNT_; ++t) {
+        EXPECT_REFUSED(s, SW_ERROR_BACKEND_UNAVAILABLE, swWorld_GetGLBuffer(s->world, (swBufferType)t, &v));
+        CHECKF(same_bits(&v, &pattern, sizeof v), "cpu: *outView untouched for buffer %d", t);
+    }
+    CHECKF(strstr(swGetLastError(), "swWorld_GetGLBuffer") != NULL, "the message names the call: \"%s\"",
+           swGetLastError());
+    /* the same while a buffer is mapped: a query, not a change */
+    {
+        swBufferView mapped;
+        memset(&mapped, 0, sizeof mapped);
+        CHECK_OK(swWorld_MapBuffer(s->world, SW_BUFFER_POSITIONS, &mapped));
+        EXPECT_ERR(SW_ERROR_BACKEND_UNAVAILABLE, swWorld_GetGLBuffer(s->world, SW_BUFFER_POSITIONS, &v));
+        CHECK(same_bits(&v, &pattern, sizeof v));
+        CHECK_OK(swWorld_UnmapBuffer(s->world, SW_BUFFER_POSITIONS));
+    }
+}
+
 static void test_capacity_errors(void)
 {
     Scene s;
@@ -1237,6 +1308,7 @@ static void test_stale_ids(void)
     swWorldInfo info;
     swStats st;
     swBufferView v;
+    swGLBufferView glv;
     swFaucetDef fout;
     swColliderDef cout_;
     uint64_t emitted = 0;
@@ -1337,6 +1409,7 @@ static void test_stale_ids(void)
     EXPECT_ERR(SW_ERROR_STALE_ID, swWorld_CreateCollider(dead, &c, &cid));
     EXPECT_ERR(SW_ERROR_STALE_ID, swWorld_Step(dead, 0.01f, 0));
     EXPECT_ERR(SW_ERROR_STALE_ID, swWorld_MapBuffer(dead, SW_BUFFER_POSITIONS, &v));
+    EXPECT_ERR(SW_ERROR_STALE_ID, swWorld_GetGLBuffer(dead, SW_BUFFER_POSITIONS, &glv));
     EXPECT_ERR(SW_ERROR_STALE_ID, swWorld_UnmapBuffer(dead, SW_BUFFER_POSITIONS));
     EXPECT_ERR(SW_ERROR_STALE_ID, swWorld_GetStats(dead, &st));
     EXPECT_ERR(SW_ERROR_STALE_ID, swWorld_ClearFlags(dead));
@@ -1787,6 +1860,7 @@ int main(void)
         test_collider_errors(&s);
         test_step_errors(&s);
         test_map_errors(&s);
+        test_gl_buffer_errors(&s);
         CHECK_OK(swDestroyWorld(s.world));
     }
     test_capacity_errors();
