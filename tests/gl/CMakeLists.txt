@@ -11,7 +11,8 @@ target_link_libraries(sandwater_gl_test PRIVATE sandwater_gl sandwater::sandwate
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   target_compile_options(sandwater_gl_test PRIVATE -Wall -Wextra)
 endif()
-gtest_discover_tests(sandwater_gl_test DISCOVERY_MODE PRE_TEST
+# GlWithoutEgl.* runs only as gl_without_libegl below, in a process without libEGL.
+gtest_discover_tests(sandwater_gl_test DISCOVERY_MODE PRE_TEST TEST_FILTER "-GlWithoutEgl.*"
                      PROPERTIES LABELS gl TIMEOUT 300)
 
 # The same binary in a process where libEGL cannot be loaded (SANDWATER_LIBEGL names a file that does
