@@ -167,6 +167,14 @@ TEST_F(GlContextTest, BindMakesOursCurrentAndUnbindRestoresTheContextThatWasCurr
   context_->unbind();  // one too many: ignored
   EXPECT_EQ(context_->bindDepth(), 0);
   EXPECT_TRUE(other->isCurrent());
+
+  // Destroyed while bound (twice): what was current before still comes back.
+  auto third = GlContext::createHeadless(&error);
+  ASSERT_TRUE(third) << error;
+  ASSERT_TRUE(other->makeCurrent(&error)) << error;
+  ASSERT_TRUE(third->bind(&error) && third->bind(&error)) << error;
+  third.reset();
+  EXPECT_TRUE(other->isCurrent());
   other.reset();
   ASSERT_TRUE(context_->makeCurrent(&error)) << error;
 }

@@ -378,6 +378,10 @@ bool EglThreadState::restore(std::string* error) const {
 
 GlContext::~GlContext() {
   if (!owned() || context_ == nullptr) return;
+  if (bindDepth_ > 0) {  // destroyed inside a bind: the caller's context still comes back
+    bindDepth_ = 1;
+    unbind();
+  }
   release();
   eglLibrary().DestroyContext(static_cast<EGLDisplay>(display_), static_cast<EGLContext>(context_));
   // No eglTerminate: the display is shared by every context of this process on that platform.

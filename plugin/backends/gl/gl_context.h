@@ -72,7 +72,8 @@ class GlContext {
   // (a depth count), and the outermost unbind() restores exactly what was recorded, or releases
   // ours if nothing was current. False with *error (and nothing changed) if eglMakeCurrent fails.
   // Host contexts: both do nothing and bind() returns true; the caller keeps its context current.
-  // Bind and unbind on the same thread; an unbind() without a bind() does nothing.
+  // Bind and unbind on the same thread; an unbind() without a bind() does nothing. Destroying a
+  // context that is still bound unbinds it first (on the destroying thread).
   bool bind(std::string* error);
   void unbind();
   int bindDepth() const { return bindDepth_; }
