@@ -673,7 +673,9 @@ swResult swWorld_Step(swWorldId world, float dt, uint32_t substeps) {
         if (substeps == 0 && double(dt) / w->stableSubstep() > 100000.0)
             return fail(SW_ERROR_OUT_OF_RANGE, "%s: dt %g s needs more than 100000 substeps of %g s", fn, double(dt),
                         double(w->stableSubstep()));
-        w->step(dt, substeps);
+        std::string message;
+        if (!w->step(dt, substeps, message))
+            return fail(SW_ERROR_BACKEND_UNAVAILABLE, "%s: %s", fn, message.c_str());
         return SW_OK;
     });
 }

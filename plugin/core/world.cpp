@@ -323,10 +323,10 @@ void World::destroyCollider(uint32_t slot) { colliders_[slot].alive = false; }
 
 // ------------------------------------------------------------------ stepping
 
-void World::step(float dt, uint32_t substeps) {
+bool World::step(float dt, uint32_t substeps, std::string& message) {
     const auto t0 = Clock::now();
-    std::string bindError;
-    const bool bound = backend_->bind(&bindError);  // gl: one context switch for the whole step
+    // gl: one context switch for the whole step; without the context nothing can run.
+    if (!backend_->bind(&message)) return false;
     const uint32_t n = substeps ? substeps : std::max<uint32_t>(1, uint32_t(std::ceil(dt / stableSubstep() - 1e-4f)));
     std::fill(passMs_, passMs_ + SW_PASS_COUNT, 0.0f);
     const float sub = dt / float(n);
@@ -337,8 +337,9 @@ void World::step(float dt, uint32_t substeps) {
     float gpuMs[SW_PASS_COUNT];
     if (backend_->passTimes(gpuMs))  // the GPU's own clock; emit stays the host's (it is host work)
         for (uint32_t p = SW_PASS_BUILD_GRID; p < SW_PASS_COUNT; ++p) passMs_[p] = gpuMs[p];
-    if (bound) backend_->unbind();
+    backend_->unbind();
     lastStepMs_ = msSince(t0);
+    return true;
 }
 
 void World::substep(float dt) {

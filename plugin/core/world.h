@@ -82,7 +82,8 @@ public:
 
     /// Substep length from the CFL, viscosity and contact-duration rules.
     float stableSubstep() const;
-    void step(float dt, uint32_t substeps);
+    /// False with `message` when the backend cannot run here (gl: its context cannot be bound).
+    bool step(float dt, uint32_t substeps, std::string& message);
 
     swStats stats() const;
     void clearFlags() { flags_ = 0; }

@@ -726,7 +726,9 @@ static void test_create_errors(void)
 
     def = small_world_def(100);
     def.backend = SW_BACKEND_GL;
-    EXPECT_CREATE_FAILS(def, SW_ERROR_BACKEND_UNAVAILABLE, "gl backend");
+    def.glContext = SW_GL_CONTEXT_CURRENT; /* this thread has no context current */
+    EXPECT_CREATE_FAILS(def, SW_ERROR_BACKEND_UNAVAILABLE, "gl backend in the caller's context, none current");
+    def.glContext = SW_GL_CONTEXT_OWN;
     def.backend = (swBackend)3;
     EXPECT_CREATE_FAILS(def, SW_ERROR_INVALID_ARGUMENT, "backend 3");
     def.backend = SW_BACKEND_FORCE_U32;

@@ -69,6 +69,34 @@ def test_a_cpu_world_has_no_gl_buffers_and_says_so(world, name):
     world.step(0.002)  # still usable
 
 
+def gl_world_or_skip(**kwargs):
+    """A gl world, or a skip that says why there is none (a failure under SANDWATER_GL_REQUIRED=1)."""
+    try:
+        return sw.World(backend="gl", **kwargs)
+    except sw.Error as error:
+        if error.code != "SW_ERROR_BACKEND_UNAVAILABLE" or os.environ.get("SANDWATER_GL_REQUIRED") == "1":
+            raise
+        pytest.skip(f"no gl backend here: {error}")
+
+
+def test_a_gl_world_names_its_gl_buffers_with_their_layout():
+    with gl_world_or_skip(max_particles=2000) as w:
+        n = w.add_sand_box((0.4, 0.0, 0.4), (0.5, 0.05, 0.5))
+        w.step(0.002)
+        layout = {name: w.gl_buffer(name) for name in BUFFERS}
+        for name, view in layout.items():
+            assert view["name"] > 0 and view["count"] == n, (name, view)
+        assert (layout["positions"]["offset"], layout["positions"]["stride"]) == (0, 16)
+        assert layout["radius"]["name"] == layout["positions"]["name"], "radius is the positions' w"
+        assert (layout["radius"]["offset"], layout["radius"]["stride"]) == (12, 16)
+        assert layout["wetness"]["name"] == layout["velocities"]["name"], "wetness is the velocities' w"
+        assert (layout["wetness"]["offset"], layout["wetness"]["stride"]) == (12, 16)
+        assert layout["phase"]["name"] == layout["ids"]["name"]
+        assert (layout["phase"]["offset"], layout["phase"]["stride"]) == (0, 8)
+        assert (layout["ids"]["offset"], layout["ids"]["stride"]) == (4, 8)
+        assert w.stats()["backend"] == "gl" and w.stats()["renderer"] == w.info["renderer"]
+
+
 def test_gl_buffer_refuses_unknown_names_and_non_strings(world):
     with raises_sw("SW_ERROR_INVALID_ARGUMENT", match="unknown buffer 'pressure'") as info:
         world.gl_buffer("pressure")
@@ -140,9 +168,10 @@ def test_sandwater_backend_cpu_overrides_auto_without_a_probe():
 
 def test_sandwater_backend_gl_asks_for_the_gl_backend():
     out = child_world({"SANDWATER_BACKEND": "gl"})
-    # Until the gl backend's passes land, creating it may fail: then it must be the backend's own
-    # refusal, not a complaint about the variable. Tightens to "a gl world" once the backend lands.
+    # Where EGL gives no OpenGL 4.3 context the gl backend refuses with its own reason (not a
+    # complaint about the variable); wherever GL exists (CI: llvmpipe) it must be a gl world.
     if "code" in out:
+        assert os.environ.get("SANDWATER_GL_REQUIRED") != "1", out
         assert out["code"] == "SW_ERROR_BACKEND_UNAVAILABLE", out
         assert "SANDWATER_BACKEND" not in out["message"], out
         assert out["message"].startswith("swCreateWorld: "), out

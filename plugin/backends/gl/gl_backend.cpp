@@ -115,7 +115,6 @@ private:
     std::unique_ptr<GlContext> ctx_;
     const GlFunctions& gl_;
     uint32_t cap_ = 0, n_ = 0, fluid_ = 0, maxContacts_ = 0;
-    uint32_t bindDepth_ = 0;
     uint64_t bytes_ = 0;
     uint32_t perParticle_ = 0;
 
@@ -239,18 +238,10 @@ void GlBackend::dispatch(const Program& p, uint32_t count) const {
     gl_.MemoryBarrier(kStorageBarrier);
 }
 
-bool GlBackend::bind(std::string* error) {
-    if (bindDepth_++ > 0) return true;
-    if (!ctx_->makeCurrent(error)) {
-        bindDepth_ = 0;
-        return false;
-    }
-    return true;
-}
+// The context's own bind saves what the thread had current and the outermost unbind restores it.
+bool GlBackend::bind(std::string* error) { return ctx_->bind(error); }
 
-void GlBackend::unbind() {
-    if (bindDepth_ > 0) --bindDepth_;
-}
+void GlBackend::unbind() { ctx_->unbind(); }
 
 void GlBackend::bindState(const StateSet& s) const {
     ssbo(SW_BIND_POS, s.pos);
