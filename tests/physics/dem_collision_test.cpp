@@ -57,8 +57,8 @@ struct CollisionResult {
 // Parameters of every collision: the library's defaults (k_s = 5000 N/m, k_d set for a dry
 // restitution of 0.6, k_bridge = 4 k_d, w_f = 0.6, w_threshold = 0.5; friction is left on, head-on
 // it does nothing: v_t = 0) and the radius shrink off so that d = 2R whatever the wetness.
-swWorldDef collisionDef(float kBridge) {
-    swWorldDef def = cpuWorldDef();
+swWorldDef collisionDef(swBackend backend, float kBridge) {
+    swWorldDef def = worldDef(backend);
     def.gravity = vec3(0, 0, 0);
     def.threadCount = 1;
     def.params.k_bridge = kBridge;
@@ -120,7 +120,8 @@ double grainMass(const swWorldDef& def) {
 }
 
 // The closed form above, self-checked: with equal damping it is the textbook exp(-pi gamma/omega).
-TEST(DemCollision, ClosedFormReducesToTheTextbookRestitution) {
+// Backend-free: it steps no world.
+TEST(DemClosedForm, ReducesToTheTextbookRestitution) {
     const double m = 0.0109, ks = 5000, c = 1.67;
     EXPECT_NEAR(predictContact(m, ks, c, c, 0.2).restitution, textbookRestitution(m, ks, c), 1e-12);
 }
@@ -128,8 +129,10 @@ TEST(DemCollision, ClosedFormReducesToTheTextbookRestitution) {
 // Dry grains: e = exp(-pi gamma / sqrt(omega0^2 - gamma^2)), gamma = k_d / m, omega0^2 = 2 k_s / m.
 // Tolerance 2%: the integration error is < 0.1% (above); a damper scaled wrongly (e.g. by the
 // full mass instead of along the normal only, or missing) misses by more than 10%.
-TEST(DemCollision, DryGrainsReboundWithTheAnalyticRestitution) {
-    const swWorldDef def = collisionDef(0.0f);
+class DemCollision : public BackendTest<> {};
+
+TEST_P(DemCollision, DryGrainsReboundWithTheAnalyticRestitution) {
+    const swWorldDef def = collisionDef(backend(), 0.0f);
     const double m = grainMass(def);
     ASSERT_GT(m, 0.0);
     const double expected = textbookRestitution(m, def.params.k_s, def.params.k_d);
@@ -137,8 +140,9 @@ TEST(DemCollision, DryGrainsReboundWithTheAnalyticRestitution) {
     ASSERT_LT(expected, 0.9);
     const CollisionResult r = collide(def, 0.0f, 0.0f);
     ASSERT_TRUE(r.separated);
-    std::printf("dry: restitution %.4f, analytic %.4f; max overlap %.3g m, analytic %.3g m\n", r.restitution,
-                expected, r.maxOverlap, predictContact(m, def.params.k_s, def.params.k_d, def.params.k_d, 0.2).maxOverlap);
+    std::printf("dry (%s): restitution %.4f, analytic %.4f; max overlap %.3g m, analytic %.3g m\n",
+                backendName(backend()), r.restitution, expected, r.maxOverlap,
+                predictContact(m, def.params.k_s, def.params.k_d, def.params.k_d, 0.2).maxOverlap);
     RecordProperty("restitution", std::to_string(r.restitution));
     EXPECT_NEAR(r.restitution / expected, 1.0, 0.02);
     // The spring too: the deepest overlap of the closed form, 1.7e-4 m (float positions near 0.5 m
@@ -151,8 +155,8 @@ TEST(DemCollision, DryGrainsReboundWithTheAnalyticRestitution) {
 // a smaller rebound: with w_i = w_j = 0.25, c = 1.5 k_d and e drops from 0.60 to 0.46. A pair of
 // one dry and one wet grain (w = 0.4) has c = 1.4 k_d. Grains stay at or below w_threshold so that
 // no water moves between them. The bridge is off here (k_bridge = 0).
-TEST(DemCollision, WetGrainsReboundLessByTheWetnessDampingLaw) {
-    const swWorldDef def = collisionDef(0.0f);
+TEST_P(DemCollision, WetGrainsReboundLessByTheWetnessDampingLaw) {
+    const swWorldDef def = collisionDef(backend(), 0.0f);
     const double m = grainMass(def);
     ASSERT_GT(m, 0.0);
     ASSERT_LE(0.4f, def.params.w_threshold);
@@ -177,9 +181,9 @@ TEST(DemCollision, WetGrainsReboundLessByTheWetnessDampingLaw) {
 //   the closed form gives 0.24 instead of 0.46. Tolerance 3% (2% as above, plus the discrete start
 //   of the separating phase).
 // - Dry grains: k_bridge changes nothing (both must be wet): rebound equal within 1e-4.
-TEST(DemCollision, LiquidBridgeActsOnlyOnSeparatingWetPairs) {
-    const swWorldDef plain = collisionDef(0.0f);
-    swWorldDef bridged = collisionDef(0.0f);
+TEST_P(DemCollision, LiquidBridgeActsOnlyOnSeparatingWetPairs) {
+    const swWorldDef plain = collisionDef(backend(), 0.0f);
+    swWorldDef bridged = collisionDef(backend(), 0.0f);
     bridged.params.k_bridge = swDefaultModelParams(kR).k_bridge;
     ASSERT_GT(bridged.params.k_bridge, 0.0f);
     const double m = grainMass(plain);
@@ -210,5 +214,7 @@ TEST(DemCollision, LiquidBridgeActsOnlyOnSeparatingWetPairs) {
     EXPECT_NEAR(mixedBridged.restitution, mixedPlain.restitution, 1e-4)
         << "the bridge acted between a dry and a wet grain";
 }
+
+INSTANTIATE_TEST_SUITE_P(Backends, DemCollision, testBackends(), ParamName());
 
 }  // namespace

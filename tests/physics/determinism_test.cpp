@@ -1,6 +1,7 @@
-// The cpu backend is deterministic (SPEC 6, STYLE: gathers, two-pass counts and stable sorts, no
+// Every backend is deterministic (SPEC 6, STYLE: gathers, two-pass counts and stable sorts, no
 // float atomics): the same scene run twice, or with 1, 2 or 3 worker threads, gives bitwise the same
-// particles in the same order.
+// particles in the same order. The thread count is a cpu setting; on gl the four runs are four runs
+// of the same input, which must be bitwise identical all the same (no atomics deciding an order).
 #include <gtest/gtest.h>
 #include <sandwater/sandwater.h>
 
@@ -28,9 +29,9 @@ struct Snapshot {
 // A mixed scene: a bed of sand (10 x 4 x 10 = 400 grains), a block of water (10 x 6 x 10 = 600)
 // resting on one side of it, and a faucet pouring on the other side; 400 substeps of 125 us with
 // absorption and spreading active, and the particles re-sorted by cell every substep.
-Snapshot runMixedScene(uint32_t threads, swModel model) {
+Snapshot runMixedScene(swBackend backend, uint32_t threads, swModel model) {
     Snapshot snap;
-    swWorldDef def = cpuWorldDef();
+    swWorldDef def = worldDef(backend);
     def.model = model;
     def.threadCount = threads;
     def.seed = 42;
@@ -90,28 +91,27 @@ void expectBitwiseEqual(const Snapshot& a, const Snapshot& b, const char* what) 
 }
 
 // Both granular models: the static one keeps per-contact history that is re-sorted with the grains.
-class Determinism : public ::testing::TestWithParam<swModel> {};
+class Determinism : public BackendTest<BackendModel> {};
 
 TEST_P(Determinism, RunsAreBitwiseIdenticalForAnyThreadCount) {
-    const swModel model = GetParam();
-    const Snapshot first = runMixedScene(1, model);
+    const swModel model = std::get<1>(GetParam());
+    const Snapshot first = runMixedScene(backend(), 1, model);
     ASSERT_EQ(first.stats.sandCount, 400u);
     ASSERT_GT(first.stats.fluidCount, 0u);
     // The scene is not trivial: water was absorbed and emitted, so every pass had work.
     EXPECT_GT(first.stats.wetCount + first.stats.overwetCount, 0u) << "no grain got wet";
     EXPECT_GT(first.stats.waterEmitted, 0.0);
-    expectBitwiseEqual(first, runMixedScene(1, model), "second run, 1 thread");
-    const Snapshot two = runMixedScene(2, model), three = runMixedScene(3, model);
-    std::printf("determinism: %u particles; worker threads resolved: %u, %u, %u\n", first.count, first.threads,
-                two.threads, three.threads);
-    EXPECT_EQ(two.threads, 2u) << "the 2-thread run did not run on 2 threads";
+    expectBitwiseEqual(first, runMixedScene(backend(), 1, model), "second run, 1 thread");
+    const Snapshot two = runMixedScene(backend(), 2, model), three = runMixedScene(backend(), 3, model);
+    std::printf("determinism (%s): %u particles; worker threads resolved: %u, %u, %u\n", backendName(backend()),
+                first.count, first.threads, two.threads, three.threads);
+    if (backend() == SW_BACKEND_CPU) {
+        EXPECT_EQ(two.threads, 2u) << "the 2-thread run did not run on 2 threads";
+    }
     expectBitwiseEqual(first, two, "2 threads");
     expectBitwiseEqual(first, three, "3 threads");
 }
 
 }  // namespace
 
-INSTANTIATE_TEST_SUITE_P(Models, Determinism, ::testing::Values(SW_MODEL_PAPER, SW_MODEL_STATIC),
-                         [](const ::testing::TestParamInfo<swModel>& info) {
-                             return std::string(info.param == SW_MODEL_PAPER ? "paper" : "static_model");
-                         });
+INSTANTIATE_TEST_SUITE_P(Backends, Determinism, testBackendsAndModels(), ParamName());

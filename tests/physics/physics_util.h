@@ -7,8 +7,10 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <cstdlib>
 #include <cstring>
 #include <string>
+#include <tuple>
 #include <vector>
 
 namespace swtest {
@@ -26,10 +28,11 @@ constexpr float kR = 0.01f;
 
 inline swVec3 vec3(float x, float y, float z) { return swVec3{x, y, z}; }
 
-// A cpu-backend world def with the library's defaults; tests override what they need.
-inline swWorldDef cpuWorldDef() {
+// A world def on `backend` with the library's defaults; tests override what they need.
+// threadCount applies to the cpu backend only; the gl backend ignores it.
+inline swWorldDef worldDef(swBackend backend) {
     swWorldDef def = swDefaultWorldDef();
-    def.backend = SW_BACKEND_CPU;
+    def.backend = backend;
     def.model = SW_MODEL_PAPER;
     def.particleRadius = kR;
     def.params = swDefaultModelParams(kR);
@@ -38,6 +41,120 @@ inline swWorldDef cpuWorldDef() {
     def.seed = 1;
     return def;
 }
+
+// ---------------------------------------------------------------------------------------------
+// Backends. Every suite that steps a world runs on each backend in testBackends(), as Warp runs
+// its tests over devices: a suite derives from BackendTest<swBackend> (or BackendTest<BackendModel>
+// where it also runs over both models), makes its worlds from worldDef(backend()) and is
+// instantiated with
+//     INSTANTIATE_TEST_SUITE_P(Backends, Suite, testBackends(), ParamName());
+// Test names end in /cpu, /gl (or /cpu_paper, /gl_static_model, ...); label_backends.cmake gives
+// each its backend's ctest label (`ctest -L gl`). To add a backend: add it to testBackends(),
+// comparedBackends() and backendName() here, and to the list in label_backends.cmake.
+//
+// A backend that cannot be created here (SW_ERROR_BACKEND_UNAVAILABLE: not built, no GL context)
+// makes its tests skip with the library's message; SANDWATER_GL_REQUIRED=1 makes that a failure for
+// gl (CI sets it: it installs llvmpipe). The cpu backend, the reference, is always required.
+// SANDWATER_TEST_BACKENDS=cpu (a comma list) skips the backends it does not name.
+
+inline auto testBackends() { return ::testing::Values(SW_BACKEND_CPU, SW_BACKEND_GL); }
+// The backends that backend_agreement_test compares with cpu, the reference: all the others.
+inline auto comparedBackends() { return ::testing::Values(SW_BACKEND_GL); }
+
+inline const char* backendName(swBackend b) {
+    switch (b) {
+        case SW_BACKEND_CPU: return "cpu";
+        case SW_BACKEND_GL: return "gl";
+        default: return "unknown";
+    }
+}
+
+inline const char* modelName(swModel m) { return m == SW_MODEL_PAPER ? "paper" : "static_model"; }
+
+// A backend and a granular model, for suites that run over both.
+using BackendModel = std::tuple<swBackend, swModel>;
+
+inline auto testBackendsAndModels() {
+    return ::testing::Combine(testBackends(), ::testing::Values(SW_MODEL_PAPER, SW_MODEL_STATIC));
+}
+
+inline swBackend backendOf(swBackend b) { return b; }
+inline swBackend backendOf(const BackendModel& p) { return std::get<0>(p); }
+inline std::string paramName(swBackend b) { return backendName(b); }
+inline std::string paramName(const BackendModel& p) {
+    return std::string(backendName(std::get<0>(p))) + "_" + modelName(std::get<1>(p));
+}
+
+// Test-name suffixes: "cpu", "gl", "cpu_paper", "gl_static_model".
+struct ParamName {
+    template <class P>
+    std::string operator()(const ::testing::TestParamInfo<P>& info) const {
+        return paramName(info.param);
+    }
+};
+
+inline bool envIs(const char* name, const char* value) {
+    const char* v = std::getenv(name);
+    return v && std::strcmp(v, value) == 0;
+}
+
+// SANDWATER_TEST_BACKENDS unset or empty: every backend; else only those it names.
+inline bool backendSelected(swBackend b) {
+    const char* v = std::getenv("SANDWATER_TEST_BACKENDS");
+    if (!v || !*v) return true;
+    const std::string list = std::string(",") + v + ",", name = std::string(",") + backendName(b) + ",";
+    return list.find(name) != std::string::npos;
+}
+
+// cpu always; gl where SANDWATER_GL_REQUIRED=1.
+inline bool backendRequired(swBackend b) {
+    return b == SW_BACKEND_CPU || (b == SW_BACKEND_GL && envIs("SANDWATER_GL_REQUIRED", "1"));
+}
+
+// Empty if a world can be made on the backend, else the library's message. Only
+// SW_ERROR_BACKEND_UNAVAILABLE counts as "not here": any other error is left for the test to hit.
+inline std::string backendUnavailable(swBackend b) {
+    static std::string cached[8];
+    static bool probed[8] = {};
+    const size_t slot = size_t(b) < 8 ? size_t(b) : 7;
+    if (!probed[slot]) {
+        swWorldDef def = worldDef(b);
+        def.maxParticles = 16;
+        swWorldId id{};
+        const swResult r = swCreateWorld(&def, &id);
+        if (r == SW_ERROR_BACKEND_UNAVAILABLE) cached[slot] = swGetLastError();
+        if (swWorld_IsValid(id)) swDestroyWorld(id);
+        probed[slot] = true;
+    }
+    return cached[slot];
+}
+
+// Skips (or, where the backend is required, fails) the current test when `backend` cannot run.
+// A macro because GTEST_SKIP and FAIL return from the function they are written in.
+#define SW_REQUIRE_BACKEND(backend)                                                                  \
+    do {                                                                                             \
+        const swBackend sw_backend_ = (backend);                                                     \
+        if (!::swtest::backendSelected(sw_backend_))                                                 \
+            GTEST_SKIP() << "SANDWATER_TEST_BACKENDS leaves out " << ::swtest::backendName(sw_backend_); \
+        const std::string sw_why_ = ::swtest::backendUnavailable(sw_backend_);                       \
+        if (!sw_why_.empty()) {                                                                      \
+            if (::swtest::backendRequired(sw_backend_))                                              \
+                FAIL() << "the " << ::swtest::backendName(sw_backend_)                               \
+                       << " backend is required here (cpu always, gl with SANDWATER_GL_REQUIRED=1) "  \
+                          "but unavailable: "                                                        \
+                       << sw_why_;                                                                   \
+            GTEST_SKIP() << "the " << ::swtest::backendName(sw_backend_)                             \
+                         << " backend is unavailable: " << sw_why_;                                  \
+        }                                                                                            \
+    } while (0)
+
+// The fixture of a backend-parameterised suite: skips or fails in SetUp as SW_REQUIRE_BACKEND says.
+template <class Param = swBackend>
+class BackendTest : public ::testing::TestWithParam<Param> {
+protected:
+    void SetUp() override { SW_REQUIRE_BACKEND(backend()); }
+    swBackend backend() const { return backendOf(this->GetParam()); }
+};
 
 // Owns a world for the duration of a test.
 class World {

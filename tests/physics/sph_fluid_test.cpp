@@ -61,10 +61,12 @@ std::vector<double> fluidDensities(const std::vector<Particle>& fluid, float h, 
 //
 // The default stiffness is used, so the SPEC's "density error under about 1-3% with the default
 // stiffness" is checked on this tank as well: with k = 200 m^2/s^2 and H = 0.16 m, 2 g H / k = 1.6%.
-TEST(SphFluid, HydrostaticTankDensityGrowsWithDepthAsTheStiffnessPredicts) {
+class SphFluid : public BackendTest<> {};
+
+TEST_P(SphFluid, HydrostaticTankDensityGrowsWithDepthAsTheStiffnessPredicts) {
     constexpr int kNx = 12, kNy = 16, kNz = 12;  // fluid particles at spacing R
     const float L = kNx * kR;
-    swWorldDef def = cpuWorldDef();
+    swWorldDef def = worldDef(backend());
     def.domainMin = vec3(0, 0, 0);
     def.domainMax = vec3(L, 0.3f, L);  // walls touch the tank's sides; headroom above
     def.gravity = vec3(0, -9.81f, 0);
@@ -124,11 +126,11 @@ TEST(SphFluid, HydrostaticTankDensityGrowsWithDepthAsTheStiffnessPredicts) {
     const double slopeRatio = -slope / (rho0 * g / k);
     const double floorRatio = floorExcess / (2.0 * g * H / k);
     const swStats st = stats(world.id());
-    std::printf("hydrostatic tank: k = %g, %llu substeps of %.3g s, depth H = %.4f m, rms speed %.4f m/s\n"
+    std::printf("hydrostatic tank (%s): k = %g, %llu substeps of %.3g s, depth H = %.4f m, rms speed %.4f m/s\n"
                 "  d rho/d depth = %.2f kg/m^4 = %.3f x rho0 g / k (expected 2, +-12%%)\n"
                 "  floor density excess %.4f = %.3f x 2 g H / k (expected 1, +-12%%)\n",
-                k, (unsigned long long)st.substepsTotal, double(st.substepDt), H, speedRms, -slope, slopeRatio,
-                floorExcess, floorRatio);
+                backendName(backend()), k, (unsigned long long)st.substepsTotal, double(st.substepDt), H, speedRms,
+                -slope, slopeRatio, floorExcess, floorRatio);
     RecordProperty("slope_over_rho0_g_over_k", std::to_string(slopeRatio));
     RecordProperty("floor_excess", std::to_string(floorExcess));
 
@@ -157,8 +159,8 @@ TEST(SphFluid, HydrostaticTankDensityGrowsWithDepthAsTheStiffnessPredicts) {
 // different sizes, offset from each other, collide: an 8 x 8 x 8 block moving at (0.3, 0.1, -0.2)
 // and a 4 x 4 x 4 block against its +x face, off-centre in y and z, moving at (-0.2, 0, 0.1) m/s.
 // (With the mean pressure replaced by 0.55 p_i + 0.45 p_j the drift is 1.4e-3; in a lone cube 2e-7.)
-TEST(SphFluid, FreeWaterKeepsItsMomentum) {
-    swWorldDef def = cpuWorldDef();
+TEST_P(SphFluid, FreeWaterKeepsItsMomentum) {
+    swWorldDef def = worldDef(backend());
     def.gravity = vec3(0, 0, 0);
     World world(def);
     ASSERT_TRUE(world.valid()) << swGetLastError();
@@ -213,11 +215,13 @@ TEST(SphFluid, FreeWaterKeepsItsMomentum) {
         const double d[3] = {last[i].v[0] - before.v[0], last[i].v[1] - before.v[1], last[i].v[2] - before.v[2]};
         changed += std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]) / last.size();
     }
-    std::printf("free water: %llu substeps, worst momentum drift %.3g of sum m|v|, mean velocity change %.4f m/s\n",
-                (unsigned long long)st.substepsTotal, worst, changed);
+    std::printf("free water (%s): %llu substeps, worst momentum drift %.3g of sum m|v|, mean velocity change %.4f m/s\n",
+                backendName(backend()), (unsigned long long)st.substepsTotal, worst, changed);
     RecordProperty("momentum_drift", std::to_string(worst));
     EXPECT_GT(changed, 0.05) << "the blocks hardly interacted; the test would prove little";
     EXPECT_LT(worst, 1e-5);
 }
+
+INSTANTIATE_TEST_SUITE_P(Backends, SphFluid, testBackends(), ParamName());
 
 }  // namespace

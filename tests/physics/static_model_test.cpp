@@ -13,8 +13,8 @@ namespace {
 
 constexpr double kPiD = 3.14159265358979323846;
 
-swWorldDef staticDef(swVec3 domainMax) {
-    swWorldDef def = cpuWorldDef();
+swWorldDef staticDef(swBackend backend, swVec3 domainMax) {
+    swWorldDef def = worldDef(backend);
     def.model = SW_MODEL_STATIC;
     def.domainMax = domainMax;
     return def;
@@ -123,32 +123,47 @@ double reposeAngle(swWorldId world, float cx, float cz) {
     return std::atan(-slope) * 180.0 / kPiD;
 }
 
+// The two long scenes below, the heap (2700 grains, 16 s) and the columns (3 x 900 grains, 25 s),
+// take about 80 s and 55 s on the cpu backend on two cores. Their variants on other backends run a
+// shorter (heap: half the cost) or smaller (columns: a seventh) version with the same assertions,
+// until the gl backend's speed on llvmpipe is known; they will be sized up then. Each small version
+// passes on the cpu backend as well (checked when it was written, by making smallScenes true for cpu).
+bool smallScenes(swBackend backend) { return backend != SW_BACKEND_CPU; }
+
 }  // namespace
+
+class StaticModel : public BackendTest<> {};
 
 // A dry heap made by lifting a tube full of grains (2700 grains, 20R across, 60R tall) settles at
 // an angle of repose within the range of real dry sand, 25-38 degrees, and keeps it: the angle
 // changes by less than a degree between 5 s and 10 s after the heap has settled.
-TEST(StaticModel, DryHeapStandsAtAnAngleOfReposeAndKeepsIt) {
+// Short version: the same heap (a narrower one measures low on cpu, 18 degrees at 16R across and 7
+// at 12R), settled 0.5 s in the tube, its angle measured 1 s and 2 s after it settled: 7.5 s of
+// simulated time instead of 16 (on cpu: 31.8 degrees, against 34.2 for the full version).
+TEST_P(StaticModel, DryHeapStandsAtAnAngleOfReposeAndKeepsIt) {
+    const bool small = smallScenes(backend());
+    const float settle = small ? 0.5f : 1.0f, liftSpeed = 0.05f, hold = small ? 1.0f : 5.0f;
     const float cx = 0.5f, cz = 0.5f, width = 0.2f;
-    World world(staticDef(vec3(1.0f, 0.8f, 1.0f)));
+    World world(staticDef(backend(), vec3(1.0f, 0.8f, 1.0f)));
     ASSERT_TRUE(world.valid()) << swGetLastError();
     addColumn(world.id(), cx, cz, width, 3.0f * width, 0.0f);
     const std::vector<swColliderId> tube = addTube(world.id(), cx, cz, width, 0.8f);
-    stepFor(world.id(), 1.0f);  // settle in the tube
-    for (swColliderId w : tube) SW_ASSERT_OK(swCollider_SetVelocity(w, vec3(0, 0.05f, 0), vec3(0, 0, 0)));
-    stepFor(world.id(), 4.0f);  // lift slowly, 0.2 m: clear of the heap
+    stepFor(world.id(), settle);  // settle in the tube
+    for (swColliderId w : tube) SW_ASSERT_OK(swCollider_SetVelocity(w, vec3(0, liftSpeed, 0), vec3(0, 0, 0)));
+    stepFor(world.id(), 0.2f / liftSpeed);  // lift slowly, 0.2 m: clear of the heap
     for (swColliderId w : tube) SW_ASSERT_OK(swDestroyCollider(w));
     stepFor(world.id(), 1.0f);  // settled: what moves now is a few grains rolling at the foot
-    stepFor(world.id(), 5.0f);
+    stepFor(world.id(), hold);
     EXPECT_LT(stats(world.id()).maxSpeed, 0.01f) << "the heap is still moving";
-    const double at5 = reposeAngle(world.id(), cx, cz);
-    stepFor(world.id(), 5.0f);
-    const double at10 = reposeAngle(world.id(), cx, cz);
-    std::printf("angle of repose: %.2f deg 5 s after settling, %.2f deg after 10 s (%u grains)\n", at5, at10,
+    const double atHold = reposeAngle(world.id(), cx, cz);
+    stepFor(world.id(), hold);
+    const double atTwiceHold = reposeAngle(world.id(), cx, cz);
+    std::printf("angle of repose (%s): %.2f deg %g s after settling, %.2f deg after %g s (%u grains)\n",
+                backendName(backend()), atHold, double(hold), atTwiceHold, double(2 * hold),
                 stats(world.id()).sandCount);
-    EXPECT_GE(at5, 25.0);
-    EXPECT_LE(at5, 38.0);
-    EXPECT_LT(std::fabs(at10 - at5), 1.0);
+    EXPECT_GE(atHold, 25.0);
+    EXPECT_LE(atHold, 38.0);
+    EXPECT_LT(std::fabs(atTwiceHold - atHold), 1.0);
     EXPECT_EQ(stats(world.id()).flags & SW_FLAG_CONTACT_CAPACITY, 0u);
 }
 
@@ -158,19 +173,22 @@ TEST(StaticModel, DryHeapStandsAtAnAngleOfReposeAndKeepsIt) {
 // 0.88 a^(1/6) R0 for aspect ratio a = H0/R0 > 0.74, R0 the radius of a cylinder of the same base
 // area; here R0 = 16R / sqrt(pi), a = 3.5, so H_final = 0.31 H0; we accept 0.2-0.5 of H0. An
 // overwet one (w = 0.9) flows out at least as far as the dry one (95th-percentile runout).
-class Column : public ::testing::Test {
+// Small version: 12R x 24R (360 grains, the same aspect ratio), settled 1 s, released for 4 s (wet)
+// and 3 s (dry, overwet).
+class Column : public BackendTest<> {
 protected:
     struct Result {
         float settled = 0;
         Shape shape;
     };
     Result release(float wetness, float seconds) {
-        const float cx = 0.6f, cz = 0.6f, width = 0.16f;
-        World world(staticDef(vec3(1.2f, 0.6f, 1.2f)));
+        const bool small = smallScenes(backend());
+        const float cx = 0.6f, cz = 0.6f, width = small ? 0.12f : 0.16f;
+        World world(staticDef(backend(), vec3(1.2f, 0.6f, 1.2f)));
         EXPECT_TRUE(world.valid()) << swGetLastError();
         addColumn(world.id(), cx, cz, width, 2.0f * width, wetness);
         const std::vector<swColliderId> tube = addTube(world.id(), cx, cz, width, 0.8f);
-        stepFor(world.id(), 1.5f);
+        stepFor(world.id(), small ? 1.0f : 1.5f);
         Result r;
         r.settled = measure(world.id(), cx, cz).height;
         for (swColliderId w : tube) swDestroyCollider(w);
@@ -182,13 +200,14 @@ protected:
     }
 };
 
-TEST_F(Column, WetColumnStandsDryCollapsesOverwetSpreads) {
-    const Result wet = release(0.2f, 10.0f);
-    const Result dry = release(0.0f, 4.0f);
-    const Result overwet = release(0.9f, 4.0f);
-    std::printf("columns (height after / settled height, runout m): wet %.3f/%.3f = %.2f, %.3f; dry %.3f/%.3f = %.2f, "
+TEST_P(Column, WetColumnStandsDryCollapsesOverwetSpreads) {
+    const bool small = smallScenes(backend());
+    const Result wet = release(0.2f, small ? 4.0f : 10.0f);
+    const Result dry = release(0.0f, small ? 3.0f : 4.0f);
+    const Result overwet = release(0.9f, small ? 3.0f : 4.0f);
+    std::printf("columns, %s (height after / settled height, runout m): wet %.3f/%.3f = %.2f, %.3f; dry %.3f/%.3f = %.2f, "
                 "%.3f; overwet %.3f/%.3f = %.2f, %.3f\n",
-                wet.shape.height, wet.settled, wet.shape.height / wet.settled, wet.shape.runout, dry.shape.height,
+                backendName(backend()), wet.shape.height, wet.settled, wet.shape.height / wet.settled, wet.shape.runout, dry.shape.height,
                 dry.settled, dry.shape.height / dry.settled, dry.shape.runout, overwet.shape.height, overwet.settled,
                 overwet.shape.height / overwet.settled, overwet.shape.runout);
     EXPECT_GE(wet.shape.height, 0.9f * wet.settled);
@@ -202,11 +221,11 @@ TEST_F(Column, WetColumnStandsDryCollapsesOverwetSpreads) {
 // the friction angle and slides (or rolls) above it. A sphere on a plane is held against sliding
 // by mu_s and against rolling by mu_r (the rolling spring's limit mu_r R |F_n| against the torque
 // R m g sin(theta)), so its friction angle is atan(min(mu_s, mu_r)) = 21.8 deg with the defaults.
-class Slope : public ::testing::Test {
+class Slope : public BackendTest<> {
 protected:
     float drift(float degrees, float seconds) {
         const float g = 9.81f, th = float(double(degrees) * kPiD / 180.0);
-        swWorldDef def = staticDef(vec3(2.0f, 0.1f, 0.1f));
+        swWorldDef def = staticDef(backend(), vec3(2.0f, 0.1f, 0.1f));
         def.gravity = vec3(g * std::sin(th), -g * std::cos(th), 0.0f);
         World world(def);
         EXPECT_TRUE(world.valid()) << swGetLastError();
@@ -226,12 +245,12 @@ protected:
     }
 };
 
-TEST_F(Slope, GrainStaysBelowTheFrictionAngleAndSlidesAbove) {
+TEST_P(Slope, GrainStaysBelowTheFrictionAngleAndSlidesAbove) {
     const double angle = frictionAngle();
     const float below = drift(float(angle - 5.0), 5.0f);
     const float above = drift(float(angle + 10.0), 1.0f);
-    std::printf("slope: friction angle %.1f deg; drift %.2e m in 5 s at %.1f deg, %.3f m in 1 s at %.1f deg\n", angle,
-                below, angle - 5.0, above, angle + 10.0);
+    std::printf("slope (%s): friction angle %.1f deg; drift %.2e m in 5 s at %.1f deg, %.3f m in 1 s at %.1f deg\n",
+                backendName(backend()), angle, below, angle - 5.0, above, angle + 10.0);
     EXPECT_LT(std::fabs(below), 0.1f * kR);
     EXPECT_GT(above, 5.0f * kR);
 }
@@ -241,10 +260,10 @@ TEST_F(Slope, GrainStaysBelowTheFrictionAngleAndSlidesAbove) {
 // bridge's escape speed they stay bonded; above it they separate for good. The escape speed comes
 // from the bridge's work W = F_c d_rupture / 2 (force F_c at contact falling linearly to 0 at
 // d_rupture) against the pair's kinetic energy m* v^2 / 2, m* = m/2: v_escape = sqrt(2 W / m*).
-class Bridge : public ::testing::Test {
+class Bridge : public BackendTest<> {
 protected:
-    static swWorldDef pairDef() {
-        swWorldDef def = staticDef(vec3(0.2f, 0.2f, 0.2f));
+    swWorldDef pairDef() const {
+        swWorldDef def = staticDef(backend(), vec3(0.2f, 0.2f, 0.2f));
         def.gravity = vec3(0, 0, 0);
         return def;
     }
@@ -273,7 +292,7 @@ protected:
     }
 };
 
-TEST_F(Bridge, WetGrainsAttractOutToTheRuptureDistanceDryNever) {
+TEST_P(Bridge, WetGrainsAttractOutToTheRuptureDistanceDryNever) {
     const swModelParams p = swDefaultModelParams(kR);
     for (float fraction : {0.2f, 0.5f, 0.8f, 1.2f, 1.6f}) {
         for (float wetness : {0.2f, 0.0f}) {
@@ -290,7 +309,7 @@ TEST_F(Bridge, WetGrainsAttractOutToTheRuptureDistanceDryNever) {
     }
 }
 
-TEST_F(Bridge, PulledApartBelowEscapeSpeedStaysBondedAboveSeparates) {
+TEST_P(Bridge, PulledApartBelowEscapeSpeedStaysBondedAboveSeparates) {
     const swModelParams p = swDefaultModelParams(kR);
     World probe(pairDef());
     const float m = info(probe.id()).grainMass;
@@ -309,8 +328,8 @@ TEST_F(Bridge, PulledApartBelowEscapeSpeedStaysBondedAboveSeparates) {
             state(world.id(), 0.2f, speed, gap);
             widest = std::max(widest, gap);
         }
-        std::printf("bridge: pulled at %.1f x escape speed (%.3f m/s): widest gap %.2f d_rupture, now %.2f, "
-                    "speed %.3f m/s\n", run.factor, run.factor * escape, widest / p.d_rupture, gap / p.d_rupture, speed);
+        std::printf("bridge (%s): pulled at %.1f x escape speed (%.3f m/s): widest gap %.2f d_rupture, now %.2f, "
+                    "speed %.3f m/s\n", backendName(backend()), run.factor, run.factor * escape, widest / p.d_rupture, gap / p.d_rupture, speed);
         if (run.bonded) {
             EXPECT_LT(widest, p.d_rupture) << "the bridge broke";
             EXPECT_LT(gap, 0.5f * p.d_rupture);
@@ -323,9 +342,9 @@ TEST_F(Bridge, PulledApartBelowEscapeSpeedStaysBondedAboveSeparates) {
 
 // A bed of grains with room for only 2 contacts each cannot keep every contact's history: the
 // world says so with SW_FLAG_CONTACT_CAPACITY (and the default 16 does not).
-TEST(StaticModel, ContactCapacityFlag) {
+TEST_P(StaticModel, ContactCapacityFlag) {
     for (uint32_t slots : {2u, 16u}) {
-        swWorldDef def = staticDef(vec3(0.2f, 0.2f, 0.2f));
+        swWorldDef def = staticDef(backend(), vec3(0.2f, 0.2f, 0.2f));
         def.maxContactsPerGrain = slots;
         World world(def);
         ASSERT_TRUE(world.valid()) << swGetLastError();
@@ -336,3 +355,8 @@ TEST(StaticModel, ContactCapacityFlag) {
         EXPECT_EQ(raised, slots == 2u) << slots << " slots";
     }
 }
+
+INSTANTIATE_TEST_SUITE_P(Backends, StaticModel, testBackends(), ParamName());
+INSTANTIATE_TEST_SUITE_P(Backends, Column, testBackends(), ParamName());
+INSTANTIATE_TEST_SUITE_P(Backends, Slope, testBackends(), ParamName());
+INSTANTIATE_TEST_SUITE_P(Backends, Bridge, testBackends(), ParamName());

@@ -60,11 +60,11 @@ WaterCount countWater(swWorldId world, float wMax) {
 // ~6e-8 of the ~290 units poured (measured: 3e-8). The bound 1e-6 relative is 15x above that and far
 // below one fluid particle's water (1 / 290 = 3e-3 of the total): losing or duplicating one particle's
 // water fails, and so does a giver that keeps 0.1% of what it spreads (measured 1.2e-5).
-class WaterBudget : public ::testing::TestWithParam<swModel> {};
+class WaterBudget : public BackendTest<BackendModel> {};
 
 TEST_P(WaterBudget, WaterIsConservedAndNoGrainExceedsWMaxUnderAFaucet) {
-    swWorldDef def = cpuWorldDef();
-    def.model = GetParam();
+    swWorldDef def = worldDef(backend());
+    def.model = std::get<1>(GetParam());
     def.domainMin = vec3(0, 0, 0);
     def.domainMax = vec3(0.16f, 0.3f, 0.16f);
     def.params.w_fluid = def.params.w_max;
@@ -116,11 +116,11 @@ TEST_P(WaterBudget, WaterIsConservedAndNoGrainExceedsWMaxUnderAFaucet) {
     }
     const WaterCount end = countWater(world.id(), wMax);
     const swStats st = stats(world.id());
-    std::printf("faucet on sand: %d substeps, %llu emitted, %u fluid left, water in sand %.3f, %u grains at "
+    std::printf("faucet on sand (%s): %d substeps, %llu emitted, %u fluid left, water in sand %.3f, %u grains at "
                 "w_max, %u overwet;\n  worst |water - poured| / poured = %.3g, worst |stats.waterTotal - sum| "
                 "/ sum = %.3g, largest grain wetness %.7g (w_max %g)\n",
-                substeps, (unsigned long long)emitted, end.fluidCount, end.sand, end.saturated, st.overwetCount,
-                worstRelative, worstStatsGap, double(sandMax), double(wMax));
+                backendName(backend()), substeps, (unsigned long long)emitted, end.fluidCount, end.sand,
+                end.saturated, st.overwetCount, worstRelative, worstStatsGap, double(sandMax), double(wMax));
     RecordProperty("water_relative_error", std::to_string(worstRelative));
     EXPECT_GE(st.substepsTotal, 2000u);
     // The scene did what it is for: water was absorbed, some grains filled up, some water is still fluid.
@@ -137,7 +137,7 @@ TEST_P(WaterBudget, WaterIsConservedAndNoGrainExceedsWMaxUnderAFaucet) {
 // Sand already at w_max takes no water: a block of water resting on it keeps every particle and all
 // its water, and every grain stays exactly at w_max (spreading finds no dry or wet neighbour either).
 // The same scene with dry sand absorbs, so the water does reach the sand in this scene.
-class SaturatedSand : public ::testing::Test {
+class SaturatedSand : public BackendTest<> {
 protected:
     struct Outcome {
         uint32_t fluidBefore = 0, fluidAfter = 0;
@@ -145,9 +145,9 @@ protected:
         double waterBefore = 0, waterAfter = 0;
     };
 
-    static Outcome pourOnSand(float sandWetness) {
+    Outcome pourOnSand(float sandWetness) const {
         Outcome o;
-        swWorldDef def = cpuWorldDef();
+        swWorldDef def = worldDef(backend());
         def.domainMin = vec3(0, 0, 0);
         def.domainMax = vec3(12 * kR, 0.2f, 12 * kR);
         World world(def);
@@ -175,7 +175,7 @@ protected:
     }
 };
 
-TEST_F(SaturatedSand, AbsorbsNothing) {
+TEST_P(SaturatedSand, AbsorbsNothing) {
     const swModelParams params = swDefaultModelParams(kR);
     const Outcome saturated = pourOnSand(params.w_max);
     EXPECT_EQ(saturated.fluidAfter, saturated.fluidBefore) << "saturated grains absorbed water";
@@ -186,8 +186,8 @@ TEST_F(SaturatedSand, AbsorbsNothing) {
     EXPECT_EQ(saturated.waterAfter, saturated.waterBefore);
 
     const Outcome dry = pourOnSand(0.0f);
-    std::printf("water on sand for 0.1 s: saturated sand keeps %u of %u fluid particles, dry sand %u\n",
-                saturated.fluidAfter, saturated.fluidBefore, dry.fluidAfter);
+    std::printf("water on sand for 0.1 s (%s): saturated sand keeps %u of %u fluid particles, dry sand %u\n",
+                backendName(backend()), saturated.fluidAfter, saturated.fluidBefore, dry.fluidAfter);
     // The 36 top grains alone take w_threshold / w_fluid = 2 particles' water each before they stop
     // absorbing (measured: 216 of 576 absorbed, water also spreads to the lower layer).
     EXPECT_LT(dry.fluidAfter + 36, dry.fluidBefore) << "the control scene absorbed (almost) nothing";
@@ -214,9 +214,9 @@ struct SpreadOutcome {
     float deepestWetY = 1e9f; // lowest centre of a wet one, m
 };
 
-SpreadOutcome spreadFor(float kP, float T) {
+SpreadOutcome spreadFor(swBackend backend, float kP, float T) {
     SpreadOutcome o;
-    swWorldDef def = cpuWorldDef();
+    swWorldDef def = worldDef(backend);
     def.domainMin = vec3(0, 0, 0);
     def.domainMax = vec3(12 * kR, 0.2f, 12 * kR);
     def.params.w_threshold = 0.2f;
@@ -254,14 +254,16 @@ SpreadOutcome spreadFor(float kP, float T) {
     return o;
 }
 
-TEST(Wetness, LargerKpSpreadsWaterFaster) {
+class Wetness : public BackendTest<> {};
+
+TEST_P(Wetness, LargerKpSpreadsWaterFaster) {
     const float T = 0.1f;
-    const SpreadOutcome slow = spreadFor(1.0f, T), fast = spreadFor(20.0f, T);
+    const SpreadOutcome slow = spreadFor(backend(), 1.0f, T), fast = spreadFor(backend(), 20.0f, T);
     const double predictedSlow = 36 * 0.8 * (1.0 - std::exp(-1.0 * T));
-    std::printf("spreading for %.2f s: k_p = 1: %.3f moved (closed form %.3f), %u wet grains, deepest at y = %.3f; "
+    std::printf("spreading for %.2f s (%s): k_p = 1: %.3f moved (closed form %.3f), %u wet grains, deepest at y = %.3f; "
                 "k_p = 20: %.3f moved, %u wet grains, deepest at y = %.3f\n",
-                T, slow.moved, predictedSlow, slow.wetGrains, slow.deepestWetY, fast.moved, fast.wetGrains,
-                fast.deepestWetY);
+                T, backendName(backend()), slow.moved, predictedSlow, slow.wetGrains, slow.deepestWetY, fast.moved,
+                fast.wetGrains, fast.deepestWetY);
     EXPECT_NEAR(slow.moved / predictedSlow, 1.0, 0.05);
     EXPECT_EQ(slow.wetGrains, 36u) << "with k_p = 1 only the layer under the overwet one should be wet";
     EXPECT_GT(fast.moved, 2.0 * slow.moved);
@@ -272,7 +274,6 @@ TEST(Wetness, LargerKpSpreadsWaterFaster) {
 
 }  // namespace
 
-INSTANTIATE_TEST_SUITE_P(Models, WaterBudget, ::testing::Values(SW_MODEL_PAPER, SW_MODEL_STATIC),
-                         [](const ::testing::TestParamInfo<swModel>& info) {
-                             return std::string(info.param == SW_MODEL_PAPER ? "paper" : "static_model");
-                         });
+INSTANTIATE_TEST_SUITE_P(Backends, WaterBudget, testBackendsAndModels(), ParamName());
+INSTANTIATE_TEST_SUITE_P(Backends, SaturatedSand, testBackends(), ParamName());
+INSTANTIATE_TEST_SUITE_P(Backends, Wetness, testBackends(), ParamName());
