@@ -1,0 +1,319 @@
+// The backends agree (SPEC 6): a short run of the same mixed scene gives the same particles on
+// another backend as on cpu, the reference, within a tolerance; a long run gives the same statistics;
+// and two runs on the other backend are bitwise identical. Each backend but cpu is compared with cpu
+// under both granular models (test names end in /gl_paper, /gl_static_model).
+#include <gtest/gtest.h>
+#include <sandwater/sandwater.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <iterator>
+#include <vector>
+
+#include "physics_util.h"
+
+namespace {
+
+using namespace swtest;
+
+// A fixed substep, shorter than the automatic choice (DEM contact duration / 10 = 147 us), so that
+// both backends take exactly the same substeps.
+constexpr float kSubstep = 1.25e-4f;
+
+// Deterministic jitter in [-0.5, 0.5), the same on every run and platform.
+struct Jitter {
+    uint32_t state = 2024;
+    float next() {
+        state = state * 1664525u + 1013904223u;
+        return float(state >> 8) * (1.0f / 16777216.0f) - 0.5f;
+    }
+};
+
+// Grains on a lattice of spacing 2R filling [lo, hi] (the sites swBoxDef uses), each moved by up to
+// +-0.03 R per axis: neighbouring grains overlap by up to 0.06 R or stand apart, so contact springs
+// act from the first substep and no distance sits exactly on a threshold (h, 2R) where the two
+// backends' last bits could decide differently whether a pair interacts.
+void addJitteredSand(swWorldId world, swVec3 lo, swVec3 hi, swVec3 velocity, float wetness) {
+    Jitter jitter;
+    std::vector<float> pos, vel, wet;
+    for (float y = lo.y + kR; y <= hi.y - kR + 1e-6f; y += 2 * kR)
+        for (float z = lo.z + kR; z <= hi.z - kR + 1e-6f; z += 2 * kR)
+            for (float x = lo.x + kR; x <= hi.x - kR + 1e-6f; x += 2 * kR) {
+                pos.insert(pos.end(), {x + 0.06f * kR * jitter.next(), y + 0.06f * kR * jitter.next(),
+                                       z + 0.06f * kR * jitter.next()});
+                vel.insert(vel.end(), {velocity.x, velocity.y, velocity.z});
+                wet.push_back(wetness);
+            }
+    swParticlesDef d = swDefaultParticlesDef();
+    d.phase = SW_PHASE_SAND;
+    d.count = uint32_t(wet.size());
+    d.positions = pos.data();
+    d.velocities = vel.data();
+    d.wetness = wet.data();
+    ASSERT_EQ(swWorld_AddParticles(world, &d, nullptr), SW_OK) << swGetLastError();
+}
+
+swEmitterId addFaucet(swWorldId world, swVec3 position, swVec3 direction, float speed, float radius, float rate) {
+    swFaucetDef faucet = swDefaultFaucetDef();
+    faucet.position = position;
+    faucet.direction = direction;
+    faucet.speed = speed;
+    faucet.radius = radius;
+    faucet.rate = rate;
+    swEmitterId emitter{};
+    EXPECT_EQ(swWorld_CreateFaucet(world, &faucet, &emitter), SW_OK) << swGetLastError();
+    return emitter;
+}
+
+// What a run leaves: every particle sorted by id, the stats, and a hash of the raw buffers in the
+// world's own order (ids, positions, velocities, wetness: order included, so a different sort shows).
+struct Outcome {
+    std::vector<Particle> byId;
+    swStats stats{};
+    uint64_t hash = 0;
+    swWorldInfo info{};
+};
+
+uint64_t fnv1a(uint64_t h, const void* data, size_t bytes) {
+    const uint8_t* p = static_cast<const uint8_t*>(data);
+    for (size_t i = 0; i < bytes; ++i) h = (h ^ p[i]) * 1099511628211ull;
+    return h;
+}
+
+Outcome finish(swWorldId world) {
+    Outcome o;
+    o.info = info(world);
+    o.stats = stats(world);
+    o.byId = readParticles(world);
+    uint64_t h = 14695981039346656037ull;
+    for (const Particle& p : o.byId) {
+        h = fnv1a(h, &p.id, sizeof p.id);
+        h = fnv1a(h, p.x, sizeof p.x);
+        h = fnv1a(h, p.v, sizeof p.v);
+        h = fnv1a(h, &p.wetness, sizeof p.wetness);
+    }
+    o.hash = h;
+    std::sort(o.byId.begin(), o.byId.end(), [](const Particle& a, const Particle& b) { return a.id < b.id; });
+    return o;
+}
+
+// The short scene, 0.2 x 0.3 x 0.2 m: a bed of 400 jittered dry grains (10 x 4 x 10) on the floor,
+// sliding at 0.2 m/s along x (floor friction shears it); a block of 10 x 6 x 10 = 600 fluid
+// particles on one side of it, moving down onto it at 0.3 m/s (its lowest layer is within h of the
+// top grains: absorption from the first substep); a faucet on the other side pouring 3000
+// particles/s at 3 m/s (its first layer leaves the nozzle after R / 3 m/s = 3.3 ms). 40 substeps of
+// 125 us: 5 ms in which every pass has work. (The faucet's emission is the core's, shared by every
+// backend; what the backends must agree on is what happens to the particles after.)
+Outcome runShortScene(swBackend backend, swModel model, int substeps) {
+    swWorldDef def = worldDef(backend);
+    def.model = model;
+    def.seed = 7;
+    def.domainMin = vec3(0, 0, 0);
+    def.domainMax = vec3(0.2f, 0.3f, 0.2f);
+    World world(def);
+    EXPECT_TRUE(world.valid()) << swGetLastError();
+    if (!world.valid()) return Outcome{};
+    addJitteredSand(world.id(), vec3(0, 0, 0), vec3(0.2f, 8 * kR, 0.2f), vec3(0.2f, 0, 0), 0.0f);
+    const swBoxDef water = boxDef(vec3(0, 8 * kR, 0), vec3(10 * kR, 14 * kR, 10 * kR), 0.0f, vec3(0, -0.3f, 0));
+    EXPECT_EQ(swWorld_AddWaterBox(world.id(), &water, nullptr), SW_OK) << swGetLastError();
+    addFaucet(world.id(), vec3(0.15f, 0.12f, 0.15f), vec3(0.2f, -1, 0.1f), 3.0f, 2 * kR, 3000.0f);
+    for (int done = 0; done < substeps; done += 20)
+        EXPECT_EQ(swWorld_Step(world.id(), 20 * kSubstep, 20), SW_OK) << swGetLastError();
+    return finish(world.id());
+}
+
+// The long scene, 0.3 x 0.5 x 0.3 m: a column of 8 x 8 x 16 = 1024 jittered dry grains (16R
+// across, 32R tall, standing on the floor, nothing holding it) collapses while a faucet 0.1 m above
+// its top pours 5000 particles/s on it through a nozzle of radius 5R. 2000 substeps of 125 us
+// (0.25 s): the column has slumped to 50-80% of its height, the poured water is soaking in, and the
+// grains' paths on two backends have long since diverged grain by grain (the collapse is chaotic),
+// so only statistics can agree.
+Outcome runLongScene(swBackend backend, swModel model) {
+    swWorldDef def = worldDef(backend);
+    def.model = model;
+    def.seed = 11;
+    def.domainMin = vec3(0, 0, 0);
+    def.domainMax = vec3(0.3f, 0.5f, 0.3f);
+    World world(def);
+    EXPECT_TRUE(world.valid()) << swGetLastError();
+    if (!world.valid()) return Outcome{};
+    addJitteredSand(world.id(), vec3(0.07f, 0, 0.07f), vec3(0.23f, 32 * kR, 0.23f), vec3(0, 0, 0), 0.0f);
+    addFaucet(world.id(), vec3(0.15f, 0.42f, 0.15f), vec3(0, -1, 0), 1.5f, 5 * kR, 5000.0f);
+    for (int frame = 0; frame < 50; ++frame)
+        EXPECT_EQ(swWorld_Step(world.id(), 40 * kSubstep, 40), SW_OK) << swGetLastError();
+    return finish(world.id());
+}
+
+// The q-quantile (0..1) of values (copied: sorted here).
+double quantile(std::vector<double> values, double q) {
+    if (values.empty()) return 0.0;
+    std::sort(values.begin(), values.end());
+    return values[size_t(std::lround(q * double(values.size() - 1)))];
+}
+
+struct PileStats {
+    double height = 0;       // 95th percentile of the grains' centre height, m
+    double wetFraction = 0;  // grains with w > 0 over all grains
+    double fluid = 0;        // fluid particles left
+};
+
+PileStats pileStats(const Outcome& o) {
+    PileStats s;
+    std::vector<double> y;
+    uint32_t wet = 0;
+    for (const Particle& p : o.byId) {
+        if (p.phase != SW_PHASE_SAND) continue;
+        y.push_back(p.x[1]);
+        if (p.wetness > 0) ++wet;
+    }
+    s.height = quantile(y, 0.95);
+    s.wetFraction = y.empty() ? 0.0 : double(wet) / double(y.size());
+    s.fluid = o.stats.fluidCount;
+    return s;
+}
+
+double relativeGap(double a, double b) { return std::fabs(a - b) / std::max(std::fabs(a), 1e-12); }
+
+class BackendAgreement : public BackendTest<BackendModel> {
+protected:
+    swModel model() const { return std::get<1>(GetParam()); }
+};
+
+// Short run, per particle. Both backends compute the same equations in float, in the same pass
+// order over the same stable cell order; what differs is rounding (GLSL's division and sqrt may
+// differ from IEEE by an ulp or two, FMA contraction, another summation order inside a pass). Such
+// differences start at an ulp of a position (~1e-8 m here) and grow with the contacts' dynamics.
+// How much, was measured on the cpu backend by shifting every grain of a second copy by 1e-7 m
+// (about 13 ulps) and by 1e-6 m: after 40 substeps the 99th percentile of |dx| was 6e-6 - 2e-5 h
+// and 5e-5 - 3e-4 h. The bound, 1% of h at the 99th percentile, is 30x the worst of those, while
+// the median particle moves 0.067 h in these 5 ms (asserted below to stay above 5x the bound), so
+// a backend with a pass missing or wrong cannot pass. The 99th percentile, not the maximum, so that
+// a few grains whose contact happens to open one substep apart do not decide.
+// Ids must match exactly: an absorption (or emission) that happens on one backend and not on the
+// other is a discrete disagreement, not rounding (the shifted copies absorbed the same particles).
+// Water is counted in integer units of 2^-24 on both backends, so each conserves it exactly; the
+// totals must agree to 1e-6 relative (one fluid particle's water is 1.7e-3 of this scene's).
+TEST_P(BackendAgreement, ShortRunMatchesCpuPerParticle) {
+    const int substeps = 40;
+    const Outcome cpu = runShortScene(SW_BACKEND_CPU, model(), substeps);
+    const Outcome other = runShortScene(backend(), model(), substeps);
+    ASSERT_FALSE(cpu.byId.empty());
+    ASSERT_EQ(cpu.stats.substepsTotal, uint64_t(substeps));
+    ASSERT_EQ(other.stats.substepsTotal, uint64_t(substeps));
+    const float h = cpu.info.h;
+
+    // The same particles exist on both: compare the id lists, and name the first difference.
+    std::vector<uint32_t> cpuIds, otherIds;
+    for (const Particle& p : cpu.byId) cpuIds.push_back(p.id);
+    for (const Particle& p : other.byId) otherIds.push_back(p.id);
+    std::vector<uint32_t> onlyCpu, onlyOther;
+    std::set_difference(cpuIds.begin(), cpuIds.end(), otherIds.begin(), otherIds.end(), std::back_inserter(onlyCpu));
+    std::set_difference(otherIds.begin(), otherIds.end(), cpuIds.begin(), cpuIds.end(), std::back_inserter(onlyOther));
+    EXPECT_TRUE(onlyCpu.empty() && onlyOther.empty())
+        << onlyCpu.size() << " ids only on cpu (first " << (onlyCpu.empty() ? 0 : onlyCpu[0]) << "), "
+        << onlyOther.size() << " only on " << backendName(backend()) << " (first "
+        << (onlyOther.empty() ? 0 : onlyOther[0]) << ")";
+    EXPECT_EQ(other.stats.fluidCount, cpu.stats.fluidCount);
+    EXPECT_EQ(other.stats.sandCount, cpu.stats.sandCount);
+
+    // Per particle, over the ids both have.
+    std::vector<double> dx, dw, moved;
+    uint32_t phaseMismatch = 0;
+    const Outcome start = runShortScene(SW_BACKEND_CPU, model(), 0);  // the scene as built
+    size_t j = 0, k = 0;
+    for (const Particle& a : cpu.byId) {
+        while (j < other.byId.size() && other.byId[j].id < a.id) ++j;
+        if (j == other.byId.size() || other.byId[j].id != a.id) continue;
+        const Particle& b = other.byId[j];
+        if (a.phase != b.phase) ++phaseMismatch;
+        dx.push_back(std::sqrt(double(a.x[0] - b.x[0]) * (a.x[0] - b.x[0]) + double(a.x[1] - b.x[1]) * (a.x[1] - b.x[1]) +
+                               double(a.x[2] - b.x[2]) * (a.x[2] - b.x[2])));
+        dw.push_back(std::fabs(double(a.wetness) - b.wetness));
+        while (k < start.byId.size() && start.byId[k].id < a.id) ++k;
+        if (k < start.byId.size() && start.byId[k].id == a.id) {
+            const Particle& s = start.byId[k];
+            moved.push_back(std::sqrt(double(a.x[0] - s.x[0]) * (a.x[0] - s.x[0]) +
+                                      double(a.x[1] - s.x[1]) * (a.x[1] - s.x[1]) +
+                                      double(a.x[2] - s.x[2]) * (a.x[2] - s.x[2])));
+        }
+    }
+    ASSERT_GT(dx.size(), 500u);
+    const double p99 = quantile(dx, 0.99), worst = quantile(dx, 1.0), w99 = quantile(dw, 0.99);
+    const double medianMove = quantile(moved, 0.5);
+    std::printf("agreement, %s vs cpu, model %s, %d substeps: %zu particles (%u fluid, %u sand); |dx| 99th "
+                "percentile %.3g h, max %.3g h; |dw| 99th percentile %.3g; median motion %.3g h; water %.9g vs %.9g; "
+                "hash %016llx vs %016llx\n",
+                backendName(backend()), modelName(model()), substeps, dx.size(), cpu.stats.fluidCount,
+                cpu.stats.sandCount, p99 / h, worst / h, w99, medianMove / h, cpu.stats.waterTotal,
+                other.stats.waterTotal, (unsigned long long)cpu.hash, (unsigned long long)other.hash);
+    RecordProperty("dx_p99_over_h", std::to_string(p99 / h));
+
+    // The scene did what it is for: water was absorbed, the faucet poured, and particles moved far
+    // more than the tolerance (so a backend that skips a pass cannot pass).
+    EXPECT_GT(cpu.stats.wetCount + cpu.stats.overwetCount, 0u) << "no grain got wet";
+    EXPECT_GT(cpu.stats.waterEmitted, 0.0) << "the faucet poured nothing";
+    EXPECT_GT(medianMove, 5 * 0.01 * h) << "the scene hardly moves: the comparison would prove little";
+
+    EXPECT_EQ(phaseMismatch, 0u);
+    EXPECT_LT(p99, 0.01 * h);
+    // Wetness: absorption gives equal shares to the same neighbours on both backends; spreading is
+    // continuous. 1e-3 (a twentieth of one absorbed share, w_fluid / ~12 grains) at the 99th percentile.
+    EXPECT_LT(w99, 1e-3);
+    EXPECT_NEAR(other.stats.waterTotal, cpu.stats.waterTotal, 1e-6 * cpu.stats.waterTotal);
+    EXPECT_NEAR(other.stats.waterEmitted, cpu.stats.waterEmitted, 1e-9 * cpu.stats.waterEmitted);
+}
+
+// Two runs on the other backend are bitwise identical: particles, order, velocities and wetness
+// (the hash covers the buffers in the world's order). The cpu backend's own determinism, over
+// thread counts, is determinism_test's; there the gl variant compares the buffers one by one.
+TEST_P(BackendAgreement, TwoRunsAreBitwiseIdentical) {
+    const int substeps = 40;
+    const Outcome first = runShortScene(backend(), model(), substeps);
+    const Outcome second = runShortScene(backend(), model(), substeps);
+    ASSERT_FALSE(first.byId.empty());
+    std::printf("repeatability, %s, model %s: hash %016llx and %016llx\n", backendName(backend()),
+                modelName(model()), (unsigned long long)first.hash, (unsigned long long)second.hash);
+    EXPECT_EQ(first.hash, second.hash);
+    EXPECT_EQ(std::memcmp(&first.stats.waterTotal, &second.stats.waterTotal, sizeof(double)), 0);
+}
+
+// Long run, statistics. After 2000 substeps single grains have diverged, so what is compared is what
+// a viewer sees: the pile's height (95th percentile of grain centre heights), the fraction of grains
+// that are wet, and the number of fluid particles left; each within 5% relative. The spread that
+// rounding alone causes was measured on the cpu backend against 20 copies of this scene whose grains
+// start shifted by 1e-7 to 1e-5 m along x (from a few ulps to far more than two backends' rounding
+// differs): at most 0.7% in pile height, 1.5% in wet fraction and 0.5% in fluid count, under either
+// model. 5% is three times the largest of those, and still fails a backend whose pass is wrong
+// rather than rounded differently: without absorption the fluid count is 50% higher and no grain
+// is wet; without friction the pile slumps lower. The water total must still agree to 1e-6
+// relative: the core emits the same particles for both, and both conserve water in integer units.
+TEST_P(BackendAgreement, LongRunMatchesCpuInItsStatistics) {
+    const Outcome cpu = runLongScene(SW_BACKEND_CPU, model());
+    const Outcome other = runLongScene(backend(), model());
+    ASSERT_FALSE(cpu.byId.empty());
+    ASSERT_EQ(other.stats.substepsTotal, 2000u);
+    const PileStats a = pileStats(cpu), b = pileStats(other);
+    std::printf("long run, %s vs cpu, model %s, 2000 substeps: pile height %.4f vs %.4f m, wet fraction %.3f vs "
+                "%.3f, fluid %g vs %g, water %.9g vs %.9g\n",
+                backendName(backend()), modelName(model()), a.height, b.height, a.wetFraction, b.wetFraction,
+                a.fluid, b.fluid, cpu.stats.waterTotal, other.stats.waterTotal);
+    // The scene is the one described: the column (95th percentile at its top layer, 31R, at the
+    // start) slumped, water soaked in (cpu: 20% of the grains wet), much of it is still fluid.
+    EXPECT_LT(a.height, 0.9 * 31 * kR) << "the column did not collapse";
+    EXPECT_GT(a.wetFraction, 0.1);
+    EXPECT_GT(a.fluid, 200);
+    EXPECT_EQ(other.stats.sandCount, cpu.stats.sandCount);
+    EXPECT_LT(relativeGap(a.height, b.height), 0.05) << "pile height";
+    EXPECT_LT(relativeGap(a.wetFraction, b.wetFraction), 0.05) << "wet fraction";
+    EXPECT_LT(relativeGap(a.fluid, b.fluid), 0.05) << "fluid count";
+    EXPECT_NEAR(other.stats.waterTotal, cpu.stats.waterTotal, 1e-6 * cpu.stats.waterTotal);
+}
+
+// Every backend but the reference is compared with it.
+INSTANTIATE_TEST_SUITE_P(Backends, BackendAgreement,
+                         ::testing::Combine(comparedBackends(), ::testing::Values(SW_MODEL_PAPER, SW_MODEL_STATIC)),
+                         ParamName());
+
+}  // namespace
