@@ -86,8 +86,8 @@ def test_set_transform_teleports(world):
     assert c.position == pytest.approx((0.4, 0.3, 0.2)) and c.rotation == pytest.approx((0, 0, 0, 1))
 
 
-def test_sand_comes_to_rest_on_a_plane():
-    with sw.World(backend="cpu", max_particles=1000, threads=1) as w:
+def test_sand_comes_to_rest_on_a_plane(backend):
+    with sw.World(backend=backend, max_particles=1000, threads=1) as w:
         w.add_collider("plane", position=(0, 0.3, 0), normal=(0, 1, 0))
         n = w.add_sand_box((0.4, 0.4, 0.4), (0.5, 0.44, 0.5))
         w.step(1.0)  # falls 0.1 m, bounces, settles
@@ -113,8 +113,8 @@ def signed_distance(shape, c, x):
 
 
 @pytest.mark.parametrize("shape", ["sphere", "box", "capsule"])
-def test_falling_sand_stays_out_of_a_solid(shape):
-    with sw.World(backend="cpu", max_particles=1000, threads=1) as w:
+def test_falling_sand_stays_out_of_a_solid(shape, backend):
+    with sw.World(backend=backend, max_particles=1000, threads=1) as w:
         kwargs = {"sphere": {"radius": 0.06}, "box": {"half_extents": (0.08, 0.03, 0.08)},
                   "capsule": {"radius": 0.04, "half_height": 0.05, "rotation": (0, 0, 0.7071068, 0.7071068)}}[shape]
         c = w.add_collider(shape, position=(0.5, 0.3, 0.5), **kwargs)
@@ -126,8 +126,8 @@ def test_falling_sand_stays_out_of_a_solid(shape):
         assert w.positions[:, 1].max() < 0.5  # they did fall onto it
 
 
-def test_a_kinematic_box_pushes_sand():
-    with sw.World(backend="cpu", max_particles=2000, threads=1) as w:
+def test_a_kinematic_box_pushes_sand(backend):
+    with sw.World(backend=backend, max_particles=2000, threads=1) as w:
         w.add_sand_box((0.3, 0.0, 0.45), (0.5, 0.06, 0.55))
         x0 = w.positions[:, 0].mean()
         shovel = w.add_collider("box", (0.25, 0.05, 0.5), half_extents=(0.02, 0.05, 0.1), kinematic=True,
@@ -205,8 +205,8 @@ def test_a_destroyed_collider_is_stale(world, call):
         call(c)
 
 
-def test_a_destroyed_collider_no_longer_holds_sand():
-    with sw.World(backend="cpu", max_particles=1000, threads=1) as w:
+def test_a_destroyed_collider_no_longer_holds_sand(backend):
+    with sw.World(backend=backend, max_particles=1000, threads=1) as w:
         floor = w.add_collider("plane", position=(0, 0.3, 0))
         w.add_sand_box((0.45, 0.32, 0.45), (0.55, 0.36, 0.55))
         w.step(0.1)
@@ -216,8 +216,8 @@ def test_a_destroyed_collider_no_longer_holds_sand():
         assert w.positions[:, 1].max() < 0.3  # fell through to the domain floor
 
 
-def test_a_collider_keeps_its_world_alive_and_goes_stale_with_it():
-    w = sw.World(backend="cpu", max_particles=100)
+def test_a_collider_keeps_its_world_alive_and_goes_stale_with_it(backend):
+    w = sw.World(backend=backend, max_particles=100)
     c = w.add_collider("sphere", (0.5, 0.5, 0.5), radius=0.1)
     handle = w._handle
     del w

@@ -80,8 +80,8 @@ def test_move_pours_from_the_new_place(calm_world):
     assert d / np.linalg.norm(d) == pytest.approx([1, 0, 0])
 
 
-def test_a_full_world_stops_the_faucet_and_raises_a_flag():
-    with sw.World(backend="cpu", max_particles=300, threads=1) as w:
+def test_a_full_world_stops_the_faucet_and_raises_a_flag(backend):
+    with sw.World(backend=backend, max_particles=300, threads=1) as w:
         e = faucet(w, rate=2000.0)
         w.step(0.3)
         s = w.stats()
@@ -186,8 +186,8 @@ def test_a_destroyed_faucet_stops_pouring(world):
     assert world.particle_count == n
 
 
-def test_a_closed_worlds_faucet_is_stale():
-    w = sw.World(backend="cpu", max_particles=1000)
+def test_a_closed_worlds_faucet_is_stale(backend):
+    w = sw.World(backend=backend, max_particles=1000)
     e = faucet(w)
     w.close()
     assert not e.valid
@@ -197,8 +197,8 @@ def test_a_closed_worlds_faucet_is_stale():
         e.emitted
 
 
-def test_a_faucet_keeps_its_world_alive():
-    w = sw.World(backend="cpu", max_particles=1000)
+def test_a_faucet_keeps_its_world_alive(backend):
+    w = sw.World(backend=backend, max_particles=1000)
     handle = w._handle
     e = faucet(w)
     del w
@@ -211,8 +211,8 @@ def test_a_faucet_keeps_its_world_alive():
     assert not sw._core._world_is_valid(handle)
 
 
-def test_water_is_conserved_while_a_faucet_pours_on_sand():
-    with sw.World(backend="cpu", max_particles=5000, threads=1) as w:
+def test_water_is_conserved_while_a_faucet_pours_on_sand(backend):
+    with sw.World(backend=backend, max_particles=5000, threads=1) as w:
         grains = w.add_sand_box((0.35, 0.0, 0.35), (0.65, 0.06, 0.65))
         e = w.add_faucet((0.5, 0.12, 0.5), (0, -1, 0), speed=1.0, radius=0.03, rate=1500.0)
         w_max = w.params["w_max"]

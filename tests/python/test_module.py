@@ -67,8 +67,8 @@ def test_error_is_a_value_error_with_a_code():
     assert "particleRadius" in str(info.value)
 
 
-def test_derived_quantities_follow_the_documented_formulas():
-    with sw.World(backend="cpu", particle_radius=0.02, max_particles=100) as w:
+def test_derived_quantities_follow_the_documented_formulas(backend):
+    with sw.World(backend=backend, particle_radius=0.02, max_particles=100) as w:
         p = w.params
         R = 0.02
         assert p["R"] == pytest.approx(R)

@@ -103,8 +103,8 @@ def test_arrays_of_an_empty_world(world):
     assert world.ids.shape == (0,)
 
 
-def test_arrays_are_copies_that_outlive_steps_and_the_world():
-    w = sw.World(backend="cpu", max_particles=1000)
+def test_arrays_are_copies_that_outlive_steps_and_the_world(backend):
+    w = sw.World(backend=backend, max_particles=1000)
     w.add_sand_box((0.1, 0.5, 0.1), (0.2, 0.6, 0.2))
     x0 = w.positions
     kept = x0.copy()
@@ -142,8 +142,8 @@ def test_ids_are_unique_and_stable_across_steps(calm_world):
     assert by_id(w, w.velocities) == pytest.approx(v0, abs=1e-6)
 
 
-def test_a_box_that_does_not_fit_is_refused_whole():
-    with sw.World(backend="cpu", max_particles=200) as w:
+def test_a_box_that_does_not_fit_is_refused_whole(backend):
+    with sw.World(backend=backend, max_particles=200) as w:
         assert w.add_sand_box(*BOX) == 125
         before = snapshot(w)
         with raises_sw("SW_ERROR_CAPACITY"):

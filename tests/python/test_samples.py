@@ -22,20 +22,21 @@ def samples_on_path():
 
 
 @pytest.mark.parametrize("scene", SCENES)
-def test_scene_runs_and_conserves_water(scene, capsys):
+def test_scene_runs_and_conserves_water(scene, backend, capsys):
     module = importlib.import_module(scene)
-    status = module.main(["--frames", "2", "--threads", "1"])
+    status = module.main(["--frames", "2", "--threads", "1", "--backend", backend])
     out = capsys.readouterr().out
     assert status == 0, out
     assert f"scene: {scene}" in out
+    assert f"backend {backend}," in out  # it ran on the backend asked for
     assert ": conserved" in out
     frames = [line for line in out.splitlines() if re.match(FRAME_LINE, line)]
     assert len(frames) == 3, out  # frame 0 and two stepped frames
 
 
-def test_sandcastle_wave_comes_after_standing(capsys):
+def test_sandcastle_wave_comes_after_standing(backend, capsys):
     module = importlib.import_module("sandcastle")
-    status = module.main(["--frames", "3", "--stand", "0.03", "--threads", "1"])
+    status = module.main(["--frames", "3", "--stand", "0.03", "--threads", "1", "--backend", backend])
     out = capsys.readouterr().out
     assert status == 0, out
     assert "model static" in out  # the castle's model unless --model says otherwise
@@ -50,9 +51,9 @@ def test_sandcastle_wave_comes_after_standing(capsys):
 
 
 @pytest.mark.parametrize("model", ["paper", "static"])
-def test_three_columns_runs_under_each_model(model, capsys):
+def test_three_columns_runs_under_each_model(model, backend, capsys):
     module = importlib.import_module("three_columns")
-    status = module.main(["--frames", "1", "--threads", "1", "--model", model])
+    status = module.main(["--frames", "1", "--threads", "1", "--model", model, "--backend", backend])
     out = capsys.readouterr().out
     assert status == 0, out
     assert f"model {model}," in out

@@ -45,8 +45,8 @@ def test_stats_after_a_step(world):
     assert 0.01 / s2["last_substeps"] <= s2["substep_dt"] * (1 + 1e-5)  # automatic substeps are stable ones
 
 
-def test_a_grain_falls_as_gravity_says():
-    with sw.World(backend="cpu", max_particles=10, gravity=(0, -2.0, 0)) as w:
+def test_a_grain_falls_as_gravity_says(backend):
+    with sw.World(backend=backend, max_particles=10, gravity=(0, -2.0, 0)) as w:
         w.add_particles([[0.5, 0.5, 0.5]])
         w.step(0.1)
         assert w.velocities[0] == pytest.approx([0, -0.2, 0], abs=1e-5)
@@ -94,8 +94,8 @@ def test_wrong_step_types_raise_type_error(world):
         world.step()
 
 
-def mixed_scene(**kwargs):
-    w = sw.World(backend="cpu", max_particles=3000, seed=3, **kwargs)
+def mixed_scene(backend, **kwargs):
+    w = sw.World(backend=backend, max_particles=3000, seed=3, **kwargs)
     w.add_sand_box((0.4, 0.0, 0.4), (0.5, 0.06, 0.5), wetness=0.1)
     w.add_water_box((0.42, 0.1, 0.42), (0.48, 0.14, 0.48))
     w.add_faucet((0.45, 0.2, 0.45), (0, -1, 0), speed=1.0, radius=0.02, rate=800)
@@ -104,10 +104,12 @@ def mixed_scene(**kwargs):
     return w
 
 
-def test_same_scene_same_result_bitwise_for_any_thread_count():
+# threads is a cpu setting; on gl the three runs are the same input three times, which must give
+# bitwise the same result all the same.
+def test_same_scene_same_result_bitwise_for_any_thread_count(backend):
     results = []
     for threads in (1, 1, 2):
-        with mixed_scene(threads=threads) as w:
+        with mixed_scene(backend, threads=threads) as w:
             results.append({name: by_id(w, getattr(w, name)) for name in ("positions", "velocities", "wetness")})
             results[-1]["ids"] = np.sort(w.ids)
     for other in results[1:]:
@@ -115,8 +117,8 @@ def test_same_scene_same_result_bitwise_for_any_thread_count():
             assert np.array_equal(array, other[name]), name
 
 
-def test_step_releases_the_gil():
-    with sw.World(backend="cpu", max_particles=5000, threads=1) as w:
+def test_step_releases_the_gil(backend):
+    with sw.World(backend=backend, max_particles=5000, threads=1) as w:
         w.add_water_box((0.3, 0.05, 0.3), (0.45, 0.15, 0.45))
         start = time.perf_counter()
         w.step(0.001, substeps=5)

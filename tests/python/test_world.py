@@ -9,6 +9,7 @@ import sandwater as sw
 from swtest import raises_sw
 
 
+# The default backend, auto, is one backend chosen by the library: this test takes no backend fixture.
 def test_defaults_follow_the_spec():
     with sw.World(max_particles=1000) as w:
         info = w.info
@@ -29,22 +30,23 @@ def test_defaults_follow_the_spec():
         assert {k: w.params[k] for k in sw.default_params()} == pytest.approx(sw.default_params(0.01))
 
 
-def test_info_reports_what_was_asked():
-    with sw.World(backend="cpu", particle_radius=0.02, domain_min=(-1, 0, -1), domain_max=(1, 2, 1),
+def test_info_reports_what_was_asked(backend):
+    with sw.World(backend=backend, particle_radius=0.02, domain_min=(-1, 0, -1), domain_max=(1, 2, 1),
                   gravity=(0, -1, 0), max_particles=5000, threads=2, seed=7, model="paper") as w:
         info = w.info
-        assert info["backend"] == "cpu"
+        assert info["backend"] == backend
         assert info["model"] == "paper"
         assert info["domain_min"] == (-1, 0, -1)
         assert info["domain_max"] == (1, 2, 1)
         assert info["gravity"] == (0, -1, 0)
         assert info["max_particles"] == 5000
-        assert info["threads"] == 2
+        if backend == "cpu":  # worker threads are the cpu backend's; gl reports what it uses
+            assert info["threads"] == 2
         assert info["grid_cells"] == (50, 50, 50)  # 2 m / h = 0.04 m
 
 
-def test_model_params_by_name_round_trip():
-    with sw.World(backend="cpu", max_particles=100, k_s=1234.5, w_threshold=0.4, mu=0.25, k_p=3) as w:
+def test_model_params_by_name_round_trip(backend):
+    with sw.World(backend=backend, max_particles=100, k_s=1234.5, w_threshold=0.4, mu=0.25, k_p=3) as w:
         p = w.params
         assert p["k_s"] == pytest.approx(1234.5)
         assert p["w_threshold"] == pytest.approx(0.4)
@@ -55,13 +57,13 @@ def test_model_params_by_name_round_trip():
             assert p[name] == pytest.approx(defaults[name]), name
 
 
-def test_defaults_scale_from_the_world_radius():
-    with sw.World(backend="cpu", particle_radius=0.02, max_particles=100) as w:
+def test_defaults_scale_from_the_world_radius(backend):
+    with sw.World(backend=backend, particle_radius=0.02, max_particles=100) as w:
         assert {k: w.params[k] for k in sw.default_params()} == pytest.approx(sw.default_params(0.02))
 
 
-def test_every_parameter_is_reported():
-    with sw.World(backend="cpu", max_particles=100) as w:
+def test_every_parameter_is_reported(backend):
+    with sw.World(backend=backend, max_particles=100) as w:
         assert set(w.params) == set(sw.param_info()) | {"h", "R", "grain_mass", "fluid_mass", "grain_volume"}
         assert all(isinstance(v, float) for v in w.params.values())
 
@@ -90,16 +92,17 @@ def test_every_parameter_is_reported():
         ({"domain_min": (0, 0)}, "SW_ERROR_INVALID_ARGUMENT"),
     ],
 )
-def test_bad_world_arguments_raise_error(kwargs, code):
+def test_bad_world_arguments_raise_error(kwargs, code, backend):
     with raises_sw(code):
-        sw.World(**{"max_particles": 100, **kwargs})
+        sw.World(**{"max_particles": 100, "backend": backend, **kwargs})
 
 
-def test_out_of_range_message_names_the_parameter():
+def test_out_of_range_message_names_the_parameter(backend):
     with raises_sw("SW_ERROR_OUT_OF_RANGE", match="k_s"):
-        sw.World(max_particles=100, k_s=-1.0)
+        sw.World(backend=backend, max_particles=100, k_s=-1.0)
 
 
+# About the gl backend by name, whatever SANDWATER_TEST_BACKENDS says: no backend fixture.
 def test_gl_backend_is_refused_until_it_exists():
     try:
         w = sw.World(backend="gl", max_particles=100)
@@ -126,18 +129,18 @@ def test_gl_backend_is_refused_until_it_exists():
         {"h": 0.02},  # derived, not a parameter
     ],
 )
-def test_wrong_types_and_unknown_names_raise_type_error(kwargs):
+def test_wrong_types_and_unknown_names_raise_type_error(kwargs, backend):
     with pytest.raises(TypeError):
-        sw.World(**{"max_particles": 100, **kwargs})
+        sw.World(**{"max_particles": 100, "backend": backend, **kwargs})
 
 
-def test_unknown_parameter_message_lists_the_names():
+def test_unknown_parameter_message_lists_the_names(backend):
     with pytest.raises(TypeError, match="k_s"):
-        sw.World(max_particles=100, ks=1.0)
+        sw.World(backend=backend, max_particles=100, ks=1.0)
 
 
-def test_set_params_changes_what_is_asked():
-    with sw.World(backend="cpu", max_particles=100) as w:
+def test_set_params_changes_what_is_asked(backend):
+    with sw.World(backend=backend, max_particles=100) as w:
         before = w.params
         w.set_params(k_s=2500.0, w_f=0.7)
         after = w.params
@@ -157,8 +160,8 @@ def test_set_params_changes_what_is_asked():
         ({"k_t": "rough"}, TypeError),
     ],
 )
-def test_set_params_is_all_or_nothing(bad, error):
-    with sw.World(backend="cpu", max_particles=100) as w:
+def test_set_params_is_all_or_nothing(bad, error, backend):
+    with sw.World(backend=backend, max_particles=100) as w:
         before = w.params
         if isinstance(error, str):
             with raises_sw(error):
@@ -169,8 +172,8 @@ def test_set_params_is_all_or_nothing(bad, error):
         assert w.params == before
 
 
-def test_set_params_takes_effect_in_the_next_step():
-    with sw.World(backend="cpu", max_particles=1000) as w:
+def test_set_params_takes_effect_in_the_next_step(backend):
+    with sw.World(backend=backend, max_particles=1000) as w:
         w.add_water_box((0.4, 0.1, 0.4), (0.46, 0.16, 0.46))
         w.step(0.005)
         before = w.stats()["substep_dt"]
@@ -181,8 +184,8 @@ def test_set_params_takes_effect_in_the_next_step():
         assert after["last_substeps"] >= math.floor(0.005 / after["substep_dt"])
 
 
-def test_close_and_context_manager():
-    w = sw.World(backend="cpu", max_particles=100)
+def test_close_and_context_manager(backend):
+    w = sw.World(backend=backend, max_particles=100)
     assert not w.closed
     with w as same:
         assert same is w
@@ -210,15 +213,15 @@ def test_close_and_context_manager():
         lambda w: w.clear_flags(),
     ],
 )
-def test_calls_on_a_closed_world_raise_error(call):
-    w = sw.World(backend="cpu", max_particles=100)
+def test_calls_on_a_closed_world_raise_error(call, backend):
+    w = sw.World(backend=backend, max_particles=100)
     w.close()
     with raises_sw("SW_ERROR_STALE_ID"):
         call(w)
 
 
-def test_world_is_destroyed_when_collected():
-    w = sw.World(backend="cpu", max_particles=100)
+def test_world_is_destroyed_when_collected(backend):
+    w = sw.World(backend=backend, max_particles=100)
     handle = w._handle
     assert sw._core._world_is_valid(handle)
     del w
@@ -226,17 +229,17 @@ def test_world_is_destroyed_when_collected():
     assert not sw._core._world_is_valid(handle)
 
 
-def test_close_destroys_the_native_world():
-    w = sw.World(backend="cpu", max_particles=100)
+def test_close_destroys_the_native_world(backend):
+    w = sw.World(backend=backend, max_particles=100)
     handle = w._handle
     w.close()
     assert not sw._core._world_is_valid(handle)
 
 
-def test_many_worlds_in_turn_do_not_pile_up():
+def test_many_worlds_in_turn_do_not_pile_up(backend):
     handles = []
     for _ in range(20):
-        w = sw.World(backend="cpu", max_particles=10_000)
+        w = sw.World(backend=backend, max_particles=10_000)
         w.add_sand_box((0.1, 0.1, 0.1), (0.2, 0.2, 0.2))
         handles.append(w._handle)
     del w
@@ -244,8 +247,8 @@ def test_many_worlds_in_turn_do_not_pile_up():
     assert not any(sw._core._world_is_valid(h) for h in handles)
 
 
-def test_two_worlds_are_independent():
-    with sw.World(backend="cpu", max_particles=1000) as a, sw.World(backend="cpu", max_particles=1000) as b:
+def test_two_worlds_are_independent(backend):
+    with sw.World(backend=backend, max_particles=1000) as a, sw.World(backend=backend, max_particles=1000) as b:
         a.add_sand_box((0.1, 0.1, 0.1), (0.2, 0.2, 0.2))
         a.step(0.01)
         assert a.particle_count == 125 and b.particle_count == 0
