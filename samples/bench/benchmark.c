@@ -1,15 +1,22 @@
-/* sandwater benchmark: throughput of a backend at several particle counts, for sand only, water only
- * and a mixed scene (a water block resting on a sand bed).
+/* sandwater benchmark: throughput of each backend asked for, side by side, at several particle
+ * counts, for sand only, water only and a mixed scene (a water block resting on a sand bed).
  *
- * Prints, per case: particle-substeps per second, milliseconds per substep for each pass (from
- * swStats.passMs), the milliseconds a 1/60 s frame would take with the automatic substep, and bytes
- * per particle (swWorldInfo.bytesPerParticle). A program, not a test: it prints numbers.
+ * Prints the machine, each backend's renderer (swWorldInfo.renderer), then per scene and size one
+ * row with, for each backend: particle-substeps per second, milliseconds per substep, the
+ * milliseconds a 1/60 s frame would take with the automatic substep, and bytes per particle
+ * (swWorldInfo.bytesPerParticle); below it each backend's milliseconds per substep by pass (from
+ * swStats.passMs). A backend that cannot be created here is reported with the library's message and
+ * left out; a case that fails on one backend (e.g. out of memory at 1M) prints its error in that
+ * backend's place. A program, not a test: it prints numbers.
  *
  *   benchmark [--sizes 16k,64k,256k] [--scenes sand,water,mixed] [--steps N] [--warmup N]
- *             [--substeps N] [--threads N] [--backend cpu|gl|auto] [--model static|paper]
+ *             [--substeps N] [--threads N] [--backend cpu,gl] [--model static|paper]
  *
- * Each timed step is swWorld_Step(substeps * substepDt, substeps) with the automatic substep length
- * of the scene, so every substep is a full, stable one.
+ * Sizes the SPEC reports: 16k, 64k, 256k and 1M (--sizes 16k,64k,256k,1M); the default leaves out
+ * 1M, which takes minutes per case on a small machine. Each timed step is
+ * swWorld_Step(substeps * substepDt, substeps) with the automatic substep length of the scene, so
+ * every substep is a full, stable one; the timed region ends after the step's stats are read back,
+ * so that a backend whose step returns before its GPU work is done is still timed in full.
  */
 #define _POSIX_C_SOURCE 200809L
 
@@ -23,6 +30,7 @@
 #include <unistd.h>
 
 #define MAX_SIZES 8
+#define MAX_BACKENDS 3
 
 typedef enum Scene { SCENE_SAND = 0, SCENE_WATER = 1, SCENE_MIXED = 2, SCENE_COUNT = 3 } Scene;
 static const char* const kSceneNames[SCENE_COUNT] = {"sand", "water", "mixed"};
@@ -32,9 +40,21 @@ typedef struct Options {
     int sizeCount;
     int scenes[SCENE_COUNT];
     int steps, warmup, substeps, threads;
-    swBackend backend;
+    swBackend backends[MAX_BACKENDS];
+    int backendCount;
     swModel model;
 } Options;
+
+/* One backend's numbers for one case, or why there are none. */
+typedef struct Result {
+    int ok;
+    char error[256];
+    uint32_t particles, fluid, sand; /* as built, before stepping */
+    double particleSubstepsPerSecond, msPerSubstep, substepsPerFrame, msPerFrame;
+    uint32_t bytesPerParticle;
+    double mib;
+    double passMs[SW_PASS_COUNT]; /* per substep */
+} Result;
 
 static double now_ms(void)
 {
@@ -43,12 +63,13 @@ static double now_ms(void)
     return (double)ts.tv_sec * 1e3 + (double)ts.tv_nsec * 1e-6;
 }
 
-static void check(swResult r, const char* what)
+/* Records a failed call in the result; returns 1 if r is SW_OK. */
+static int ok(swResult r, const char* what, Result* out)
 {
-    if (r != SW_OK) {
-        fprintf(stderr, "error: %s: %s (%s)\n", what, swResultName(r), swGetLastError());
-        exit(1);
-    }
+    if (r == SW_OK) return 1;
+    out->ok = 0;
+    snprintf(out->error, sizeof out->error, "%s: %s (%s)", what, swResultName(r), swGetLastError());
+    return 0;
 }
 
 static swVec3 vec3(float x, float y, float z)
@@ -60,16 +81,21 @@ static swVec3 vec3(float x, float y, float z)
     return v;
 }
 
+static const char* backend_name(swBackend b)
+{
+    return b == SW_BACKEND_CPU ? "cpu" : b == SW_BACKEND_GL ? "gl" : "auto";
+}
+
 static void usage(void)
 {
-    printf("benchmark: particle-substeps per second, ms per pass and bytes per particle\n\n"
-           "  --sizes LIST    particle counts, e.g. 16k,64k,256k (default; k = 1000) or 100000\n"
+    printf("benchmark: particle-substeps per second, ms per pass and bytes per particle, per backend\n\n"
+           "  --sizes LIST    particle counts, e.g. 16k,64k,256k (default; k = 1000), 1M, or 100000\n"
            "  --scenes LIST   any of sand,water,mixed (default all)\n"
            "  --steps N       timed steps per case (default 5)\n"
            "  --warmup N      untimed steps first (default 1)\n"
            "  --substeps N    substeps per step (default 4)\n"
-           "  --threads N     worker threads, 0 = all cores (default 0)\n"
-           "  --backend B     cpu, gl or auto (default cpu)\n"
+           "  --threads N     cpu worker threads, 0 = all cores (default 0)\n"
+           "  --backend LIST  any of cpu,gl,auto, side by side in that order (default cpu)\n"
            "  --model M       static or paper (default: the library default, static)\n");
 }
 
@@ -102,6 +128,33 @@ static int parse_int(const char* s, const char* name)
     return (int)v;
 }
 
+static void parse_backends(const char* v, Options* o)
+{
+    const char* p = v;
+    o->backendCount = 0;
+    while (*p) {
+        const char* comma = strchr(p, ',');
+        const size_t n = comma ? (size_t)(comma - p) : strlen(p);
+        swBackend b;
+        int k, seen = 0;
+        if (n == 3 && strncmp(p, "cpu", 3) == 0) b = SW_BACKEND_CPU;
+        else if (n == 2 && strncmp(p, "gl", 2) == 0) b = SW_BACKEND_GL;
+        else if (n == 4 && strncmp(p, "auto", 4) == 0) b = SW_BACKEND_AUTO;
+        else {
+            fprintf(stderr, "error: unknown backend \"%.*s\" (cpu, gl, auto)\n", (int)n, p);
+            exit(2);
+        }
+        for (k = 0; k < o->backendCount; ++k) seen |= o->backends[k] == b;
+        if (!seen && o->backendCount < MAX_BACKENDS) o->backends[o->backendCount++] = b;
+        if (!comma) break;
+        p = comma + 1;
+    }
+    if (o->backendCount == 0) {
+        fprintf(stderr, "error: --backend wants a list such as cpu,gl\n");
+        exit(2);
+    }
+}
+
 static Options parse(int argc, char** argv)
 {
     Options o;
@@ -116,7 +169,8 @@ static Options parse(int argc, char** argv)
     o.warmup = 1;
     o.substeps = 4;
     o.threads = 0;
-    o.backend = SW_BACKEND_CPU;
+    o.backends[0] = SW_BACKEND_CPU;
+    o.backendCount = 1;
     o.model = SW_MODEL_DEFAULT;
     for (i = 1; i < argc; ++i) {
         const char* a = argv[i];
@@ -152,13 +206,7 @@ static Options parse(int argc, char** argv)
         } else if (strcmp(a, "--threads") == 0) {
             o.threads = parse_int(v, a);
         } else if (strcmp(a, "--backend") == 0) {
-            if (strcmp(v, "cpu") == 0) o.backend = SW_BACKEND_CPU;
-            else if (strcmp(v, "gl") == 0) o.backend = SW_BACKEND_GL;
-            else if (strcmp(v, "auto") == 0) o.backend = SW_BACKEND_AUTO;
-            else {
-                fprintf(stderr, "error: unknown backend \"%s\"\n", v);
-                exit(2);
-            }
+            parse_backends(v, &o);
         } else if (strcmp(a, "--model") == 0) {
             if (strcmp(v, "static") == 0) o.model = SW_MODEL_STATIC;
             else if (strcmp(v, "paper") == 0) o.model = SW_MODEL_PAPER;
@@ -196,16 +244,57 @@ static void print_machine(const Options* o)
     }
     printf("sandwater %s benchmark\n", swGetVersionString());
     printf("machine: %ld cores online (nproc), CPU \"%s\"\n", sysconf(_SC_NPROCESSORS_ONLN), model);
-    printf("settings: %d timed steps of %d substeps after %d warm-up step(s), threads %d%s, model %s\n\n", o->steps,
+    printf("settings: %d timed steps of %d substeps after %d warm-up step(s), cpu threads %d%s, model %s\n", o->steps,
            o->substeps, o->warmup, o->threads, o->threads == 0 ? " (all cores)" : "",
            o->model == SW_MODEL_PAPER ? "paper" : "static");
 }
 
-/* Fills a world with about n particles of the scene, in a domain sized to fit, R = 0.01 m. */
-static swWorldId build(const Options* o, Scene scene, uint32_t n)
+static swWorldDef world_def(const Options* o, swBackend backend)
+{
+    swWorldDef def = swDefaultWorldDef();
+    def.backend = backend;
+    def.model = o->model;
+    def.threadCount = (uint32_t)o->threads;
+    def.particleRadius = 0.01f;
+    return def;
+}
+
+/* Creates a small world on each backend asked for and prints what it runs on; a backend that
+ * cannot be created is reported and dropped from the list. Returns how many remain. */
+static int probe_backends(Options* o)
+{
+    int k, kept = 0;
+    printf("backends:\n");
+    for (k = 0; k < o->backendCount; ++k) {
+        swWorldDef def = world_def(o, o->backends[k]);
+        swWorldId w;
+        swWorldInfo info;
+        swResult r;
+        def.maxParticles = 1000;
+        r = swCreateWorld(&def, &w);
+        if (r != SW_OK) {
+            printf("  %-4s unavailable, left out: %s (%s)\n", backend_name(o->backends[k]), swResultName(r),
+                   swGetLastError());
+            continue;
+        }
+        memset(&info, 0, sizeof info);
+        info.structSize = sizeof info;
+        if (swWorld_GetInfo(w, &info) == SW_OK)
+            printf("  %-4s %s: %s\n", backend_name(o->backends[k]), info.backendName, info.renderer);
+        swDestroyWorld(w);
+        o->backends[kept++] = o->backends[k];
+    }
+    o->backendCount = kept;
+    printf("\n");
+    return kept;
+}
+
+/* Fills a world with about n particles of the scene, in a domain sized to fit, R = 0.01 m.
+ * Returns 0 with out->error on failure (the world, if made, is destroyed). */
+static int build(const Options* o, swBackend backend, Scene scene, uint32_t n, swWorldId* out, Result* res)
 {
     const float R = 0.01f;
-    swWorldDef def = swDefaultWorldDef();
+    swWorldDef def = world_def(o, backend);
     swWorldId w;
     swBoxDef sand = swDefaultBoxDef(), water = swDefaultBoxDef();
     /* a square footprint of side L; sand at spacing 2R, water at R */
@@ -222,84 +311,143 @@ static swWorldId build(const Options* o, Scene scene, uint32_t n)
         const float perLayer = (L / R) * (L / R);
         waterTop = sandTop + 0.002f + R * ceilf((float)nWater / perLayer);
     }
-    def.backend = o->backend;
-    def.model = o->model;
-    def.threadCount = (uint32_t)o->threads;
-    def.particleRadius = R;
     def.domainMin = vec3(0.0f, 0.0f, 0.0f);
     def.domainMax = vec3(L + 0.1f, (waterTop > sandTop ? waterTop : sandTop) * 1.5f + 0.1f, L + 0.1f);
     def.maxParticles = n + n / 8 + 1024;
-    check(swCreateWorld(&def, &w), "swCreateWorld");
+    if (!ok(swCreateWorld(&def, &w), "swCreateWorld", res)) return 0;
     if (nSand) {
         sand.lo = vec3(0.05f, 0.0f, 0.05f);
         sand.hi = vec3(0.05f + L, sandTop, 0.05f + L);
-        check(swWorld_AddSandBox(w, &sand, NULL), "swWorld_AddSandBox");
+        if (!ok(swWorld_AddSandBox(w, &sand, NULL), "swWorld_AddSandBox", res)) {
+            swDestroyWorld(w);
+            return 0;
+        }
     }
     if (nWater) {
         water.lo = vec3(0.05f, sandTop + 0.002f, 0.05f);
         water.hi = vec3(0.05f + L, waterTop, 0.05f + L);
-        check(swWorld_AddWaterBox(w, &water, NULL), "swWorld_AddWaterBox");
+        if (!ok(swWorld_AddWaterBox(w, &water, NULL), "swWorld_AddWaterBox", res)) {
+            swDestroyWorld(w);
+            return 0;
+        }
     }
-    return w;
+    *out = w;
+    return 1;
 }
 
-static swStats stats_of(swWorldId w)
+static int stats_of(swWorldId w, swStats* s, Result* res)
 {
-    swStats s;
-    memset(&s, 0, sizeof s);
-    s.structSize = sizeof s;
-    check(swWorld_GetStats(w, &s), "swWorld_GetStats");
-    return s;
+    memset(s, 0, sizeof *s);
+    s->structSize = sizeof *s;
+    return ok(swWorld_GetStats(w, s), "swWorld_GetStats", res);
 }
 
-static void run_case(const Options* o, Scene scene, uint32_t n)
+static Result run_case(const Options* o, swBackend backend, Scene scene, uint32_t n)
 {
-    swWorldId w = build(o, scene, n);
+    Result res;
+    swWorldId w;
     swWorldInfo info;
-    swStats s = stats_of(w);
-    const float sub = s.substepDt;
-    double passMs[SW_PASS_COUNT];
+    swStats s;
+    float sub;
     double wall = 0.0, particleSubsteps = 0.0;
     uint32_t p;
     int i;
-    memset(passMs, 0, sizeof passMs);
+    memset(&res, 0, sizeof res);
+    res.ok = 1;
+    if (!build(o, backend, scene, n, &w, &res)) return res;
     memset(&info, 0, sizeof info);
     info.structSize = sizeof info;
-    check(swWorld_GetInfo(w, &info), "swWorld_GetInfo");
-    for (i = 0; i < o->warmup; ++i) check(swWorld_Step(w, sub * (float)o->substeps, (uint32_t)o->substeps), "warm-up step");
+    if (!ok(swWorld_GetInfo(w, &info), "swWorld_GetInfo", &res) || !stats_of(w, &s, &res)) goto done;
+    res.particles = s.particleCount;
+    res.fluid = s.fluidCount;
+    res.sand = s.sandCount;
+    res.bytesPerParticle = info.bytesPerParticle;
+    res.mib = (double)info.bytesAllocated / (1024.0 * 1024.0);
+    sub = s.substepDt;
+    for (i = 0; i < o->warmup; ++i)
+        if (!ok(swWorld_Step(w, sub * (float)o->substeps, (uint32_t)o->substeps), "warm-up step", &res) ||
+            !stats_of(w, &s, &res))
+            goto done;
     for (i = 0; i < o->steps; ++i) {
-        const uint32_t before = stats_of(w).particleCount;
+        const uint32_t before = s.particleCount;
         const double t0 = now_ms();
-        check(swWorld_Step(w, sub * (float)o->substeps, (uint32_t)o->substeps), "swWorld_Step");
+        if (!ok(swWorld_Step(w, sub * (float)o->substeps, (uint32_t)o->substeps), "swWorld_Step", &res) ||
+            !stats_of(w, &s, &res))
+            goto done;
         wall += now_ms() - t0;
-        s = stats_of(w);
         particleSubsteps += 0.5 * (double)(before + s.particleCount) * (double)s.lastSubsteps;
-        for (p = 0; p < SW_PASS_COUNT; ++p) passMs[p] += s.passMs[p];
+        for (p = 0; p < SW_PASS_COUNT; ++p) res.passMs[p] += s.passMs[p];
     }
     {
         const double substeps = (double)o->steps * o->substeps;
-        const double msPerSubstep = wall / substeps;
-        const double perFrame = ceil((1.0 / 60.0) / (double)sub - 1e-4);
-        printf("%-6s %8u  %6u fluid %6u sand  %7.2f M particle-substeps/s  %8.2f ms/substep  %4.0f substeps/frame "
-               "-> %8.1f ms/frame  %4u B/particle (%.1f MiB)\n",
-               kSceneNames[scene], (unsigned)s.particleCount, (unsigned)s.fluidCount, (unsigned)s.sandCount,
-               particleSubsteps / (wall * 1e3), msPerSubstep, perFrame, msPerSubstep * perFrame,
-               (unsigned)info.bytesPerParticle, (double)info.bytesAllocated / (1024.0 * 1024.0));
-        printf("       ms/substep by pass:");
-        for (p = 0; p < SW_PASS_COUNT; ++p) printf(" %s %.3f", swPassName(p), passMs[p] / substeps);
-        printf("\n");
-        fflush(stdout);
+        res.msPerSubstep = wall / substeps;
+        res.particleSubstepsPerSecond = particleSubsteps / (wall * 1e-3);
+        res.substepsPerFrame = ceil((1.0 / 60.0) / (double)sub - 1e-4);
+        res.msPerFrame = res.msPerSubstep * res.substepsPerFrame;
+        for (p = 0; p < SW_PASS_COUNT; ++p) res.passMs[p] /= substeps;
     }
-    check(swDestroyWorld(w), "swDestroyWorld");
+done:
+    swDestroyWorld(w);
+    return res;
+}
+
+static void print_header(const Options* o)
+{
+    int k;
+    printf("%-6s %9s %8s %8s", "scene", "particles", "fluid", "sand");
+    for (k = 0; k < o->backendCount; ++k)
+        printf(" | %-4s %9s %10s %9s %6s", backend_name(o->backends[k]), "Mp-sub/s", "ms/substep", "ms/frame",
+               "B/part");
+    printf("\n");
+}
+
+static void run_row(const Options* o, Scene scene, uint32_t n)
+{
+    Result results[MAX_BACKENDS];
+    const Result* counts = NULL;
+    int k;
+    uint32_t p;
+    for (k = 0; k < o->backendCount; ++k) {
+        results[k] = run_case(o, o->backends[k], scene, n);
+        if (!counts && results[k].particles) counts = &results[k];
+    }
+    if (counts) printf("%-6s %9u %8u %8u", kSceneNames[scene], counts->particles, counts->fluid, counts->sand);
+    else printf("%-6s %9u %8s %8s", kSceneNames[scene], n, "-", "-");
+    for (k = 0; k < o->backendCount; ++k) {
+        const Result* r = &results[k];
+        if (r->ok)
+            printf(" | %-4s %9.3f %10.3f %9.1f %6u", backend_name(o->backends[k]), r->particleSubstepsPerSecond * 1e-6,
+                   r->msPerSubstep, r->msPerFrame, r->bytesPerParticle);
+        else
+            printf(" | %-4s %9s %10s %9s %6s", backend_name(o->backends[k]), "failed", "-", "-", "-");
+    }
+    printf("\n");
+    for (k = 0; k < o->backendCount; ++k) {
+        const Result* r = &results[k];
+        if (!r->ok) {
+            printf("       %-4s %s\n", backend_name(o->backends[k]), r->error);
+            continue;
+        }
+        printf("       %-4s %.0f substeps/frame, %.1f MiB; ms/substep by pass:", backend_name(o->backends[k]),
+               r->substepsPerFrame, r->mib);
+        for (p = 0; p < SW_PASS_COUNT; ++p) printf(" %s %.3f", swPassName(p), r->passMs[p]);
+        printf("\n");
+    }
+    fflush(stdout);
 }
 
 int main(int argc, char** argv)
 {
-    const Options o = parse(argc, argv);
+    Options o = parse(argc, argv);
     int k, i;
     print_machine(&o);
+    if (probe_backends(&o) == 0) {
+        fprintf(stderr, "error: none of the backends asked for can be created here\n");
+        return 1;
+    }
+    print_header(&o);
     for (i = 0; i < o.sizeCount; ++i)
         for (k = 0; k < SCENE_COUNT; ++k)
-            if (o.scenes[k]) run_case(&o, (Scene)k, o.sizes[i]);
+            if (o.scenes[k]) run_row(&o, (Scene)k, o.sizes[i]);
     return 0;
 }
