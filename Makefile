@@ -18,12 +18,21 @@ build: deps
 run: build
 	./build/release/samples/faucet_on_sand $(ARGS)
 
+# Every suite runs on each backend (cpu, gl). Where the machine has Mesa's EGL and llvmpipe (which
+# install-deps provides) the gl runs are required: SANDWATER_GL_REQUIRED=1 makes a gl test that
+# cannot get a gl world fail instead of skip. Elsewhere they skip with the library's reason and the
+# cpu runs decide. Either way can be forced: make test SANDWATER_GL_REQUIRED=0 (or 1); and
+# SANDWATER_TEST_BACKENDS=cpu leaves gl out (ctest -LE gl does the same for the C tests).
+GL_REQUIRED = $${SANDWATER_GL_REQUIRED:-$$(bash .ci/gl-expected)}
+
 test-c: build
-	ctest --preset release -j $(JOBS)
+	@echo "test-c: SANDWATER_GL_REQUIRED=$(GL_REQUIRED)"
+	SANDWATER_GL_REQUIRED=$(GL_REQUIRED) ctest --preset release -j $(JOBS)
 
 test-python: deps
 	$(PY) -m pip install -q --disable-pip-version-check --no-build-isolation .
-	$(PY) -m pytest -q tests/python
+	@echo "test-python: SANDWATER_GL_REQUIRED=$(GL_REQUIRED)"
+	SANDWATER_GL_REQUIRED=$(GL_REQUIRED) $(PY) -m pytest -q tests/python
 
 test: test-c test-python
 
