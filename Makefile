@@ -4,7 +4,7 @@ VENV ?= build/venv
 PY := $(VENV)/bin/python
 JOBS ?= $(shell nproc)
 
-.PHONY: all deps build run test test-c test-python bench clean
+.PHONY: all deps build run test test-c test-long test-python bench clean
 
 all: build
 
@@ -25,9 +25,14 @@ run: build
 # SANDWATER_TEST_BACKENDS=cpu leaves gl out (ctest -LE gl does the same for the C tests).
 GL_REQUIRED = $${SANDWATER_GL_REQUIRED:-$$(bash .ci/gl-expected)}
 
+# The gl variants of the five longest physics scenes carry the label `long` (minutes each on
+# llvmpipe): `make test` leaves them out, `make test-long` runs just them.
 test-c: build
 	@echo "test-c: SANDWATER_GL_REQUIRED=$(GL_REQUIRED)"
-	SANDWATER_GL_REQUIRED=$(GL_REQUIRED) ctest --preset release -j $(JOBS)
+	SANDWATER_GL_REQUIRED=$(GL_REQUIRED) ctest --preset release -j $(JOBS) -LE long
+
+test-long: build
+	SANDWATER_GL_REQUIRED=$(GL_REQUIRED) ctest --preset release -j $(JOBS) -L long
 
 test-python: deps
 	$(PY) -m pip install -q --disable-pip-version-check --no-build-isolation .

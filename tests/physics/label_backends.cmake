@@ -3,6 +3,17 @@
 # everything else. A variant's backend starts its last name part: .../cpu, .../gl_paper (ParamName in
 # physics_util.h). Tests that step no world (the kernels, the closed forms) keep the label physics.
 # A new backend: add its name to the list.
+#
+# The gl variants of the longest scenes also get the label `long`: on llvmpipe each of them takes
+# one to five minutes (a dispatch costs tens of microseconds there, and these tests step thousands
+# of times), so `make test` leaves them out (ctest -LE long) and `make test-long` runs them. The
+# agreement tests (backend_agreement_test.cpp) compare gl with cpu on every `make test`.
+set(sw_long_on_gl
+  "StaticModel.DryHeapStandsAtAnAngleOfReposeAndKeepsIt"
+  "Column.WetColumnStandsDryCollapsesOverwetSpreads"
+  "DemCollision.LiquidBridgeActsOnlyOnSeparatingWetPairs"
+  "DemCollision.WetGrainsReboundLessByTheWetnessDampingLaw"
+  "SphFluid.HydrostaticTankDensityGrowsWithDepthAsTheStiffnessPredicts")
 foreach(sw_test IN LISTS sandwater_physics_TESTS)
   foreach(sw_backend cpu gl)
     if(sw_test MATCHES "/${sw_backend}(_[A-Za-z_]+)?( |$)")
@@ -12,7 +23,16 @@ foreach(sw_test IN LISTS sandwater_physics_TESTS)
       else()
         set(sw_timeout 600)
       endif()
-      set_tests_properties("${sw_test}" PROPERTIES LABELS "physics;${sw_backend}" TIMEOUT ${sw_timeout})
+      set(sw_labels "physics;${sw_backend}")
+      if(NOT sw_backend STREQUAL "cpu")
+        foreach(sw_long IN LISTS sw_long_on_gl)
+          string(FIND "${sw_test}" "${sw_long}/" sw_at)
+          if(NOT sw_at EQUAL -1)
+            list(APPEND sw_labels long)
+          endif()
+        endforeach()
+      endif()
+      set_tests_properties("${sw_test}" PROPERTIES LABELS "${sw_labels}" TIMEOUT ${sw_timeout})
     endif()
   endforeach()
 endforeach()

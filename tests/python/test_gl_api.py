@@ -58,8 +58,16 @@ def auto_reason(renderer):
 # ---------------------------------------------------------------- gl_buffer on cpu
 
 
+@pytest.fixture
+def cpu_world():
+    """These tests are about the cpu backend by name (the `world` fixture runs over backends)."""
+    with sw.World(backend="cpu", max_particles=20_000, threads=1) as w:
+        yield w
+
+
 @pytest.mark.parametrize("name", BUFFERS)
-def test_a_cpu_world_has_no_gl_buffers_and_says_so(world, name):
+def test_a_cpu_world_has_no_gl_buffers_and_says_so(cpu_world, name):
+    world = cpu_world
     world.add_sand_box((0.4, 0.0, 0.4), (0.5, 0.05, 0.5))
     before = world.positions.copy()
     with raises_sw("SW_ERROR_BACKEND_UNAVAILABLE", match="the cpu backend keeps no GL buffers") as info:
@@ -112,7 +120,8 @@ def test_gl_buffer_refuses_unknown_names_and_non_strings(world):
 # ---------------------------------------------------------------- backend and renderer
 
 
-def test_info_and_stats_carry_backend_and_renderer(world):
+def test_info_and_stats_carry_backend_and_renderer(cpu_world):
+    world = cpu_world
     info, stats = world.info, world.stats()
     assert info["backend"] == stats["backend"] == "cpu"
     assert info["renderer"] == stats["renderer"]

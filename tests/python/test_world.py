@@ -103,16 +103,6 @@ def test_out_of_range_message_names_the_parameter(backend):
 
 
 # About the gl backend by name, whatever SANDWATER_TEST_BACKENDS says: no backend fixture.
-def test_gl_backend_is_refused_until_it_exists():
-    try:
-        w = sw.World(backend="gl", max_particles=100)
-    except sw.Error as error:
-        assert error.code == "SW_ERROR_BACKEND_UNAVAILABLE"
-    else:
-        assert w.info["backend"] == "gl"
-        w.close()
-
-
 @pytest.mark.parametrize(
     "kwargs",
     [

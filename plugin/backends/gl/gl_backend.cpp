@@ -109,6 +109,12 @@ private:
     void moveState(const Program& p, uint32_t stage, const GlBuffer& order);
     void transfer(uint32_t mode, uint32_t lastStage);
     void removeAbsorbed();
+    void clearFlags() const {
+        const uint32_t zero = 0;
+        gl_.BindBuffer(GL_SHADER_STORAGE_BUFFER, flags_.id());
+        gl_.ClearBufferData(GL_SHADER_STORAGE_BUFFER, GL_R32UI, GL_RED_INTEGER, GL_UNSIGNED_INT, &zero);
+        gl_.BindBuffer(GL_SHADER_STORAGE_BUFFER, 0);
+    }
     bool isStatic() const { return maxContacts_ > 0; }
     void stamp(uint32_t pass);  // a GPU timestamp: pass starts now (SW_PASS_COUNT: substep ends)
 
@@ -129,6 +135,8 @@ private:
     GlBuffer role_, offer_, offered_, keep_, dest_, colliders_, flags_, partials_, ubo_;
     uint32_t cells_ = 0;
     bool absorbed_ = false;  // absorb ran this substep: compact has work to check
+    bool maybeOverwet_ = true;  // false once the stats saw no giver of spread and no water came in since
+    uint32_t overwetUnits_ = 0; // the w_threshold (in water units) of that count
     GlConstants constants_{};
     // GPU timestamps: query names, and which pass each one starts, since the last passTimes().
     std::vector<GLuint> queries_;
@@ -363,6 +371,7 @@ void GlBackend::append(const NewParticles& in, const SimConstants& c) {
         info[2 * a] = in.phase[a];
         info[2 * a + 1] = in.ids[a];
         fluid_ += fluid ? 1u : 0u;
+        if (!fluid && units > toWaterUnits(c.p.w_threshold)) maybeOverwet_ = true;
     }
     StateSet& s = state_[cur_];
     s.pos.upload(size_t(n_) * 16, pos.size() * 4, pos.data());
@@ -501,13 +510,16 @@ void GlBackend::absorb(const SimConstants&) {
     if (n_ == 0 || fluid_ == 0) return;
     transfer(0, 4);  // roles, count, gather, settle, keep
     absorbed_ = true;
+    maybeOverwet_ = true;
 }
 
 void GlBackend::spread(const SimConstants& c) {
     const double rate = std::min(1.0, double(c.p.k_p) * double(c.dt));
     Bound bound(*this);
     stamp(SW_PASS_SPREAD);
-    if (n_ == 0 || rate <= 0.0 || fluid_ == n_) return;
+    // Only overwet grains give: none can exist unless the last stats saw one or water came in since.
+    if (toWaterUnits(c.p.w_threshold) != overwetUnits_) maybeOverwet_ = true;  // the threshold moved
+    if (n_ == 0 || rate <= 0.0 || fluid_ == n_ || !maybeOverwet_) return;
     transfer(1, 3);
 }
 
@@ -557,14 +569,16 @@ Reduction GlBackend::reduce(const SimConstants& c) {
     Bound bound(*this);
     if (!bound.ok) return r;
     uploadConstants(c);  // w_threshold and the count as of now
-    uint32_t flags[4] = {0, 0, 0, 0};
-    flags_.download(0, sizeof flags, flags);
-    const uint32_t zero[4] = {0, 0, 0, 0};
-    flags_.upload(0, sizeof zero, zero);
-    r.flags = flags[0];
-    if (n_ == 0) return r;
+    if (n_ == 0) {  // nothing ran, but flags from earlier steps may wait
+        uint32_t flags[4] = {0, 0, 0, 0};
+        flags_.download(0, sizeof flags, flags);
+        clearFlags();
+        r.flags = flags[0];
+        return r;
+    }
     bindState(state_[cur_]);
     ssbo(SW_BIND_PARTIALS, partials_);
+    ssbo(SW_BIND_FLAGS, flags_);  // group 0 copies the flags into its row: one read-back for both
     use(reduce_);
     gl_.Uniform1ui(reduce_.count, n_);
     const uint32_t groups = (n_ + SW_WG_SIZE - 1) / SW_WG_SIZE;
@@ -573,7 +587,7 @@ Reduction GlBackend::reduce(const SimConstants& c) {
     gl_.MemoryBarrier(kReadBarrier);
     std::vector<uint32_t> rows(size_t(groups) * SW_REDUCE_WORDS);
     partials_.download(0, rows.size() * 4, rows.data());
-    uint64_t total = 0, inSand = 0;
+    uint64_t total = 0, inSand = 0, givers = 0;
     float maxSpeed2 = 0.0f;
     for (uint32_t g = 0; g < groups; ++g) {
         const uint32_t* w = &rows[size_t(g) * SW_REDUCE_WORDS];
@@ -587,8 +601,13 @@ Reduction GlBackend::reduce(const SimConstants& c) {
         float s2;
         std::memcpy(&s2, &w[9], 4);
         maxSpeed2 = std::max(maxSpeed2, s2);
+        givers += w[10];
     }
+    r.flags = rows[SW_REDUCE_WORDS - 1];  // group 0's last word
+    clearFlags();
     fluid_ = r.fluid;
+    maybeOverwet_ = givers > 0;
+    overwetUnits_ = toWaterUnits(c.p.w_threshold);
     r.waterTotal = double(total) * kWaterUnit;
     r.waterInSand = double(inSand) * kWaterUnit;
     r.maxSpeed = std::sqrt(maxSpeed2);
@@ -679,16 +698,23 @@ std::unique_ptr<Backend> createGlBackend(const BackendOptions& options, std::str
             message = "the gl backend cannot use the caller's context: " + error;
             return nullptr;
         }
-    } else {
+    }
+    // An own context becomes current where it is made; put back what the caller had current once
+    // the backend is built, so that the world can then be used from any one thread at a time.
+    const EglThreadState before = EglThreadState::capture();
+    if (options.glContext != SW_GL_CONTEXT_CURRENT) {
         context = GlContext::createHeadless(&error);
         if (!context) {
             message = "the gl backend has no OpenGL 4.3 context: " + error;
             return nullptr;
         }
     }
+    const bool owned = context->owned();
     try {
         auto backend = std::make_unique<GlBackend>(std::move(context), options);
-        if (!backend->init(message)) return nullptr;
+        const bool ok = backend->init(message);
+        if (!ok) backend.reset();  // its GL objects go while its context is still current
+        if (owned) before.restore(nullptr);
         return backend;
     } catch (const std::bad_alloc&) {
         message = "out of memory creating the gl backend for " + std::to_string(options.capacity) + " particles";
