@@ -311,7 +311,10 @@ void GlBackend::uploadConstants(const SimConstants& c) {
     }
     if (!shapes.empty()) {
         const size_t bytes = shapes.size() * sizeof(GlCollider);
-        if (colliders_.size() < bytes) allocate(colliders_, bytes, nullptr);
+        if (colliders_.size() < bytes) {
+            bytes_ -= colliders_.size();
+            allocate(colliders_, bytes, nullptr);
+        }
         colliders_.upload(0, bytes, shapes.data());
     }
 }
