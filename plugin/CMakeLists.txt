@@ -5,6 +5,8 @@ add_library(sandwater SHARED
   core/thread_pool.cpp
   backends/cpu/cpu_backend.cpp
   backends/backend_factory.cpp
+  render/camera.cpp
+  render/render_factory.cpp
   ${PROJECT_SOURCE_DIR}/capi/src/sandwater_capi.cpp)
 add_library(sandwater::sandwater ALIAS sandwater)
 target_include_directories(sandwater
@@ -88,4 +90,40 @@ if(SANDWATER_HAVE_GL)
   target_sources(sandwater PRIVATE $<TARGET_OBJECTS:sandwater_gl>)
   target_link_libraries(sandwater PRIVATE ${CMAKE_DL_LIBS})
   target_compile_definitions(sandwater PRIVATE SANDWATER_HAVE_GL=1)
+endif()
+
+# The renderer (render/): sphere impostors, SSAO and screen-space water in OpenGL 4.3, drawing from
+# the gl backend's buffers in place or from a copy. Built with the gl backend's building blocks
+# (context, loader) where the EGL headers are found; elsewhere rendering calls report that.
+if(SANDWATER_HAVE_GL)
+  set(render_dir ${CMAKE_CURRENT_SOURCE_DIR}/render)
+  set(render_shader_names particles.vert sand.frag fluid_depth.frag fluid_thickness.frag fluid_smooth.frag
+      fullscreen.vert quad.vert quad.frag collider.vert collider.frag ssao.frag ssao_blur.frag composite.frag)
+  list(TRANSFORM render_shader_names PREPEND ${render_dir}/shaders/ OUTPUT_VARIABLE render_shaders)
+  set(render_includes ${render_dir}/shaders/common.glsl)
+  set(render_generated ${CMAKE_CURRENT_BINARY_DIR}/generated/sandwater_render_shaders.h)
+  string(REPLACE ";" "|" render_shader_arg "${render_shaders}")
+  string(REPLACE ";" "|" render_include_arg "${render_includes}")
+  add_custom_command(OUTPUT ${render_generated}
+    COMMAND ${CMAKE_COMMAND} -DOUTPUT=${render_generated} -DBINDINGS=${render_dir}/shaders/render_bindings.h
+            -DSHADERS=${render_shader_arg} -DINCLUDES=${render_include_arg} -P ${render_dir}/embed_render_shaders.cmake
+    DEPENDS ${render_shaders} ${render_includes} ${render_dir}/shaders/render_bindings.h
+            ${render_dir}/embed_render_shaders.cmake
+    COMMENT "Embedding the renderer's shaders" VERBATIM)
+
+  add_library(sandwater_render OBJECT
+    render/gl_draw_api.cpp
+    render/renderer.cpp
+    render/world_renderer.cpp
+    ${render_generated})
+  target_include_directories(sandwater_render PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated
+                             ${PROJECT_SOURCE_DIR}/capi/include)
+  target_include_directories(sandwater_render SYSTEM PRIVATE ${SANDWATER_EGL_INCLUDE_DIR})
+  target_link_libraries(sandwater_render PRIVATE Eigen3::Eigen)
+  set_target_properties(sandwater_render PROPERTIES POSITION_INDEPENDENT_CODE ON
+    CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+  if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+    target_compile_options(sandwater_render PRIVATE -Wall -Wextra -O3)
+  endif()
+  target_sources(sandwater PRIVATE $<TARGET_OBJECTS:sandwater_render>)
 endif()

@@ -4,7 +4,9 @@
 
 #include "core/params.h"
 #include "core/world.h"
+#include "render/camera.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdarg>
 #include <cstdio>
@@ -227,6 +229,55 @@ swResult checkRotation(const swQuat& q, const char* fn) {
     if (!(q.x * q.x + q.y * q.y + q.z * q.z + q.w * q.w > 1e-12f))
         return fail(SW_ERROR_INVALID_ARGUMENT, "%s: rotation quaternion has zero length", fn);
     return SW_OK;
+}
+
+constexpr uint32_t kMaxRenderSize = 8192;
+
+swResult checkRender(World& w, const swRenderDef* def, uint32_t width, uint32_t height, const char* fn) {
+    SW_REQUIRE(def, fn);
+    SW_STRUCT_SIZE(def, swRenderDef, fn);
+    if (width == 0 || height == 0 || width > kMaxRenderSize || height > kMaxRenderSize)
+        return fail(SW_ERROR_OUT_OF_RANGE, "%s: size %u x %u is outside [1, %u] on each side", fn, width, height,
+                    kMaxRenderSize);
+    if (!def->autoCamera) {
+        const swCamera& c = def->camera;
+        SW_CHECK(checkVec(c.eye, fn, "camera.eye"));
+        SW_CHECK(checkVec(c.target, fn, "camera.target"));
+        SW_CHECK(checkVec(c.up, fn, "camera.up"));
+        if (!finite(c.fovYDegrees)) return fail(SW_ERROR_NOT_FINITE, "%s: camera.fovYDegrees is not finite", fn);
+        const swVec3 forward = {c.target.x - c.eye.x, c.target.y - c.eye.y, c.target.z - c.eye.z};
+        const float distance = length(forward);
+        if (!(distance > 1e-6f * std::max(1.0f, length(c.eye))))
+            return fail(SW_ERROR_INVALID_ARGUMENT, "%s: camera.eye and camera.target are the same point (%g, %g, %g)", fn,
+                        double(c.eye.x), double(c.eye.y), double(c.eye.z));
+        const float upLength = length(c.up);
+        const swVec3 side = {forward.y * c.up.z - forward.z * c.up.y, forward.z * c.up.x - forward.x * c.up.z,
+                             forward.x * c.up.y - forward.y * c.up.x};
+        if (!(upLength > 1e-12f) || !(length(side) > 1e-4f * distance * upLength))
+            return fail(SW_ERROR_INVALID_ARGUMENT, "%s: camera.up (%g, %g, %g) is zero or parallel to the view direction",
+                        fn, double(c.up.x), double(c.up.y), double(c.up.z));
+        if (!(c.fovYDegrees > 1.0f && c.fovYDegrees < 170.0f))
+            return fail(SW_ERROR_OUT_OF_RANGE, "%s: camera.fovYDegrees %g is outside (1, 170)", fn, double(c.fovYDegrees));
+    }
+    SW_CHECK(checkVec(def->lightDirection, fn, "lightDirection"));
+    if (!(length(def->lightDirection) > 1e-12f))
+        return fail(SW_ERROR_INVALID_ARGUMENT, "%s: lightDirection has zero length", fn);
+    for (int k = 0; k < 4; ++k) {
+        if (!finite(def->background[k])) return fail(SW_ERROR_NOT_FINITE, "%s: background[%d] is not finite", fn, k);
+        if (def->background[k] < 0.0f || def->background[k] > 1.0f)
+            return fail(SW_ERROR_OUT_OF_RANGE, "%s: background[%d] = %g is outside [0, 1]", fn, k, double(def->background[k]));
+    }
+    if (def->layers & ~uint32_t(SW_RENDER_ALL))
+        return fail(SW_ERROR_INVALID_ARGUMENT, "%s: layers 0x%X has bits that are not swRenderLayer (0x%X)", fn,
+                    def->layers, def->layers & ~uint32_t(SW_RENDER_ALL));
+    if (w.mappedMask)
+        return fail(SW_ERROR_BUFFER_MAPPED, "%s: the world cannot be rendered while a buffer is mapped (unmap it first)", fn);
+    return SW_OK;
+}
+
+swCamera autoCameraOf(const swWorldInfo& info, float aspect) {
+    return sw::render::autoCamera(Eigen::Vector3f(info.domainMin.x, info.domainMin.y, info.domainMin.z),
+                                  Eigen::Vector3f(info.domainMax.x, info.domainMax.y, info.domainMax.z), aspect);
 }
 
 const char* const kPassNames[SW_PASS_COUNT] = {"emit", "build_grid", "density", "forces",
@@ -733,6 +784,63 @@ swResult swWorld_ClearFlags(swWorldId world) {
     SW_LOOKUP(w, world, "swWorld_ClearFlags");
     w->clearFlags();
     return SW_OK;
+}
+
+// ------------------------------------------------------------------ rendering
+
+swRenderDef swDefaultRenderDef(void) {
+    swRenderDef def;
+    std::memset(&def, 0, sizeof def);
+    def.structSize = sizeof(swRenderDef);
+    def.autoCamera = 1;
+    swWorldInfo unit{};
+    unit.domainMin = {0.0f, 0.0f, 0.0f};
+    unit.domainMax = {1.0f, 1.0f, 1.0f};
+    def.camera = autoCameraOf(unit, 16.0f / 9.0f);
+    def.lightDirection = {0.4f, 1.0f, 0.6f};
+    def.background[0] = 0.60f;
+    def.background[1] = 0.66f;
+    def.background[2] = 0.72f;
+    def.background[3] = 1.0f;
+    def.layers = SW_RENDER_ALL;
+    def.glGetProcAddress = nullptr;
+    return def;
+}
+
+swResult swWorld_GetAutoCamera(swWorldId world, float aspect, swCamera* outCamera) {
+    const char* fn = "swWorld_GetAutoCamera";
+    SW_LOOKUP(w, world, fn);
+    SW_REQUIRE(outCamera, fn);
+    if (!finite(aspect)) return fail(SW_ERROR_NOT_FINITE, "%s: aspect is not finite", fn);
+    if (!(aspect >= 1.0f / 64.0f && aspect <= 64.0f))
+        return fail(SW_ERROR_OUT_OF_RANGE, "%s: aspect %g is outside [1/64, 64]", fn, double(aspect));
+    *outCamera = autoCameraOf(w->info(), aspect);
+    return SW_OK;
+}
+
+swResult swWorld_Render(swWorldId world, const swRenderDef* def, uint32_t width, uint32_t height) {
+    const char* fn = "swWorld_Render";
+    return guarded(fn, [&]() -> swResult {
+        SW_LOOKUP(w, world, fn);
+        SW_CHECK(checkRender(*w, def, width, height, fn));
+        std::string message;
+        const swResult r = w->render(*def, width, height, nullptr, message);
+        if (r != SW_OK) return fail(r, "%s: %s", fn, message.c_str());
+        return SW_OK;
+    });
+}
+
+swResult swWorld_RenderImage(swWorldId world, const swRenderDef* def, uint32_t width, uint32_t height, uint8_t* rgba) {
+    const char* fn = "swWorld_RenderImage";
+    return guarded(fn, [&]() -> swResult {
+        SW_LOOKUP(w, world, fn);
+        SW_REQUIRE(rgba, fn);
+        SW_CHECK(checkRender(*w, def, width, height, fn));
+        std::string message;
+        const swResult r = w->render(*def, width, height, rgba, message);
+        if (r != SW_OK) return fail(r, "%s: %s", fn, message.c_str());
+        return SW_OK;
+    });
 }
 
 }  // extern "C"

@@ -60,6 +60,8 @@ std::unique_ptr<World> World::create(const swWorldDef& def, swResult& code, std:
         return nullptr;
     }
     w->seed_ = def.seed;
+    w->glContext_ = def.glContext;
+    w->glGetProcAddress_ = def.glGetProcAddress;
 
     swWorldInfo& info = w->info_;
     info.structSize = sizeof(swWorldInfo);
@@ -320,6 +322,23 @@ Collider* World::collider(uint32_t slot, uint32_t generation) {
 }
 
 void World::destroyCollider(uint32_t slot) { colliders_[slot].alive = false; }
+
+std::vector<ColliderShape> World::colliderShapes() const {
+    std::vector<ColliderShape> shapes;
+    for (const Collider& c : colliders_)
+        if (c.alive) shapes.push_back(c.shape);
+    return shapes;
+}
+
+// ------------------------------------------------------------------ rendering
+
+swResult World::render(const swRenderDef& def, uint32_t width, uint32_t height, uint8_t* rgba, std::string& message) {
+    if (!renderer_) {
+        renderer_ = createWorldRenderer(*this, message);
+        if (!renderer_) return SW_ERROR_BACKEND_UNAVAILABLE;
+    }
+    return renderer_->render(def, width, height, rgba, message);
+}
 
 // ------------------------------------------------------------------ stepping
 

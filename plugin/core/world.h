@@ -4,6 +4,7 @@
 
 #include "core/backend.h"
 #include "core/thread_pool.h"
+#include "core/world_renderer.h"
 
 #include <sandwater/sandwater.h>
 
@@ -93,6 +94,15 @@ public:
     bool glBuffer(swBufferType type, swGLBufferView& out) { return backend_->glBuffer(type, out); }
     uint32_t mappedMask = 0;  // bit per swBufferType, kept by the ABI layer
 
+    /// Draws the world (swWorld_Render with rgba null, swWorld_RenderImage otherwise); the renderer is
+    /// made on the first call. def is valid. Changes nothing in the world.
+    swResult render(const swRenderDef& def, uint32_t width, uint32_t height, uint8_t* rgba, std::string& message);
+    // What the renderer reads.
+    Backend& backend() { return *backend_; }
+    std::vector<ColliderShape> colliderShapes() const;  // the live colliders, in slot order
+    swGLContext glContextMode() const { return glContext_; }  // gl backend: whose context
+    swGLGetProcAddress glGetProcAddress() const { return glGetProcAddress_; }
+
     uint32_t generation = 0;  // of this world's registry slot, set by the ABI layer
 
 private:
@@ -118,6 +128,10 @@ private:
     float lastStepMs_ = 0;
     float passMs_[SW_PASS_COUNT] = {};
     NewParticles emitBatch_;
+    swGLContext glContext_ = SW_GL_CONTEXT_OWN;
+    swGLGetProcAddress glGetProcAddress_ = nullptr;
+    // Declared after backend_, so destroyed before it: it frees GL objects in the backend's context.
+    std::unique_ptr<WorldRenderer> renderer_;
 };
 
 }  // namespace sw

@@ -453,6 +453,74 @@ typedef struct swStats {
 SW_API swResult swWorld_GetStats(swWorldId world, swStats* outStats);
 SW_API swResult swWorld_ClearFlags(swWorldId world);
 
+/* ---------------------------------------------------------------- rendering */
+/* Sand as lit sphere impostors shaded by wetness (dry light brown, wet brown, overwet dark brown)
+ * with screen-space ambient occlusion; water as a smoothed screen-space surface with a sky
+ * reflection and a thickness tint; the domain floor as a checker; colliders as shaded solids.
+ * Colours are computed in linear light and written sRGB-encoded (ready for display; a framebuffer's
+ * GL_FRAMEBUFFER_SRGB conversion is switched off for the draw). The projection is a right-handed
+ * look-at with the vertical field of view and square pixels; pixel rows run top to bottom in
+ * swWorld_RenderImage's output, bottom to top in GL (swWorld_Render).
+ * Rendering reads the world and changes nothing in it; the library keeps GL objects between calls
+ * (per context) and frees them at swDestroyWorld. */
+
+/** A pinhole camera. */
+typedef struct swCamera {
+    swVec3 eye;          /**< where the eye is, m */
+    swVec3 target;       /**< the point looked at, m; not equal to eye */
+    swVec3 up;           /**< which way is up in the picture; non-zero, not parallel to target - eye */
+    float fovYDegrees;   /**< vertical field of view, degrees, in (1, 170) */
+} swCamera;
+
+/** What swWorld_Render draws: bits of swRenderDef.layers. */
+typedef enum swRenderLayer {
+    SW_RENDER_SAND = 1u << 0,      /**< grains */
+    SW_RENDER_WATER = 1u << 1,     /**< fluid particles as a surface */
+    SW_RENDER_GROUND = 1u << 2,    /**< the domain floor (y = domainMin.y), a subtle checker */
+    SW_RENDER_COLLIDERS = 1u << 3, /**< planes, boxes, spheres and capsules */
+    SW_RENDER_SSAO = 1u << 4,      /**< screen-space ambient occlusion on sand, ground and colliders */
+    SW_RENDER_ALL = 0x1F,          /**< every layer (the default) */
+    SW_RENDER_LAYER_FORCE_U32 = 0x7FFFFFFF
+} swRenderLayer;
+
+typedef struct swRenderDef {
+    uint32_t structSize;
+    int autoCamera;           /**< non-zero (default): frame the whole domain (swWorld_GetAutoCamera); camera is ignored */
+    swCamera camera;          /**< used when autoCamera is 0; default the auto camera of a unit domain */
+    swVec3 lightDirection;    /**< towards the (directional) light, any non-zero length; default (0.4, 1, 0.6) */
+    float background[4];      /**< linear RGBA where nothing is drawn, each in [0, 1]; default (0.60, 0.66, 0.72, 1) */
+    uint32_t layers;          /**< swRenderLayer bits; default SW_RENDER_ALL; 0 draws the background only */
+    swGLGetProcAddress glGetProcAddress; /**< swWorld_Render: entry point loader of the caller's context; NULL:
+                                             the world's swWorldDef.glGetProcAddress, else eglGetProcAddress */
+} swRenderDef;
+
+SW_API swRenderDef swDefaultRenderDef(void);
+
+/** The camera autoCamera uses for this world and a picture of the given aspect (width / height,
+ *  in [1/64, 64]): above and in front of the domain's centre (towards +z), looking at it, fov 40
+ *  degrees, at the distance where the whole domain box fits. */
+SW_API swResult swWorld_GetAutoCamera(swWorldId world, float aspect, swCamera* outCamera);
+
+/** Draws the world into the framebuffer bound (GL_DRAW_FRAMEBUFFER) on the caller's current OpenGL
+ *  4.3 context, in the viewport (0, 0, width, height). Every pixel there is written: the colour
+ *  (the background where nothing is drawn) and, where the framebuffer has depth, the depth (1 where
+ *  nothing is). The caller's GL state (bindings, viewport, enables, blend, masks) is put back.
+ *  A gl world in this context (SW_GL_CONTEXT_CURRENT) is drawn straight from its GL buffers; any
+ *  other world is read (as swWorld_MapBuffer would) and uploaded. GL objects made in the caller's
+ *  context are freed by swDestroyWorld if that context is current then, otherwise left to go with
+ *  the context. width, height in [1, 8192]. No context current: SW_ERROR_BACKEND_UNAVAILABLE. A
+ *  buffer mapped: SW_ERROR_BUFFER_MAPPED. Thread: one where the caller's context is current. */
+SW_API swResult swWorld_Render(swWorldId world, const swRenderDef* def, uint32_t width, uint32_t height);
+
+/** Draws the world headless into rgba: width * height * 4 bytes, 8-bit sRGB-encoded RGBA, the top
+ *  row first. A gl world draws in its own context (made current for the call) or, with
+ *  SW_GL_CONTEXT_CURRENT, in the caller's (its state put back); any other world in a headless EGL
+ *  context of the library's, made on the first call and current only during each call (what the
+ *  thread had current is restored). On failure rgba is left as it was. No EGL / OpenGL 4.3:
+ *  SW_ERROR_BACKEND_UNAVAILABLE with the reason. */
+SW_API swResult swWorld_RenderImage(swWorldId world, const swRenderDef* def, uint32_t width, uint32_t height,
+                                    uint8_t* rgba);
+
 #ifdef __cplusplus
 }
 #endif

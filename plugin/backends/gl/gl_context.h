@@ -132,6 +132,8 @@ class EglThreadState {
   // and rebinds the recorded API. False with *error if eglMakeCurrent fails.
   bool restore(std::string* error) const;
   bool hadContext() const { return state_.context != nullptr; }
+  // The EGLContext that was current (null if none, or where libEGL is missing).
+  void* context() const { return state_.context; }
 
  private:
   friend class GlContext;

@@ -1,0 +1,48 @@
+# Build step: turns each render shader (.vert, .frag) into a C++ string in one generated header,
+# as embed_shaders.cmake does for the compute shaders. Each source gets "#version 430 core", then
+# shaders/render_bindings.h (the bindings shared with the C++), then "#line 1 0"; a line
+# `#include "name.glsl"` is replaced by that file from INCLUDES between #line directives (its lines
+# report as source string k, the k-th include). foo.vert becomes sw::render::shaders::foo_vert.
+# Called with -DOUTPUT=<header> -DBINDINGS=<render_bindings.h> -DSHADERS=<a.vert|b.frag|...>
+#             -DINCLUDES=<x.glsl|...>.
+string(REPLACE "|" ";" shader_list "${SHADERS}")
+string(REPLACE "|" ";" include_list "${INCLUDES}")
+file(READ "${BINDINGS}" bindings_text)
+set(delimiter "sw_glsl")
+set(body "// Generated from plugin/render/shaders by embed_render_shaders.cmake; do not edit.\n")
+string(APPEND body "#pragma once\n\nnamespace sw::render::shaders {\n\n")
+
+foreach(shader IN LISTS shader_list)
+  get_filename_component(stem "${shader}" NAME_WE)
+  get_filename_component(extension "${shader}" LAST_EXT)
+  string(SUBSTRING "${extension}" 1 -1 stage)
+  file(READ "${shader}" text)
+  set(expanded "${text}")
+  set(number 0)
+  foreach(include IN LISTS include_list)
+    math(EXPR number "${number} + 1")
+    get_filename_component(include_name "${include}" NAME)
+    set(directive "#include \"${include_name}\"")
+    string(FIND "${text}" "${directive}" at)
+    if(at EQUAL -1)
+      continue()
+    endif()
+    string(SUBSTRING "${text}" 0 ${at} before)
+    string(REGEX MATCHALL "\n" newlines "${before}")
+    list(LENGTH newlines line)
+    math(EXPR next "${line} + 2")
+    file(READ "${include}" include_text)
+    string(REPLACE "${directive}" "#line 1 ${number}\n${include_text}#line ${next} 0" expanded "${expanded}")
+  endforeach()
+  if(expanded MATCHES "#include")
+    message(FATAL_ERROR "${shader}: an #include names no file of INCLUDES: ${INCLUDES}")
+  endif()
+  set(source "#version 430 core\n${bindings_text}#line 1 0\n${expanded}")
+  string(FIND "${source}" ")${delimiter}\"" clash)
+  if(NOT clash EQUAL -1)
+    message(FATAL_ERROR "${shader} contains the raw string delimiter )${delimiter}\"")
+  endif()
+  string(APPEND body "// ${stem}.${stage}\ninline constexpr const char ${stem}_${stage}[] = R\"${delimiter}(${source})${delimiter}\";\n\n")
+endforeach()
+string(APPEND body "}  // namespace sw::render::shaders\n")
+file(WRITE "${OUTPUT}" "${body}")
