@@ -1,9 +1,10 @@
 # Each folder holds one kind of test: C API conformance (in C and C++), physics (GoogleTest),
-# the gl backend's building blocks (GoogleTest, where GL is found), and installing for a find_package
+# the gl backend's building blocks and the renderer (GoogleTest, where GL is found), and installing for a find_package
 # consumer.
 add_subdirectory(capi)
 add_subdirectory(physics)
 if(SANDWATER_HAVE_GL)
   add_subdirectory(gl)
+  add_subdirectory(render)
 endif()
 add_subdirectory(install)
