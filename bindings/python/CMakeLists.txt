@@ -22,7 +22,7 @@ endif()
 set_target_properties(_core PROPERTIES
   LIBRARY_OUTPUT_DIRECTORY "${staging}$<0:>"  # $<0:> keeps multi-config generators from adding a subfolder
   INSTALL_RPATH "${origin}")
-foreach(file __init__.py __init__.pyi py.typed)
+foreach(file __init__.py __init__.pyi _png.py py.typed)
   configure_file(sandwater/${file} "${staging}/${file}" COPYONLY)
 endforeach()
 

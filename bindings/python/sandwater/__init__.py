@@ -8,6 +8,7 @@
         for frame in range(60):
             w.step(1 / 60)
         print(w.stats()["wet"], w.wetness.max())
+        sw.save_png(sw.render(w, width=640, height=360), "faucet.png")
 
 Everything here comes from the native module ``sandwater._core``, which is written over the public
 C API only. Bad arguments raise :class:`Error` (a ``ValueError``) with the library's message and
@@ -27,10 +28,13 @@ from ._core import (
     Error,
     World,
     default_params,
+    auto_camera,
     param_info,
+    render,
     version,
     version_info,
 )
+from ._png import save_png
 
 __version__ = version
 
@@ -46,8 +50,11 @@ __all__ = [
     "Emitter",
     "Error",
     "World",
+    "auto_camera",
     "default_params",
     "param_info",
+    "render",
+    "save_png",
     "version",
     "version_info",
 ]

@@ -1,5 +1,6 @@
 """Type stub for sandwater (the native module sandwater._core, re-exported)."""
 
+import os
 from types import TracebackType
 from typing import Any, Dict, Optional, Sequence, Tuple, Type, TypedDict, Union
 
@@ -18,8 +19,11 @@ __all__ = [
     "Emitter",
     "Error",
     "World",
+    "auto_camera",
     "default_params",
     "param_info",
+    "render",
+    "save_png",
     "version",
     "version_info",
 ]
@@ -254,3 +258,38 @@ class World:
     @property
     def ids(self) -> npt.NDArray[np.uint32]:
         """(N,) stable particle ids (order changes between steps); a read-only copy."""
+
+class _Camera(TypedDict):
+    eye: Tuple[float, float, float]
+    target: Tuple[float, float, float]
+    up: Tuple[float, float, float]
+    fov: float
+
+def render(
+    world: World,
+    camera: Optional[Dict[str, Any]] = None,
+    width: int = 640,
+    height: int = 360,
+    *,
+    light: _Vec3 = (0.4, 1.0, 0.6),
+    background: Sequence[float] = (0.60, 0.66, 0.72, 1.0),
+    layers: Union[int, Sequence[str]] = ("sand", "water", "ground", "colliders", "ssao"),
+) -> npt.NDArray[np.uint8]:
+    """A picture of the world, headless: an (height, width, 4) uint8 array of sRGB-encoded RGBA,
+    top row first. Sand as lit spheres shaded by wetness (dry light brown, wet brown, overwet dark
+    brown) with ambient occlusion, water as a smooth surface, the domain floor as a checker, and the
+    colliders. camera: None frames the whole domain (see auto_camera), or a dict with eye and target
+    (metres), up (default (0, 1, 0)) and fov (vertical, degrees, in (1, 170); default 40). light:
+    the direction towards the light; background: linear RGBA (or RGB) in [0, 1]; layers: names from
+    sand, water, ground, colliders, ssao (or "all"), or the C API's swRenderLayer bits. width and
+    height in [1, 8192]. A gl world draws from its own GL buffers in its context; any other world is
+    drawn in a headless EGL context of the library's. The same state gives the same picture. Bad
+    arguments raise Error (unknown option names TypeError); the world is never changed. Releases
+    the GIL."""
+
+def auto_camera(world: World, width: int = 640, height: int = 360) -> _Camera:
+    """The camera render() uses when camera is None, for a picture of this size: above and in front
+    of the domain's centre (towards +z), looking at it, fov 40, framing the whole domain box."""
+
+def save_png(image: npt.ArrayLike, path: Union[str, "os.PathLike[str]"]) -> None:
+    """Writes an (H, W, 4) RGBA (or (H, W, 3) RGB) uint8 image, top row first, as an 8-bit PNG."""

@@ -617,6 +617,93 @@ Collider add_collider(const WorldPtr& world, py::handle shapeName, py::handle po
     return c;
 }
 
+// ------------------------------------------------------------------ rendering
+
+const Named kLayers[] = {{"sand", SW_RENDER_SAND},           {"water", SW_RENDER_WATER},
+                         {"ground", SW_RENDER_GROUND},       {"colliders", SW_RENDER_COLLIDERS},
+                         {"ssao", SW_RENDER_SSAO},           {"all", SW_RENDER_ALL}};
+
+/// layers= as an int (swRenderLayer bits, checked by the library) or an iterable of layer names.
+uint32_t to_layers(py::handle value) {
+    if (PyLong_Check(value.ptr())) return uint32_t(to_int(value, "layers", 0, UINT32_MAX));
+    if (PyUnicode_Check(value.ptr()) || !PyIter_Check(py::iter(value).ptr()))
+        throw py::type_error("layers must be an int or an iterable of names (sand, water, ground, colliders, ssao)");
+    uint32_t bits = 0;
+    for (py::handle name : value) bits |= uint32_t(lookup(kLayers, to_text(name, "layers"), "layer"));
+    return bits;
+}
+
+swCamera to_camera(py::handle value) {
+    if (!PyDict_Check(value.ptr()))
+        throw py::type_error("camera must be None (frame the domain) or a dict with eye, target, up=(0, 1, 0), fov=40");
+    const py::dict camera = py::reinterpret_borrow<py::dict>(value);
+    for (auto item : camera) {
+        const std::string key = py::cast<std::string>(py::str(item.first));
+        if (key != "eye" && key != "target" && key != "up" && key != "fov")
+            throw py::type_error("camera got an unknown key '" + key + "'; keys are eye, target, up, fov");
+    }
+    if (!camera.contains("eye") || !camera.contains("target"))
+        fail(SW_ERROR_INVALID_ARGUMENT, "camera needs 'eye' and 'target'");
+    swCamera c;
+    c.eye = to_vec3(camera["eye"], "camera eye");
+    c.target = to_vec3(camera["target"], "camera target");
+    c.up = camera.contains("up") ? to_vec3(camera["up"], "camera up") : swVec3{0.0f, 1.0f, 0.0f};
+    c.fovYDegrees = camera.contains("fov") ? to_float(camera["fov"], "camera fov") : 40.0f;
+    return c;
+}
+
+py::dict camera_dict(const swCamera& c) {
+    return py::dict("eye"_a = vec3_tuple(c.eye), "target"_a = vec3_tuple(c.target), "up"_a = vec3_tuple(c.up),
+                    "fov"_a = c.fovYDegrees);
+}
+
+py::array render(const WorldPtr& world, py::handle camera, py::handle width, py::handle height,
+                 const py::kwargs& options) {
+    swRenderDef def = swDefaultRenderDef();
+    if (!camera.is_none()) {
+        def.autoCamera = 0;
+        def.camera = to_camera(camera);
+    }
+    for (auto item : options) {
+        const std::string key = py::cast<std::string>(py::str(item.first));
+        if (key == "light") {
+            def.lightDirection = to_vec3(item.second, "light");
+        } else if (key == "background") {
+            const py::ssize_t n = PySequence_Check(item.second.ptr()) ? py::len(item.second) : 0;
+            const std::vector<float> c = to_floats(item.second, "background", n == 3 ? 3 : 4);
+            for (size_t k = 0; k < c.size(); ++k) def.background[k] = c[k];
+            if (c.size() == 3) def.background[3] = 1.0f;
+        } else if (key == "layers") {
+            def.layers = to_layers(item.second);
+        } else {
+            throw py::type_error("render() got an unknown option '" + key +
+                                 "'; options are light, background, layers");
+        }
+    }
+    const uint32_t w = uint32_t(to_int(width, "width", 0, UINT32_MAX));
+    const uint32_t h = uint32_t(to_int(height, "height", 0, UINT32_MAX));
+    // A size the library refuses gets its message without allocating first.
+    const bool sized = w >= 1 && h >= 1 && w <= 8192 && h <= 8192;
+    py::array_t<uint8_t> image(std::vector<py::ssize_t>{sized ? py::ssize_t(h) : 0, sized ? py::ssize_t(w) : 0, 4});
+    uint8_t scratch[4];
+    WorldLock lock(*world);
+    swResult result;
+    {
+        py::gil_scoped_release release;
+        result = swWorld_RenderImage(world->id, &def, w, h, sized ? image.mutable_data() : scratch);
+    }
+    check(result);
+    return std::move(image);
+}
+
+py::dict auto_camera(const WorldPtr& world, py::handle width, py::handle height) {
+    const float w = float(to_int(width, "width", 1, 8192)), h = float(to_int(height, "height", 1, 8192));
+    WorldLock lock(*world);
+    swCamera c{};
+    check(swWorld_GetAutoCamera(world->id, w / h, &c));
+    return camera_dict(c);
+}
+
 }  // namespace
 
 PYBIND11_MODULE(_core, m) {
@@ -904,4 +991,9 @@ PYBIND11_MODULE(_core, m) {
             return std::string("<sandwater.Collider ") + name_of(kShapes, def.shape) +
                    (def.kinematic ? " kinematic" : " static") + ">";
         });
+
+    m.def("render", &render, "world"_a, "camera"_a = py::none(), "width"_a = 640, "height"_a = 360,
+          "A picture of the world: an (height, width, 4) uint8 sRGB-encoded RGBA array, top row first.");
+    m.def("auto_camera", &auto_camera, "world"_a, "width"_a = 640, "height"_a = 360,
+          "The camera render() uses when camera is None: {'eye', 'target', 'up', 'fov'}.");
 }
