@@ -31,6 +31,12 @@ if(UNIX)
   target_link_libraries(sandwater_benchmark PRIVATE m)
 endif()
 
+# The renderer's benchmark: a ~20k-particle faucet-on-sand scene, simulation and rendering timed apart.
+add_executable(render_bench render_bench.c)
+set_target_properties(render_bench PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
+target_compile_options(render_bench PRIVATE ${SANDWATER_SAMPLE_WARNINGS})
+target_link_libraries(render_bench PRIVATE sandwater::sandwater)
+
 # Each scene also runs as a short smoke test: a few frames, and the sample's own checks (finite state,
 # water conserved) decide its exit status. A scene's own smoke arguments go in SANDWATER_SMOKE_ARGS_<scene>:
 # the sandcastle's wave comes after two frames instead of 10 s, so the three frames see it.
