@@ -227,10 +227,12 @@ std::unique_ptr<Renderer> Renderer::create(GlProcLoader getProc, std::string* er
         !r->build(r->composite_, "composite", s::fullscreen_vert, s::composite_frag, error))
         return nullptr;  // the destructor deletes what was built
     r->draw_.GenVertexArrays(1, &r->vao_);
+    GLint previous = 0;  // the caller's binding of the generic uniform buffer target stays
+    r->gl_.GetIntegerv(GL_UNIFORM_BUFFER_BINDING, &previous);
     r->gl_.GenBuffers(1, &r->frameUbo_);
     r->gl_.BindBuffer(GL_UNIFORM_BUFFER, r->frameUbo_);
     r->gl_.BufferData(GL_UNIFORM_BUFFER, sizeof(FrameBlock), nullptr, GL_DYNAMIC_DRAW);
-    r->gl_.BindBuffer(GL_UNIFORM_BUFFER, 0);
+    r->gl_.BindBuffer(GL_UNIFORM_BUFFER, GLuint(previous));
     return r;
 }
 
@@ -371,6 +373,8 @@ void Renderer::resize(uint32_t width, uint32_t height) {
 
 ParticleSource Renderer::upload(const uint32_t* words, uint32_t count) {
     const size_t bytes = std::max<size_t>(size_t(count) * kUploadWords * 4, 16);
+    GLint previous = 0;  // the caller's binding of the generic storage buffer target stays
+    gl_.GetIntegerv(GL_SHADER_STORAGE_BUFFER_BINDING, &previous);
     if (!uploadBuffer_) gl_.GenBuffers(1, &uploadBuffer_);
     gl_.BindBuffer(GL_SHADER_STORAGE_BUFFER, uploadBuffer_);
     if (bytes > uploadBytes_) {
@@ -378,7 +382,7 @@ ParticleSource Renderer::upload(const uint32_t* words, uint32_t count) {
         gl_.BufferData(GL_SHADER_STORAGE_BUFFER, GLsizeiptr(uploadBytes_), nullptr, GL_DYNAMIC_DRAW);
     }
     if (count) gl_.BufferSubData(GL_SHADER_STORAGE_BUFFER, 0, GLsizeiptr(size_t(count) * kUploadWords * 4), words);
-    gl_.BindBuffer(GL_SHADER_STORAGE_BUFFER, 0);
+    gl_.BindBuffer(GL_SHADER_STORAGE_BUFFER, GLuint(previous));
     ParticleSource s;
     s.count = count;
     const ParticleStream base{uploadBuffer_, 0, kUploadWords};

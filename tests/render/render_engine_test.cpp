@@ -23,6 +23,8 @@ constexpr GLenum kColorAttachment0 = 0x8CE0, kDepthAttachment = 0x8D00, kFramebu
 constexpr GLenum kDrawFramebufferBinding = 0x8CA6, kViewport = 0x0BA2, kBlend = 0x0BE2, kScissorTest = 0x0C11;
 constexpr GLenum kRgba = 0x1908, kUnsignedByte = 0x1401, kDepthComponent = 0x1902, kFloat = 0x1406;
 constexpr GLenum kCurrentProgram = 0x8B8D, kDepthFunc = 0x0B74, kGreater = 0x0204;
+constexpr GLenum kStorageBuffer = 0x90D2, kStorageBufferBinding = 0x90D3, kUniformBuffer = 0x8A11,
+                 kUniformBufferBinding = 0x8A28;
 
 struct TestGl {
   void (*GenFramebuffers)(GLsizei, GLuint*);
@@ -41,6 +43,9 @@ struct TestGl {
   void (*DepthFunc)(GLenum);
   void (*GetIntegerv)(GLenum, GLint*);
   void (*ReadPixels)(GLint, GLint, GLsizei, GLsizei, GLenum, GLenum, void*);
+  void (*GenBuffers)(GLsizei, GLuint*);
+  void (*DeleteBuffers)(GLsizei, const GLuint*);
+  void (*BindBuffer)(GLenum, GLuint);
   bool load() {
     bool ok = true;
     auto get = [&](auto& fn, const char* name) {
@@ -53,7 +58,8 @@ struct TestGl {
     get(CheckFramebufferStatus, "glCheckFramebufferStatus"); get(DeleteFramebuffers, "glDeleteFramebuffers");
     get(DeleteRenderbuffers, "glDeleteRenderbuffers"); get(Viewport, "glViewport"); get(Enable, "glEnable");
     get(Disable, "glDisable"); get(IsEnabled, "glIsEnabled"); get(DepthFunc, "glDepthFunc");
-    get(GetIntegerv, "glGetIntegerv"); get(ReadPixels, "glReadPixels");
+    get(GetIntegerv, "glGetIntegerv"); get(ReadPixels, "glReadPixels"); get(GenBuffers, "glGenBuffers");
+    get(DeleteBuffers, "glDeleteBuffers"); get(BindBuffer, "glBindBuffer");
     return ok;
   }
 };
@@ -79,12 +85,16 @@ class EngineRenderTest : public sw::gl::test::GlTest {
     g_.Enable(kBlend);
     g_.Enable(kScissorTest);
     g_.DepthFunc(kGreater);
+    g_.GenBuffers(2, buffers_);
+    g_.BindBuffer(kStorageBuffer, buffers_[0]);
+    g_.BindBuffer(kUniformBuffer, buffers_[1]);
   }
   void TearDown() override {
     if (fbo_) {
       g_.BindFramebuffer(kFramebuffer, 0);
       g_.DeleteFramebuffers(1, &fbo_);
       g_.DeleteRenderbuffers(2, rbo_);
+      g_.DeleteBuffers(2, buffers_);
     }
     GlTest::TearDown();
   }
@@ -100,8 +110,11 @@ class EngineRenderTest : public sw::gl::test::GlTest {
   // swWorld_Render into the test's framebuffer, read back top row first; the state is checked.
   Image renderHere(const World& w) {
     const swRenderDef d = def();
-    GLint programBefore = -1;
-    g_.GetIntegerv(kCurrentProgram, &programBefore);  // the gl backend in this context may leave one bound
+    // What the gl backend, sharing this context, may have left bound is the state to keep.
+    GLint programBefore = -1, storageBefore = -1, uniformBefore = -1;
+    g_.GetIntegerv(kCurrentProgram, &programBefore);
+    g_.GetIntegerv(kStorageBufferBinding, &storageBefore);
+    g_.GetIntegerv(kUniformBufferBinding, &uniformBefore);
     EXPECT_EQ(swWorld_Render(w.id, &d, kW, kH), SW_OK) << swGetLastError();
     EXPECT_EQ(eglGetCurrentContext(), context_->eglContext()) << "the test's context stays current";
     GLint bound = 0, viewport[4] = {0, 0, 0, 0}, program = -1, depthFunc = 0;
@@ -118,6 +131,11 @@ class EngineRenderTest : public sw::gl::test::GlTest {
     EXPECT_EQ(GLenum(depthFunc), kGreater);
     EXPECT_TRUE(g_.IsEnabled(kBlend));
     EXPECT_TRUE(g_.IsEnabled(kScissorTest));
+    GLint storage = 0, uniform = 0;
+    g_.GetIntegerv(kStorageBufferBinding, &storage);
+    g_.GetIntegerv(kUniformBufferBinding, &uniform);
+    EXPECT_EQ(storage, storageBefore) << "the generic storage buffer binding is kept";
+    EXPECT_EQ(uniform, uniformBefore) << "the generic uniform buffer binding is kept";
     Image bottomUp(kW, kH), image(kW, kH);
     g_.Disable(kScissorTest);
     g_.ReadPixels(0, 0, kW, kH, kRgba, kUnsignedByte, bottomUp.rgba.data());
@@ -133,7 +151,7 @@ class EngineRenderTest : public sw::gl::test::GlTest {
   }
 
   TestGl g_{};
-  GLuint fbo_ = 0, rbo_[2] = {0, 0};
+  GLuint fbo_ = 0, rbo_[2] = {0, 0}, buffers_[2] = {0, 0};
 };
 
 // Pixels of two pictures of one scene: at most `tolerance` apart anywhere, and few apart at all.
