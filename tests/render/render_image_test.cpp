@@ -204,6 +204,27 @@ TEST_P(RenderImageTest, CollidersAreDrawnAsShadedSolids) {
   EXPECT_GT(std::abs(with.meanAround(topColumn, topRow - 1, 0).luma() - with.meanAround(frontColumn, frontRow, 1).luma()), 5.0);
 }
 
+TEST_P(RenderImageTest, APlaneColliderIsDrawnAcrossTheDomain) {
+  WORLD_OR_SKIP(w);
+  swColliderDef def = swDefaultColliderDef();
+  def.shape = SW_SHAPE_PLANE;
+  def.position = v3(0.2f, 0.1f, 0.2f);
+  const float s = std::sqrt(0.5f);
+  def.rotation = swQuat{s * 0.2f, 0.0f, 0.0f, s};  // tilted a little about x (normalised on use)
+  swColliderId plane{};
+  ASSERT_EQ(swWorld_CreateCollider(w->id, &def, &plane), SW_OK) << swGetLastError();
+  const swCamera cam = camera(v3(0.2f, 0.5f, 0.6f), v3(0.2f, 0.1f, 0.2f));
+  const Image with = renderImage(*w, renderDef(cam), kW, kH);
+  const Image without = renderImage(*w, renderDef(cam, SW_RENDER_ALL & ~SW_RENDER_COLLIDERS), kW, kH);
+  int covered = 0;
+  for (int y = kH / 4; y < 3 * kH / 4; ++y)
+    for (int x = kW / 4; x < 3 * kW / 4; ++x) {
+      const Rgba p = with.at(x, y);
+      covered += (p.b > p.r + 10 && maxDifference(p, without.at(x, y)) > 12) ? 1 : 0;
+    }
+  EXPECT_EQ(covered, (kW / 2) * (kH / 2)) << "the plane's face covers the middle of the picture";
+}
+
 TEST_P(RenderImageTest, AmbientOcclusionDarkensTheFloorBesideASandBlock) {
   WORLD_OR_SKIP(w);
   w->sand(v3(0.12f, 0.0f, 0.12f), v3(0.28f, 0.08f, 0.28f));
