@@ -8,16 +8,19 @@ set(SANDWATER_SAMPLE_SCENES
   water_on_sand_bed   # Fig. 9
   sandcastle)         # issue 3: a wet sandcastle stands, then a wave washes it away
 
+# The scenes write their --capture pictures as PNG through zlib.
+find_package(ZLIB REQUIRED)
+
 set(SANDWATER_SAMPLE_WARNINGS)
 if(CMAKE_C_COMPILER_ID MATCHES "GNU|Clang")
   set(SANDWATER_SAMPLE_WARNINGS -Wall -Wextra -pedantic)
 endif()
 
 foreach(scene IN LISTS SANDWATER_SAMPLE_SCENES)
-  add_executable(${scene} c/${scene}.c c/sample_common.h)
+  add_executable(${scene} c/${scene}.c c/sample_common.h c/sample_capture.h)
   set_target_properties(${scene} PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
   target_compile_options(${scene} PRIVATE ${SANDWATER_SAMPLE_WARNINGS})
-  target_link_libraries(${scene} PRIVATE sandwater::sandwater)
+  target_link_libraries(${scene} PRIVATE sandwater::sandwater ZLIB::ZLIB)
   if(UNIX)
     target_link_libraries(${scene} PRIVATE m)
   endif()

@@ -52,7 +52,7 @@ static void measure(swWorldId w, void* user, char* buf, size_t size)
 
 int main(int argc, char** argv)
 {
-    const SampleOptions o = sample_parse(argc, argv,
+    SampleOptions o = sample_parse(argc, argv,
         "Fig. 6: a faucet pours water onto a sand pile; the water soaks in and the wet sand slumps", 240);
     const int bedGrains = o.full ? 140 : 40, bedLayers = o.full ? 6 : 2, pileGrains = o.full ? 60 : 20;
     const float size = 0.02f * (float)bedGrains + 0.2f;

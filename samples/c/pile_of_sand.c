@@ -66,7 +66,7 @@ static uint32_t add_cone(swWorldId w, const Cone* c)
 
 int main(int argc, char** argv)
 {
-    const SampleOptions o = sample_parse(argc, argv, "Fig. 1: a pile of dry grains settles", 180);
+    SampleOptions o = sample_parse(argc, argv, "Fig. 1: a pile of dry grains settles", 180);
     /* a cone at 35 degrees holding about 4k (16k) grains at spacing 2.1 R */
     const float radius = o.full ? 0.587f : 0.37f, height = radius * 0.7f;
     const float size = 2.0f * radius + 0.4f;

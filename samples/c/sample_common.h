@@ -9,6 +9,7 @@
  *   --dt S        frame length in seconds (default 1/60)
  *   --backend B   auto, cpu or gl
  *   --model M     granular model: default (the library's), paper or static
+ *   --capture DIR, --size WxH, --capture-every N, --no-mp4: pictures (sample_capture.h)
  *   --help
  * A scene may take options of its own (sample_parse_extra).
  * A sample exits 1 if an API call fails, a number goes non-finite, or water is not conserved.
@@ -29,6 +30,8 @@
 #include <string.h>
 #include <time.h>
 
+#include "sample_capture.h"
+
 typedef struct SampleOptions {
     int frames;
     int threads;
@@ -38,6 +41,8 @@ typedef struct SampleOptions {
     swBackend backend;
     swModel model;    /* SW_MODEL_DEFAULT unless --model */
     int framesGiven;  /* 1 if --frames was on the command line */
+    const char* scene;    /* the program's name, for the capture's video */
+    SampleCapture capture; /* --capture: pictures of the run; a scene may set capture.camera */
 } SampleOptions;
 
 /* Takes a scene's own option argv[*i] (and its value, advancing *i); returns 0 if it is not one. */
@@ -79,7 +84,11 @@ static inline void sample_usage(const char* prog, const char* about, int default
            "  --every N     print every Nth frame (default 1)\n"
            "  --dt S        frame length in seconds (default 1/60)\n"
            "  --backend B   auto, cpu or gl (default auto)\n"
-           "  --model M     granular model: default (the library's), paper or static (default default)\n%s",
+           "  --model M     granular model: default (the library's), paper or static (default default)\n"
+           "  --capture DIR write pictures to DIR/frame_NNNN.png (and DIR/<scene>.mp4 where ffmpeg exists)\n"
+           "  --size WxH    picture size (default 1280x720)\n"
+           "  --capture-every N  every Nth frame (default: about 24 pictures)\n"
+           "  --no-mp4      no video even where ffmpeg exists\n%s",
            prog, about, defaultFrames, extraUsage ? extraUsage : "");
 }
 
@@ -137,6 +146,8 @@ static inline SampleOptions sample_parse_extra(int argc, char** argv, const char
     o.every = 1;
     o.dt = 1.0f / 60.0f;
     o.backend = SW_BACKEND_AUTO;
+    o.scene = argc > 0 && strrchr(argv[0], '/') ? strrchr(argv[0], '/') + 1 : (argc > 0 ? argv[0] : "scene");
+    sample_capture_defaults(&o.capture);
     for (i = 1; i < argc; ++i) {
         const char* a = argv[i];
         if (strcmp(a, "--frames") == 0) {
@@ -176,6 +187,8 @@ static inline SampleOptions sample_parse_extra(int argc, char** argv, const char
         } else if (strcmp(a, "--help") == 0 || strcmp(a, "-h") == 0) {
             sample_usage(argv[0], about, defaultFrames, extraUsage);
             exit(0);
+        } else if (sample_capture_option(&o.capture, argc, argv, &i)) {
+            /* a capture option */
         } else if (extra && extra(argc, argv, &i, user)) {
             /* the scene's own option */
         } else {
@@ -455,17 +468,21 @@ static inline int sample_print_summary(swWorldId w, int frames, double totalMs, 
 typedef void (*SampleMeasureFn)(swWorldId w, void* user, char* buf, size_t size);
 typedef void (*SampleBeforeFn)(swWorldId w, void* user, int frame);
 
-static inline int sample_run(swWorldId w, const SampleOptions* o, const char* extraColumns, SampleMeasureFn measure,
+static inline int sample_run(swWorldId w, SampleOptions* o, const char* extraColumns, SampleMeasureFn measure,
                              SampleBeforeFn before, void* user)
 {
     double total = 0.0, worst = 0.0;
-    int frame, healthy = 1;
+    int frame, healthy = 1, status;
     char extra[256];
     swStats s = sample_stats(w);
+    SampleCapture* cap = &o->capture;
+    const int capturing = cap->dir != NULL;
+    if (!sample_capture_start(cap, o->frames)) return 1;
     sample_print_columns(extraColumns);
     extra[0] = '\0';
     if (measure) measure(w, user, extra, sizeof extra);
     sample_print_frame(0, &s, 0.0, extra);
+    healthy = sample_capture_frame(cap, w, 0, o->frames, sample_now_ms);
     for (frame = 1; frame <= o->frames && healthy; ++frame) {
         double t0, ms;
         if (before) before(w, user, frame);
@@ -476,13 +493,18 @@ static inline int sample_run(swWorldId w, const SampleOptions* o, const char* ex
         if (ms > worst) worst = ms;
         s = sample_stats(w);
         healthy = sample_healthy(&s);
-        if (frame % o->every == 0 || frame == o->frames || !healthy) {
+        if (healthy) healthy = sample_capture_frame(cap, w, frame, o->frames, sample_now_ms);
+        if (capturing) sample_progress(frame, o->frames, total / frame);
+        /* While capturing, the progress bar stands in for the frame lines; the last one still prints. */
+        if ((!capturing && frame % o->every == 0) || frame == o->frames || !healthy) {
             extra[0] = '\0';
             if (measure) measure(w, user, extra, sizeof extra);
             sample_print_frame(frame, &s, ms, extra);
         }
     }
-    return sample_print_summary(w, frame - 1, total, worst, healthy);
+    status = sample_print_summary(w, frame - 1, total, worst, healthy);
+    sample_capture_finish(cap, o->scene, frame - 1, total);
+    return status;
 }
 
 #endif /* SANDWATER_SAMPLE_COMMON_H */

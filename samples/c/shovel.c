@@ -52,7 +52,7 @@ static void measure(swWorldId w, void* user, char* buf, size_t size)
 
 int main(int argc, char** argv)
 {
-    const SampleOptions o = sample_parse(argc, argv, "Fig. 8: a kinematic shovel pushes through sand", 180);
+    SampleOptions o = sample_parse(argc, argv, "Fig. 8: a kinematic shovel pushes through sand", 180);
     const int nx = o.full ? 80 : 40, ny = 5, nz = o.full ? 80 : 20;
     Scene sc;
     swWorldDef def;

@@ -38,7 +38,7 @@ static void measure(swWorldId w, void* user, char* buf, size_t size)
 
 int main(int argc, char** argv)
 {
-    const SampleOptions o = sample_parse(argc, argv,
+    SampleOptions o = sample_parse(argc, argv,
         "Fig. 7: columns dropped dry, wet and overwet make three different piles", 180);
     const int side = o.full ? 20 : 10, layers = o.full ? 80 : 23;
     const float s = 0.021f;

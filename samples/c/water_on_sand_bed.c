@@ -23,7 +23,7 @@ static void measure(swWorldId w, void* user, char* buf, size_t size)
 
 int main(int argc, char** argv)
 {
-    const SampleOptions o = sample_parse(argc, argv, "Fig. 9: a block of water breaks over a sand bed", 120);
+    SampleOptions o = sample_parse(argc, argv, "Fig. 9: a block of water breaks over a sand bed", 120);
     /* bed in grains (x, y, z); water block in fluid spacings (x, y), across the whole width */
     const int bx = o.full ? 100 : 40, by = o.full ? 8 : 4, bz = o.full ? 80 : 15;
     const int wx = o.full ? 15 : 10, wy = o.full ? 14 : 15;

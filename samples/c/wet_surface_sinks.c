@@ -30,7 +30,7 @@ static void measure(swWorldId w, void* user, char* buf, size_t size)
 
 int main(int argc, char** argv)
 {
-    const SampleOptions o = sample_parse(argc, argv,
+    SampleOptions o = sample_parse(argc, argv,
         "Fig. 5: a little water on a flat sand bed; the wetted surface sinks", 180);
     const int bed = o.full ? 60 : 30, layers = o.full ? 8 : 6, water = o.full ? 20 : 10;
     const float size = 0.02f * (float)bed;
