@@ -4,7 +4,7 @@ VENV ?= build/venv
 PY := $(VENV)/bin/python
 JOBS ?= $(shell nproc)
 
-.PHONY: all deps build run test test-c test-python bench clean
+.PHONY: all deps build run test test-c test-long test-python bench clean
 
 all: build
 
@@ -18,12 +18,26 @@ build: deps
 run: build
 	./build/release/samples/faucet_on_sand $(ARGS)
 
+# Every suite runs on each backend (cpu, gl). Where the machine has Mesa's EGL and llvmpipe (which
+# install-deps provides) the gl runs are required: SANDWATER_GL_REQUIRED=1 makes a gl test that
+# cannot get a gl world fail instead of skip. Elsewhere they skip with the library's reason and the
+# cpu runs decide. Either way can be forced: make test SANDWATER_GL_REQUIRED=0 (or 1); and
+# SANDWATER_TEST_BACKENDS=cpu leaves gl out (ctest -LE gl does the same for the C tests).
+GL_REQUIRED = $${SANDWATER_GL_REQUIRED:-$$(bash .ci/gl-expected)}
+
+# The gl variants of the five longest physics scenes carry the label `long` (minutes each on
+# llvmpipe): `make test` leaves them out, `make test-long` runs just them.
 test-c: build
-	ctest --preset release -j $(JOBS)
+	@echo "test-c: SANDWATER_GL_REQUIRED=$(GL_REQUIRED)"
+	SANDWATER_GL_REQUIRED=$(GL_REQUIRED) ctest --preset release -j $(JOBS) -LE long
+
+test-long: build
+	SANDWATER_GL_REQUIRED=$(GL_REQUIRED) ctest --preset release -j $(JOBS) -L long
 
 test-python: deps
 	$(PY) -m pip install -q --disable-pip-version-check --no-build-isolation .
-	$(PY) -m pytest -q tests/python
+	@echo "test-python: SANDWATER_GL_REQUIRED=$(GL_REQUIRED)"
+	SANDWATER_GL_REQUIRED=$(GL_REQUIRED) $(PY) -m pytest -q tests/python
 
 test: test-c test-python
 
