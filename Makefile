@@ -4,7 +4,7 @@ VENV ?= build/venv
 PY := $(VENV)/bin/python
 JOBS ?= $(shell nproc)
 
-.PHONY: all deps build run test test-c test-long test-python bench clean
+.PHONY: all deps build run capture test test-c test-long test-python bench clean
 
 all: build
 
@@ -15,8 +15,14 @@ build: deps
 	cmake --preset release
 	cmake --build --preset release -j $(JOBS)
 
+# The main job writes its pictures to build/captures/faucet_on_sand (and an MP4 where ffmpeg is).
 run: build
-	./build/release/samples/faucet_on_sand $(ARGS)
+	./build/release/samples/faucet_on_sand --capture build/captures/faucet_on_sand $(ARGS)
+
+# Any scene's pictures: make capture SCENE=fig7 ARGS="--frames 300"
+SCENE ?= fig6
+capture: build
+	samples/capture $(SCENE) $(ARGS)
 
 # Every suite runs on each backend (cpu, gl). Where the machine has Mesa's EGL and llvmpipe (which
 # install-deps provides) the gl runs are required: SANDWATER_GL_REQUIRED=1 makes a gl test that
