@@ -14,6 +14,7 @@
 #include <sandwater/sandwater.h>
 
 #include <errno.h>
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -25,7 +26,7 @@ typedef struct SampleCapture {
     uint32_t width, height;
     int every;         /* 0: chosen from the frame count */
     int mp4;           /* 1 unless --no-mp4 */
-    int autoCamera;    /* 1 unless the scene set a camera */
+    int autoCamera;    /* 1: framed on the particles at the first picture; a scene may set camera and 0 */
     swCamera camera;
     /* filled while running */
     int written;
@@ -73,6 +74,15 @@ static inline int sample_capture_option(SampleCapture* c, int argc, char** argv,
         return 1;
     }
     return 0;
+}
+
+static inline swVec3 sample_capture_vec3(float x, float y, float z)
+{
+    swVec3 v;
+    v.x = x;
+    v.y = y;
+    v.z = z;
+    return v;
 }
 
 /* ---------------------------------------------------------------- PNG */
@@ -137,10 +147,23 @@ done:
 
 static inline int sample_capture_start(SampleCapture* c, int frames)
 {
+    char path[4096];
+    size_t k, len;
     if (!c->dir) return 1;
-    if (mkdir(c->dir, 0777) != 0 && errno != EEXIST) {
-        fprintf(stderr, "error: cannot create the capture folder %s: %s\n", c->dir, strerror(errno));
+    len = strlen(c->dir);
+    if (len == 0 || len >= sizeof path) {
+        fprintf(stderr, "error: the capture folder name is empty or too long\n");
         return 0;
+    }
+    memcpy(path, c->dir, len + 1);
+    for (k = 1; k <= len; ++k) { /* every parent first, as mkdir -p */
+        if (path[k] != '/' && path[k] != '\0') continue;
+        path[k] = '\0';
+        if (mkdir(path, 0777) != 0 && errno != EEXIST) {
+            fprintf(stderr, "error: cannot create the capture folder %s: %s\n", path, strerror(errno));
+            return 0;
+        }
+        path[k] = k < len ? '/' : '\0';
     }
     if (c->every == 0) c->every = frames > 24 ? (frames + 23) / 24 : 1;
     c->pixels = (uint8_t*)malloc((size_t)c->width * c->height * 4);
@@ -149,6 +172,46 @@ static inline int sample_capture_start(SampleCapture* c, int frames)
         return 0;
     }
     return 1;
+}
+
+/* A camera that frames the particles as they are now (not the whole domain, which is mostly empty
+ * air in these scenes): the box around the particles, at least half as tall as it is wide so that
+ * a stream poured from above shows, seen from the front and above with a 40 degree field of view. */
+static inline swCamera sample_content_camera(swWorldId w, float aspect)
+{
+    swCamera cam;
+    swBufferView v;
+    float lo[3] = {1e30f, 1e30f, 1e30f}, hi[3] = {-1e30f, -1e30f, -1e30f}, centre[3], radius = 0.0f, dist;
+    const float dir[3] = {0.0f, 0.5f, 0.866f}; /* 30 degrees above the horizon, from +z */
+    uint32_t i;
+    int a;
+    if (swWorld_GetAutoCamera(w, aspect, &cam) != SW_OK) return cam;
+    if (swWorld_MapBuffer(w, SW_BUFFER_POSITIONS, &v) != SW_OK) return cam;
+    for (i = 0; i < v.count; ++i) {
+        const float* x = (const float*)((const char*)v.data + (size_t)i * v.stride);
+        for (a = 0; a < 3; ++a) {
+            if (x[a] < lo[a]) lo[a] = x[a];
+            if (x[a] > hi[a]) hi[a] = x[a];
+        }
+    }
+    swWorld_UnmapBuffer(w, SW_BUFFER_POSITIONS);
+    if (v.count == 0) return cam;
+    {
+        const float wide = hi[0] - lo[0] > hi[2] - lo[2] ? hi[0] - lo[0] : hi[2] - lo[2];
+        if (hi[1] - lo[1] < 0.5f * wide) hi[1] = lo[1] + 0.5f * wide;
+    }
+    for (a = 0; a < 3; ++a) {
+        centre[a] = 0.5f * (lo[a] + hi[a]);
+        radius += 0.25f * (hi[a] - lo[a]) * (hi[a] - lo[a]);
+    }
+    radius = sqrtf(radius) + 0.02f;
+    /* far enough that the bounding sphere fits the narrower of the two fields of view */
+    dist = radius / sinf(0.5f * 40.0f * 3.14159265f / 180.0f) / (aspect < 1.0f ? aspect : 1.0f) * 0.85f;
+    cam.target = sample_capture_vec3(centre[0], centre[1] - 0.1f * radius, centre[2]);
+    cam.eye = sample_capture_vec3(centre[0] + dir[0] * dist, centre[1] + dir[1] * dist, centre[2] + dir[2] * dist);
+    cam.up = sample_capture_vec3(0.0f, 1.0f, 0.0f);
+    cam.fovYDegrees = 40.0f;
+    return cam;
 }
 
 /* Renders and writes the frame if it is one to capture. Returns 0 (and says why) on failure. */
@@ -160,10 +223,12 @@ static inline int sample_capture_frame(SampleCapture* c, swWorldId w, int frame,
     swResult r;
     if (!c->dir || (frame % c->every != 0 && frame != lastFrame)) return 1;
     def = swDefaultRenderDef();
-    if (!c->autoCamera) {
-        def.autoCamera = 0;
-        def.camera = c->camera;
+    if (c->autoCamera) { /* framed on the first picture and kept, so the video does not jitter */
+        c->camera = sample_content_camera(w, (float)c->width / (float)c->height);
+        c->autoCamera = 0;
     }
+    def.autoCamera = 0;
+    def.camera = c->camera;
     t0 = now();
     r = swWorld_RenderImage(w, &def, c->width, c->height, c->pixels);
     c->renderMs += now() - t0;
