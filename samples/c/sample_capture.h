@@ -1,6 +1,7 @@
 /* Headless captures for the C sample scenes: frames rendered by the library (swWorld_RenderImage,
  * through its own EGL context) written as PNG files, an MP4 made from them where ffmpeg is on the
  * PATH, and a progress bar while it runs. Header only; C99 with POSIX, and zlib for the PNGs.
+ * Included by sample_common.h (it uses sample_vec3 from there).
  *
  * Options (parsed by sample_parse_extra in sample_common.h):
  *   --capture DIR      write frames to DIR/frame_NNNN.png (DIR is created)
@@ -74,15 +75,6 @@ static inline int sample_capture_option(SampleCapture* c, int argc, char** argv,
         return 1;
     }
     return 0;
-}
-
-static inline swVec3 sample_capture_vec3(float x, float y, float z)
-{
-    swVec3 v;
-    v.x = x;
-    v.y = y;
-    v.z = z;
-    return v;
 }
 
 /* ---------------------------------------------------------------- PNG */
@@ -207,9 +199,9 @@ static inline swCamera sample_content_camera(swWorldId w, float aspect)
     radius = sqrtf(radius) + 0.02f;
     /* far enough that the bounding sphere fits the narrower of the two fields of view */
     dist = radius / sinf(0.5f * 40.0f * 3.14159265f / 180.0f) / (aspect < 1.0f ? aspect : 1.0f) * 0.85f;
-    cam.target = sample_capture_vec3(centre[0], centre[1] - 0.1f * radius, centre[2]);
-    cam.eye = sample_capture_vec3(centre[0] + dir[0] * dist, centre[1] + dir[1] * dist, centre[2] + dir[2] * dist);
-    cam.up = sample_capture_vec3(0.0f, 1.0f, 0.0f);
+    cam.target = sample_vec3(centre[0], centre[1] - 0.1f * radius, centre[2]);
+    cam.eye = sample_vec3(centre[0] + dir[0] * dist, centre[1] + dir[1] * dist, centre[2] + dir[2] * dist);
+    cam.up = sample_vec3(0.0f, 1.0f, 0.0f);
     cam.fovYDegrees = 40.0f;
     return cam;
 }

@@ -30,6 +30,15 @@
 #include <string.h>
 #include <time.h>
 
+static inline swVec3 sample_vec3(float x, float y, float z)
+{
+    swVec3 v;
+    v.x = x;
+    v.y = y;
+    v.z = z;
+    return v;
+}
+
 #include "sample_capture.h"
 
 typedef struct SampleOptions {
@@ -47,15 +56,6 @@ typedef struct SampleOptions {
 
 /* Takes a scene's own option argv[*i] (and its value, advancing *i); returns 0 if it is not one. */
 typedef int (*SampleOptionFn)(int argc, char** argv, int* i, void* user);
-
-static inline swVec3 sample_vec3(float x, float y, float z)
-{
-    swVec3 v;
-    v.x = x;
-    v.y = y;
-    v.z = z;
-    return v;
-}
 
 static inline double sample_now_ms(void)
 {
