@@ -5,7 +5,12 @@ add_library(sandwater SHARED
   core/thread_pool.cpp
   backends/cpu/cpu_backend.cpp
   backends/backend_factory.cpp
-  ${PROJECT_SOURCE_DIR}/capi/src/sandwater_capi.cpp)
+  unity/unity_entry.cpp
+  unity/unity_plugin.cpp
+  unity/unity_draw.cpp
+  ${PROJECT_SOURCE_DIR}/capi/src/sandwater_capi.cpp
+  ${PROJECT_SOURCE_DIR}/capi/src/sandwater_unity_capi.cpp
+  ${PROJECT_SOURCE_DIR}/capi/src/struct_layout.cpp)
 add_library(sandwater::sandwater ALIAS sandwater)
 target_include_directories(sandwater
   PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/capi/include> $<INSTALL_INTERFACE:include>
@@ -18,7 +23,7 @@ set_target_properties(sandwater PROPERTIES
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   target_compile_options(sandwater PRIVATE -Wall -Wextra -O3)
   if(NOT APPLE)
-    # Only the API's sw* symbols leave the library.
+    # Only the API's sw* symbols and the Unity plugin's four entry points leave the library.
     target_link_options(sandwater PRIVATE
       "-Wl,--version-script=${PROJECT_SOURCE_DIR}/capi/sandwater.map" "-Wl,--no-undefined")
     set_property(TARGET sandwater APPEND PROPERTY LINK_DEPENDS ${PROJECT_SOURCE_DIR}/capi/sandwater.map)

@@ -2,6 +2,7 @@
 // anything reaches the core. A call that fails here has changed nothing.
 #include <sandwater/sandwater.h>
 
+#include "capi_internal.h"
 #include "core/params.h"
 #include "core/world.h"
 
@@ -16,10 +17,10 @@
 #include <vector>
 
 namespace {
-
-using sw::World;
-
 thread_local std::string t_lastError;
+}  // namespace
+
+namespace sw::capi {
 
 swResult fail(swResult code, const char* fmt, ...) {
     char buf[512];
@@ -31,19 +32,13 @@ swResult fail(swResult code, const char* fmt, ...) {
     return code;
 }
 
-// Runs body, turning any exception into an error code so nothing escapes the C ABI.
-template <class Body>
-swResult guarded(const char* fn, Body&& body) {
-    try {
-        return body();
-    } catch (const std::bad_alloc&) {
-        return fail(SW_ERROR_OUT_OF_MEMORY, "%s: out of memory", fn);
-    } catch (const std::exception& e) {
-        return fail(SW_ERROR_INTERNAL, "%s: internal error: %s", fn, e.what());
-    } catch (...) {
-        return fail(SW_ERROR_INTERNAL, "%s: internal error", fn);
-    }
-}
+}  // namespace sw::capi
+
+namespace {
+
+using sw::World;
+using sw::capi::fail;
+using sw::capi::guarded;
 
 // The table of live worlds. Slot index1 = position + 1; the generation grows on every reuse.
 struct WorldRegistry {
@@ -234,6 +229,55 @@ const char* const kPassNames[SW_PASS_COUNT] = {"emit", "build_grid", "density", 
 
 }  // namespace
 
+namespace sw::capi {
+
+swResult validateWorldDef(const swWorldDef* def, swWorldDef& d, const char* fn) {
+    SW_REQUIRE(def, fn);
+    SW_STRUCT_SIZE(def, swWorldDef, fn);
+    d = *def;
+    if (d.backend != SW_BACKEND_AUTO && d.backend != SW_BACKEND_CPU && d.backend != SW_BACKEND_GL)
+        return fail(SW_ERROR_INVALID_ARGUMENT, "%s: backend %d is not a swBackend", fn, int(d.backend));
+    if (d.glContext != SW_GL_CONTEXT_OWN && d.glContext != SW_GL_CONTEXT_CURRENT)
+        return fail(SW_ERROR_INVALID_ARGUMENT, "%s: glContext %d is not a swGLContext", fn, int(d.glContext));
+    if (d.model != SW_MODEL_DEFAULT && d.model != SW_MODEL_PAPER && d.model != SW_MODEL_STATIC)
+        return fail(SW_ERROR_INVALID_ARGUMENT, "%s: model %d is not a swModel", fn, int(d.model));
+    if (d.backend == SW_BACKEND_AUTO) {
+        const char* env = std::getenv("SANDWATER_BACKEND");
+        if (env && *env) {
+            if (std::strcmp(env, "cpu") == 0) d.backend = SW_BACKEND_CPU;
+            else if (std::strcmp(env, "gl") == 0) d.backend = SW_BACKEND_GL;
+            else if (std::strcmp(env, "auto") != 0)
+                return fail(SW_ERROR_INVALID_ARGUMENT, "%s: SANDWATER_BACKEND='%s' is not cpu, gl or auto", fn, env);
+        }
+    }
+    if (!finite(d.particleRadius)) return fail(SW_ERROR_NOT_FINITE, "%s: particleRadius is not finite", fn);
+    if (!(d.particleRadius >= 1e-5f && d.particleRadius <= 10.0f))
+        return fail(SW_ERROR_OUT_OF_RANGE, "%s: particleRadius %g m is outside [1e-5, 10]", fn, double(d.particleRadius));
+    SW_CHECK(checkVec(d.domainMin, fn, "domainMin"));
+    SW_CHECK(checkVec(d.domainMax, fn, "domainMax"));
+    SW_CHECK(checkVec(d.gravity, fn, "gravity"));
+    if (!(d.domainMin.x < d.domainMax.x && d.domainMin.y < d.domainMax.y && d.domainMin.z < d.domainMax.z))
+        return fail(SW_ERROR_INVALID_BOX, "%s: domainMin must be below domainMax on every axis", fn);
+    const float extent[3] = {d.domainMax.x - d.domainMin.x, d.domainMax.y - d.domainMin.y, d.domainMax.z - d.domainMin.z};
+    double cells = 1;
+    for (float e : extent) cells *= std::ceil(double(e) / (2.0 * d.particleRadius));
+    if (cells > double(1u << 27))
+        return fail(SW_ERROR_OUT_OF_RANGE, "%s: the domain holds %.0f grid cells of size 2R; at most %u are allowed "
+                    "(shrink the domain or grow particleRadius)", fn, cells, 1u << 27);
+    if (length(d.gravity) > 1e4f) return fail(SW_ERROR_OUT_OF_RANGE, "%s: |gravity| exceeds 1e4 m/s^2", fn);
+    if (d.maxParticles < 1 || d.maxParticles > (1u << 26))
+        return fail(SW_ERROR_OUT_OF_RANGE, "%s: maxParticles %u is outside [1, %u]", fn, d.maxParticles, 1u << 26);
+    if (d.threadCount > 256) return fail(SW_ERROR_OUT_OF_RANGE, "%s: threadCount %u exceeds 256", fn, d.threadCount);
+    if (d.maxContactsPerGrain < 1 || d.maxContactsPerGrain > 64)
+        return fail(SW_ERROR_OUT_OF_RANGE, "%s: maxContactsPerGrain %u is outside [1, 64]", fn, d.maxContactsPerGrain);
+    std::string message;
+    const swResult pr = sw::validateParams(d.params, d.particleRadius, message);
+    if (pr != SW_OK) return fail(pr, "%s: %s", fn, message.c_str());
+    return SW_OK;
+}
+
+}  // namespace sw::capi
+
 extern "C" {
 
 uint32_t swGetVersion(void) { return SW_VERSION; }
@@ -261,6 +305,7 @@ const char* swResultName(swResult result) {
         case SW_ERROR_OUT_OF_MEMORY: return "SW_ERROR_OUT_OF_MEMORY";
         case SW_ERROR_UNKNOWN_NAME: return "SW_ERROR_UNKNOWN_NAME";
         case SW_ERROR_INTERNAL: return "SW_ERROR_INTERNAL";
+        case SW_ERROR_NOT_READY: return "SW_ERROR_NOT_READY";
         default: return "SW_ERROR_UNKNOWN";
     }
 }
@@ -330,47 +375,9 @@ swResult swCreateWorld(const swWorldDef* def, swWorldId* outWorld) {
     return guarded(fn, [&]() -> swResult {
         SW_REQUIRE(outWorld, fn);
         *outWorld = swWorldId{0, 0};
-        SW_REQUIRE(def, fn);
-        SW_STRUCT_SIZE(def, swWorldDef, fn);
-        swWorldDef d = *def;
-        if (d.backend != SW_BACKEND_AUTO && d.backend != SW_BACKEND_CPU && d.backend != SW_BACKEND_GL)
-            return fail(SW_ERROR_INVALID_ARGUMENT, "%s: backend %d is not a swBackend", fn, int(d.backend));
-        if (d.glContext != SW_GL_CONTEXT_OWN && d.glContext != SW_GL_CONTEXT_CURRENT)
-            return fail(SW_ERROR_INVALID_ARGUMENT, "%s: glContext %d is not a swGLContext", fn, int(d.glContext));
-        if (d.model != SW_MODEL_DEFAULT && d.model != SW_MODEL_PAPER && d.model != SW_MODEL_STATIC)
-            return fail(SW_ERROR_INVALID_ARGUMENT, "%s: model %d is not a swModel", fn, int(d.model));
-        if (d.backend == SW_BACKEND_AUTO) {
-            const char* env = std::getenv("SANDWATER_BACKEND");
-            if (env && *env) {
-                if (std::strcmp(env, "cpu") == 0) d.backend = SW_BACKEND_CPU;
-                else if (std::strcmp(env, "gl") == 0) d.backend = SW_BACKEND_GL;
-                else if (std::strcmp(env, "auto") != 0)
-                    return fail(SW_ERROR_INVALID_ARGUMENT, "%s: SANDWATER_BACKEND='%s' is not cpu, gl or auto", fn, env);
-            }
-        }
-        if (!finite(d.particleRadius)) return fail(SW_ERROR_NOT_FINITE, "%s: particleRadius is not finite", fn);
-        if (!(d.particleRadius >= 1e-5f && d.particleRadius <= 10.0f))
-            return fail(SW_ERROR_OUT_OF_RANGE, "%s: particleRadius %g m is outside [1e-5, 10]", fn, double(d.particleRadius));
-        SW_CHECK(checkVec(d.domainMin, fn, "domainMin"));
-        SW_CHECK(checkVec(d.domainMax, fn, "domainMax"));
-        SW_CHECK(checkVec(d.gravity, fn, "gravity"));
-        if (!(d.domainMin.x < d.domainMax.x && d.domainMin.y < d.domainMax.y && d.domainMin.z < d.domainMax.z))
-            return fail(SW_ERROR_INVALID_BOX, "%s: domainMin must be below domainMax on every axis", fn);
-        const float extent[3] = {d.domainMax.x - d.domainMin.x, d.domainMax.y - d.domainMin.y, d.domainMax.z - d.domainMin.z};
-        double cells = 1;
-        for (float e : extent) cells *= std::ceil(double(e) / (2.0 * d.particleRadius));
-        if (cells > double(1u << 27))
-            return fail(SW_ERROR_OUT_OF_RANGE, "%s: the domain holds %.0f grid cells of size 2R; at most %u are allowed "
-                        "(shrink the domain or grow particleRadius)", fn, cells, 1u << 27);
-        if (length(d.gravity) > 1e4f) return fail(SW_ERROR_OUT_OF_RANGE, "%s: |gravity| exceeds 1e4 m/s^2", fn);
-        if (d.maxParticles < 1 || d.maxParticles > (1u << 26))
-            return fail(SW_ERROR_OUT_OF_RANGE, "%s: maxParticles %u is outside [1, %u]", fn, d.maxParticles, 1u << 26);
-        if (d.threadCount > 256) return fail(SW_ERROR_OUT_OF_RANGE, "%s: threadCount %u exceeds 256", fn, d.threadCount);
-        if (d.maxContactsPerGrain < 1 || d.maxContactsPerGrain > 64)
-            return fail(SW_ERROR_OUT_OF_RANGE, "%s: maxContactsPerGrain %u is outside [1, 64]", fn, d.maxContactsPerGrain);
+        swWorldDef d;
+        SW_CHECK(sw::capi::validateWorldDef(def, d, fn));
         std::string message;
-        const swResult pr = sw::validateParams(d.params, d.particleRadius, message);
-        if (pr != SW_OK) return fail(pr, "%s: %s", fn, message.c_str());
         swResult code = SW_OK;
         std::unique_ptr<World> world = World::create(d, code, message);
         if (!world) return fail(code, "%s: %s", fn, message.c_str());

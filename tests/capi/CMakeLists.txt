@@ -37,6 +37,8 @@ if(UNIX AND NOT APPLE)
     add_test(NAME capi_exported_symbols
              COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/check_exports.py
                      --header ${PROJECT_SOURCE_DIR}/capi/include/sandwater/sandwater.h
+                     --header ${PROJECT_SOURCE_DIR}/capi/include/sandwater/sandwater_unity.h
+                     --unity-abi ${PROJECT_SOURCE_DIR}/plugin/unity/unity_abi.h
                      --library $<TARGET_FILE:sandwater>
                      --nm ${CMAKE_NM})
     set_tests_properties(capi_exported_symbols PROPERTIES TIMEOUT 30)

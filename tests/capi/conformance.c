@@ -8,6 +8,7 @@
  * Ends with a line "N passed, N failed"; exit status 0 only when nothing failed.
  */
 #include <sandwater/sandwater.h>
+#include <sandwater/sandwater_unity.h>
 
 #include <float.h>
 #include <math.h>
@@ -427,7 +428,7 @@ static void test_result_names(void)
         SW_OK, SW_ERROR_NULL_POINTER, SW_ERROR_INVALID_ARGUMENT, SW_ERROR_NOT_FINITE, SW_ERROR_OUT_OF_RANGE,
         SW_ERROR_INVALID_BOX, SW_ERROR_STALE_ID, SW_ERROR_CAPACITY, SW_ERROR_ALREADY_MAPPED,
         SW_ERROR_NOT_MAPPED, SW_ERROR_BUFFER_MAPPED, SW_ERROR_BACKEND_UNAVAILABLE, SW_ERROR_OUT_OF_MEMORY,
-        SW_ERROR_UNKNOWN_NAME, SW_ERROR_INTERNAL,
+        SW_ERROR_UNKNOWN_NAME, SW_ERROR_INTERNAL, SW_ERROR_NOT_READY,
     };
     int i, j;
     const int n = (int)(sizeof codes / sizeof codes[0]);
@@ -1840,6 +1841,114 @@ static void test_thread_errors(void) {}
 
 /* ---------------------------------------------------------------- main */
 
+/* ---------------------------------------------------------------- struct layouts */
+
+typedef struct LayoutField {
+    const char* structName;
+    const char* fieldName;
+    size_t offset;
+} LayoutField;
+
+/* What this compiler makes of the header, against what the library was compiled with. */
+#define LAYOUT_FIELD(S, f) { #S, #f, offsetof(S, f) }
+static const LayoutField kLayoutFields[] = {
+    LAYOUT_FIELD(swVec3, z), LAYOUT_FIELD(swQuat, w), LAYOUT_FIELD(swEmitterId, world),
+    LAYOUT_FIELD(swModelParams, k_s), LAYOUT_FIELD(swModelParams, lubrication), LAYOUT_FIELD(swWorldDef, seed),
+    LAYOUT_FIELD(swWorldDef, params), LAYOUT_FIELD(swWorldDef, glGetProcAddress), LAYOUT_FIELD(swWorldInfo, gridCells),
+    LAYOUT_FIELD(swWorldInfo, bytesAllocated), LAYOUT_FIELD(swWorldInfo, renderer), LAYOUT_FIELD(swBoxDef, wetness),
+    LAYOUT_FIELD(swParticlesDef, positions), LAYOUT_FIELD(swParticlesDef, wetness), LAYOUT_FIELD(swFaucetDef, enabled),
+    LAYOUT_FIELD(swColliderDef, angularVelocity), LAYOUT_FIELD(swBufferView, stride), LAYOUT_FIELD(swGLBufferView, stride),
+    LAYOUT_FIELD(swStats, waterTotal), LAYOUT_FIELD(swStats, substepsTotal), LAYOUT_FIELD(swStats, passMs),
+    LAYOUT_FIELD(swStats, renderer), LAYOUT_FIELD(swParamInfo, maxValue), LAYOUT_FIELD(swUnityDrawData, camera),
+    LAYOUT_FIELD(swUnityDrawData, height), LAYOUT_FIELD(swUnityStepData, substeps),
+    LAYOUT_FIELD(swUnityWorldStatus, reason), LAYOUT_FIELD(swUnityPluginInfo, lastEventError),
+};
+
+static void test_struct_layouts(void)
+{
+    static const struct { const char* name; size_t size; } sizes[] = {
+        {"swVec3", sizeof(swVec3)}, {"swQuat", sizeof(swQuat)}, {"swWorldId", sizeof(swWorldId)},
+        {"swEmitterId", sizeof(swEmitterId)}, {"swColliderId", sizeof(swColliderId)},
+        {"swModelParams", sizeof(swModelParams)}, {"swParamInfo", sizeof(swParamInfo)},
+        {"swWorldDef", sizeof(swWorldDef)}, {"swWorldInfo", sizeof(swWorldInfo)}, {"swBoxDef", sizeof(swBoxDef)},
+        {"swParticlesDef", sizeof(swParticlesDef)}, {"swFaucetDef", sizeof(swFaucetDef)},
+        {"swColliderDef", sizeof(swColliderDef)}, {"swBufferView", sizeof(swBufferView)},
+        {"swGLBufferView", sizeof(swGLBufferView)}, {"swStats", sizeof(swStats)},
+        {"swUnityWorldId", sizeof(swUnityWorldId)}, {"swUnityStepData", sizeof(swUnityStepData)},
+        {"swUnityCamera", sizeof(swUnityCamera)}, {"swUnityDrawData", sizeof(swUnityDrawData)},
+        {"swUnityWorldStatus", sizeof(swUnityWorldStatus)}, {"swUnityPluginInfo", sizeof(swUnityPluginInfo)},
+    };
+    const int nSizes = (int)(sizeof sizes / sizeof sizes[0]);
+    const int nFields = (int)(sizeof kLayoutFields / sizeof kLayoutFields[0]);
+    uint32_t size = 0, offset = 0, count = 0, i, f;
+    int k;
+    for (k = 0; k < nSizes; ++k) {
+        size = 0;
+        CHECK_OK(swGetStructLayout(sizes[k].name, &size));
+        CHECKF(size == sizes[k].size, "swGetStructLayout(%s) = %u, sizeof here = %u", sizes[k].name, size,
+               (unsigned)sizes[k].size);
+    }
+    for (k = 0; k < nFields; ++k) {
+        offset = 0xFFFFFFFFu;
+        CHECK_OK(swGetFieldOffset(kLayoutFields[k].structName, kLayoutFields[k].fieldName, &offset));
+        CHECKF(offset == kLayoutFields[k].offset, "swGetFieldOffset(%s, %s) = %u, offsetof here = %u",
+               kLayoutFields[k].structName, kLayoutFields[k].fieldName, offset, (unsigned)kLayoutFields[k].offset);
+    }
+    /* Every listed struct has a size and fields whose offsets lie inside it, in increasing order. */
+    for (i = 0; swGetStructName(i) != NULL; ++i) {
+        const char* name = swGetStructName(i);
+        uint32_t last = 0;
+        CHECK_OK(swGetStructLayout(name, &size));
+        for (f = 0; swGetFieldName(name, f) != NULL; ++f) {
+            CHECK_OK(swGetFieldOffset(name, swGetFieldName(name, f), &offset));
+            CHECKF(offset < size && (f == 0 ? offset == 0 : offset > last), "%s.%s at %u (size %u, previous %u)",
+                   name, swGetFieldName(name, f), offset, size, last);
+            last = offset;
+        }
+        CHECKF(f > 0, "%s lists no fields", name);
+        ++count;
+    }
+    CHECKF(count == (uint32_t)nSizes, "swGetStructName lists %u structs, this test knows %d", count, nSizes);
+    CHECK(swGetFieldName("swVec3", 0) != NULL && strcmp(swGetFieldName("swVec3", 0), "x") == 0);
+    CHECK(swGetFieldName("swVec3", 2) != NULL && strcmp(swGetFieldName("swVec3", 2), "z") == 0);
+    CHECK(swGetFieldName("swVec3", 3) == NULL);
+    CHECK(swGetFieldName("swNoSuchStruct", 0) == NULL);
+    CHECK(swGetFieldName(NULL, 0) == NULL);
+    CHECK(swGetStructName(0xFFFFFFFFu) == NULL);
+
+    /* Errors: nothing written, a message given. */
+    size = 1234;
+    EXPECT_ERR(SW_ERROR_UNKNOWN_NAME, swGetStructLayout("swNoSuchStruct", &size));
+    CHECK(size == 1234);
+    EXPECT_ERR(SW_ERROR_NULL_POINTER, swGetStructLayout(NULL, &size));
+    EXPECT_ERR(SW_ERROR_NULL_POINTER, swGetStructLayout("swVec3", NULL));
+    offset = 1234;
+    EXPECT_ERR(SW_ERROR_UNKNOWN_NAME, swGetFieldOffset("swVec3", "w", &offset));
+    EXPECT_ERR(SW_ERROR_UNKNOWN_NAME, swGetFieldOffset("swNoSuchStruct", "x", &offset));
+    CHECK(offset == 1234);
+    EXPECT_ERR(SW_ERROR_NULL_POINTER, swGetFieldOffset(NULL, "x", &offset));
+    EXPECT_ERR(SW_ERROR_NULL_POINTER, swGetFieldOffset("swVec3", NULL, &offset));
+    EXPECT_ERR(SW_ERROR_NULL_POINTER, swGetFieldOffset("swVec3", "x", NULL));
+}
+
+/* Without a Unity host nothing loaded the plugin: every swUnity_* call says so and writes nothing. */
+static void test_unity_without_plugin(void)
+{
+    swWorldDef def = swDefaultWorldDef();
+    swUnityWorldId id = {7, 7};
+    swUnityWorldId some = {1, 1};
+    swUnityPluginInfo info;
+    swBoxDef b = swDefaultBoxDef();
+    EXPECT_ERR(SW_ERROR_BACKEND_UNAVAILABLE, swUnity_GetPluginInfo(&info));
+    EXPECT_ERR(SW_ERROR_BACKEND_UNAVAILABLE, swUnity_CreateWorld(&def, &id));
+    CHECKF(strstr(swGetLastError(), "UnityPluginLoad") != NULL, "message: %s", swGetLastError());
+    CHECK(id.index1 == 0 && id.generation == 0);
+    EXPECT_ERR(SW_ERROR_BACKEND_UNAVAILABLE, swUnity_AddSandBox(some, &b));
+    EXPECT_ERR(SW_ERROR_BACKEND_UNAVAILABLE, swUnity_DestroyWorld(some));
+    EXPECT_ERR(SW_ERROR_NULL_POINTER, swUnity_GetPluginInfo(NULL));
+    CHECK(swUnity_IsValid(some) == 0);
+}
+
 int main(void)
 {
     Scene s;
@@ -1849,6 +1958,8 @@ int main(void)
     test_result_names();
     test_pass_names();
     test_param_table();
+    test_struct_layouts();
+    test_unity_without_plugin();
     test_defaults();
     test_world_round_trip();
     test_create_errors();

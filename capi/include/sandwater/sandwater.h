@@ -75,6 +75,7 @@ typedef enum swResult {
     SW_ERROR_OUT_OF_MEMORY = -12,      /**< an allocation failed */
     SW_ERROR_UNKNOWN_NAME = -13,       /**< no parameter (or other named item) has that name */
     SW_ERROR_INTERNAL = -14,           /**< a bug in sandwater; please report it */
+    SW_ERROR_NOT_READY = -15,          /**< not ready yet: e.g. a hosted world the render thread has not created */
     SW_RESULT_FORCE_I32 = 0x7FFFFFFF
 } swResult;
 
@@ -452,6 +453,24 @@ typedef struct swStats {
 
 SW_API swResult swWorld_GetStats(swWorldId world, swStats* outStats);
 SW_API swResult swWorld_ClearFlags(swWorldId world);
+
+/* ---------------------------------------------------------------- struct layouts */
+/* The size and field offsets of every public struct as this library was compiled, by name, so that
+ * a binding (C#, Python ctypes, ...) can check its own declarations against the native ones.
+ * Struct names are the C names ("swWorldDef"); field names are the C field names ("domainMin");
+ * an array field ("passMs") is one field. The public structs of sandwater_unity.h are listed too. */
+
+/** Size in bytes of the public struct `structName`. Unknown name: SW_ERROR_UNKNOWN_NAME.
+ *  \threadsafety Any thread. */
+SW_API swResult swGetStructLayout(const char* structName, uint32_t* outSize);
+/** Offset in bytes of `fieldName` within `structName`. Unknown struct or field: SW_ERROR_UNKNOWN_NAME.
+ *  \threadsafety Any thread. */
+SW_API swResult swGetFieldOffset(const char* structName, const char* fieldName, uint32_t* outOffset);
+/** The name of public struct `index` (0, 1, ...), NULL past the last. Static storage. */
+SW_API const char* swGetStructName(uint32_t index);
+/** The name of field `index` (in declaration order) of `structName`, NULL past the last or for an
+ *  unknown or NULL struct name. Static storage. */
+SW_API const char* swGetFieldName(const char* structName, uint32_t index);
 
 #ifdef __cplusplus
 }
