@@ -6,6 +6,7 @@
 #include "core/params.h"
 #include "core/world.h"
 
+#include <atomic>
 #include <cmath>
 #include <cstdarg>
 #include <cstdio>
@@ -79,10 +80,34 @@ struct WorldRegistry {
     }
 };
 
+// A constant-initialised pointer, usable at any time, even during static teardown. The table is
+// kept while any world lives (worlds may outlive static teardown); an empty one is freed when the
+// library is unloaded or the process exits, so a host that loads and unloads the library (an
+// engine's plugin reload, tests/unity) leaks nothing. A call after that makes a new table.
+std::atomic<WorldRegistry*> g_registry{nullptr};
+
 WorldRegistry& registry() {
-    static WorldRegistry* r = new WorldRegistry();  // never destroyed: worlds may outlive static teardown
+    WorldRegistry* r = g_registry.load(std::memory_order_acquire);
+    if (r) return *r;
+    WorldRegistry* fresh = new WorldRegistry();
+    if (g_registry.compare_exchange_strong(r, fresh, std::memory_order_acq_rel)) return *fresh;
+    delete fresh;
     return *r;
 }
+
+struct RegistryTeardown {
+    ~RegistryTeardown() {
+        WorldRegistry* r = g_registry.load(std::memory_order_acquire);
+        if (!r) return;
+        {
+            std::lock_guard<std::mutex> lock(r->mutex);
+            for (const WorldRegistry::Slot& s : r->slots)
+                if (s.world) return;  // a live world keeps the table
+        }
+        g_registry.store(nullptr, std::memory_order_release);
+        delete r;
+    }
+} g_registryTeardown;
 
 bool finite(float v) { return std::isfinite(v); }
 bool finite(const swVec3& v) { return finite(v.x) && finite(v.y) && finite(v.z); }
