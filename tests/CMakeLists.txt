@@ -1,9 +1,10 @@
 # Each folder holds one kind of test: C API conformance (in C and C++), physics (GoogleTest),
-# the gl backend's building blocks (GoogleTest, where GL is found), and installing for a find_package
-# consumer.
+# the gl backend's building blocks (GoogleTest, where GL is found), the Unity plugin under a stand-in
+# host (where GL is found) and its C# bindings under Mono, and installing for a find_package consumer.
 add_subdirectory(capi)
 add_subdirectory(physics)
 if(SANDWATER_HAVE_GL)
   add_subdirectory(gl)
+  add_subdirectory(unity)
 endif()
 add_subdirectory(install)

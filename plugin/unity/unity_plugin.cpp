@@ -368,6 +368,14 @@ void UnityPlugin::createWorldNow(HostedWorld& h) {
 bool UnityPlugin::runCommand(HostedWorld& h, const Command& c) {
     using K = Command::Kind;
     swResult r = SW_OK;
+    auto missing = [&](const char* what) {
+        std::lock_guard<std::mutex> lock(h.mutex);
+        h.status.lastError = SW_ERROR_STALE_ID;
+        std::snprintf(h.status.lastErrorMessage, sizeof h.status.lastErrorMessage,
+                      "%s %u of this hosted world does not exist on the render thread (its creation failed)", what,
+                      c.handle);
+        return false;
+    };
     auto faucet = [&](uint32_t k) { return k && k <= h.faucets.size() ? h.faucets[k - 1] : swEmitterId{}; };
     auto collider = [&](uint32_t k) { return k && k <= h.colliders.size() ? h.colliders[k - 1] : swColliderId{}; };
     switch (c.kind) {
@@ -392,8 +400,9 @@ bool UnityPlugin::runCommand(HostedWorld& h, const Command& c) {
         }
         case K::SetFaucet: {
             const swEmitterId id = faucet(c.handle);
+            if (id.index1 == 0) return missing("faucet");
             swFaucetDef before{};
-            r = swEmitter_GetDef(id, &before, nullptr);  // a null or destroyed faucet: the library's stale-id error
+            r = swEmitter_GetDef(id, &before, nullptr);
             if (r == SW_OK) r = swEmitter_SetPose(id, c.faucet.position, c.faucet.direction);
             if (r == SW_OK && (r = swEmitter_SetRate(id, c.faucet.speed, c.faucet.rate)) != SW_OK) {
                 const std::string why = swGetLastError();
@@ -407,6 +416,7 @@ bool UnityPlugin::runCommand(HostedWorld& h, const Command& c) {
             break;
         }
         case K::DestroyFaucet:
+            if (faucet(c.handle).index1 == 0) return missing("faucet");
             r = swDestroyEmitter(faucet(c.handle));
             if (c.handle && c.handle <= h.faucets.size()) h.faucets[c.handle - 1] = swEmitterId{};
             break;
@@ -417,11 +427,16 @@ bool UnityPlugin::runCommand(HostedWorld& h, const Command& c) {
             h.colliders[c.handle - 1] = r == SW_OK ? id : swColliderId{};
             break;
         }
-        case K::SetColliderTransform: r = swCollider_SetTransform(collider(c.handle), c.position, c.rotation); break;
+        case K::SetColliderTransform:
+            if (collider(c.handle).index1 == 0) return missing("collider");
+            r = swCollider_SetTransform(collider(c.handle), c.position, c.rotation);
+            break;
         case K::SetColliderVelocity:
+            if (collider(c.handle).index1 == 0) return missing("collider");
             r = swCollider_SetVelocity(collider(c.handle), c.linearVelocity, c.angularVelocity);
             break;
         case K::DestroyCollider:
+            if (collider(c.handle).index1 == 0) return missing("collider");
             r = swDestroyCollider(collider(c.handle));
             if (c.handle && c.handle <= h.colliders.size()) h.colliders[c.handle - 1] = swColliderId{};
             break;
