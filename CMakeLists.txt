@@ -23,6 +23,9 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Threads REQUIRED)
 
 add_subdirectory(plugin)
+if(NOT SANDWATER_BUILD_PYTHON)
+  include(bindings/unity_package.cmake)  # the Unity package: target unity_package
+endif()
 
 if(SANDWATER_BUILD_TESTS)
   enable_testing()

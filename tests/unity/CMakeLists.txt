@@ -1,6 +1,54 @@
-# The Unity native plugin, with the test standing in for Unity (unity_host_test.cpp): it dlopens the
-# library, provides the interface registry and IUnityGraphics, and drives device and render events
-# with its own EGL context current. Label `unity`.
+# The Unity native plugin and its C# bindings. Label `unity`.
+# - unity_host.*: the test stands in for Unity (unity_host_test.cpp): it dlopens the library,
+#   provides the interface registry and IUnityGraphics, and drives device and render events with its
+#   own EGL context current. Where the gl backend is built (EGL headers found).
+# - unity_csharp: bindings/unity/Runtime compiled with Mono's mcs and run with mono against the
+#   built library (csharp/SandWaterTests.cs). Where mcs and mono are found; otherwise a test that
+#   skips with the reason, or fails when SANDWATER_CSHARP_REQUIRED=1.
+find_program(SANDWATER_MCS mcs)
+find_program(SANDWATER_MONO mono)
+set(sw_runtime_dir ${PROJECT_SOURCE_DIR}/bindings/unity/Runtime)
+file(GLOB sw_runtime_cs CONFIGURE_DEPENDS ${sw_runtime_dir}/*.cs)          # without UnityEngine
+file(GLOB sw_runtime_unity_cs CONFIGURE_DEPENDS ${sw_runtime_dir}/Unity/*.cs)  # with UnityEngine
+if(SANDWATER_MCS AND SANDWATER_MONO)
+  set(sw_cs_exe ${CMAKE_CURRENT_BINARY_DIR}/SandWaterTests.exe)
+  add_custom_command(OUTPUT ${sw_cs_exe}
+    COMMAND ${SANDWATER_MCS} -nologo -warnaserror+ -target:exe -r:System.Core.dll -out:${sw_cs_exe}
+            ${sw_runtime_cs} ${CMAKE_CURRENT_SOURCE_DIR}/csharp/SandWaterTests.cs
+    DEPENDS ${sw_runtime_cs} ${CMAKE_CURRENT_SOURCE_DIR}/csharp/SandWaterTests.cs
+    COMMENT "Compiling the C# bindings and their test with mcs" VERBATIM)
+  # The Unity-side files against a stand-in of the UnityEngine members they use.
+  set(sw_cs_stub ${CMAKE_CURRENT_BINARY_DIR}/UnityEngineStandIn.dll)
+  set(sw_cs_unity ${CMAKE_CURRENT_BINARY_DIR}/SandWaterUnity.dll)
+  add_custom_command(OUTPUT ${sw_cs_unity}
+    COMMAND ${SANDWATER_MCS} -nologo -warnaserror+ -target:library -out:${sw_cs_stub}
+            ${CMAKE_CURRENT_SOURCE_DIR}/csharp/UnityEngineStandIn.cs
+    COMMAND ${SANDWATER_MCS} -nologo -warnaserror+ -target:library -r:${sw_cs_stub} -out:${sw_cs_unity}
+            ${sw_runtime_cs} ${sw_runtime_unity_cs}
+    DEPENDS ${sw_runtime_cs} ${sw_runtime_unity_cs} ${CMAKE_CURRENT_SOURCE_DIR}/csharp/UnityEngineStandIn.cs
+    COMMENT "Compiling the C# bindings' Unity-side files against a UnityEngine stand-in" VERBATIM)
+  add_custom_target(sandwater_csharp_tests ALL DEPENDS ${sw_cs_exe} ${sw_cs_unity})
+  add_test(NAME unity_csharp COMMAND ${SANDWATER_MONO} ${sw_cs_exe})
+  set_tests_properties(unity_csharp PROPERTIES LABELS unity TIMEOUT 120
+    ENVIRONMENT "LD_LIBRARY_PATH=$<TARGET_FILE_DIR:sandwater>;SANDWATER_BACKEND="
+    FAIL_REGULAR_EXPRESSION "[1-9][0-9]* failed")
+else()
+  message(STATUS "sandwater: mcs or mono not found (Debian: mono-mcs, mono-runtime); the C# test will skip")
+  add_test(NAME unity_csharp COMMAND sh -c
+    "echo 'mcs and mono were not found at configure time (install mono-mcs and mono-runtime, then reconfigure)'; \
+     if [ \"$SANDWATER_CSHARP_REQUIRED\" = 1 ]; then echo 'SANDWATER_CSHARP_REQUIRED=1: failing'; exit 1; fi; exit 77")
+  set_tests_properties(unity_csharp PROPERTIES LABELS unity SKIP_RETURN_CODE 77)
+endif()
+
+# The assembled Unity package holds what Unity needs, and its library is the one built here.
+add_test(NAME unity_package_layout
+         COMMAND ${CMAKE_COMMAND} -DPACKAGE=${SANDWATER_UNITY_PACKAGE_DIR} -DLIBRARY=$<TARGET_FILE:sandwater>
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_package.cmake)
+set_tests_properties(unity_package_layout PROPERTIES LABELS unity TIMEOUT 30)
+
+if(NOT SANDWATER_HAVE_GL)
+  return()
+endif()
 find_package(GTest REQUIRED)
 find_package(OpenGL REQUIRED COMPONENTS EGL)
 include(GoogleTest)

@@ -1,0 +1,243 @@
+// A world hosted by the Unity plugin: made and changed from the main thread, run on the render
+// thread by the plugin's events, read back from the snapshot the render thread publishes
+// (sandwater_unity.h, "Threading"). Nothing here needs UnityEngine; Runtime/Unity/ issues the events.
+using System;
+using System.Runtime.InteropServices;
+
+namespace SandWater
+{
+    public sealed class HostedWorld : IDisposable
+    {
+        UnityWorldId id;
+
+        /// <summary>Checks def now; the world is created on the render thread at the next plugin event.</summary>
+        public HostedWorld(WorldDef def)
+        {
+            SandWaterException.Check(NativeUnity.swUnity_CreateWorld(ref def, out id));
+        }
+
+        public UnityWorldId Id { get { return id; } }
+        public bool IsValid { get { return NativeUnity.swUnity_IsValid(id) != 0; } }
+
+        public static UnityPluginInfo PluginInfo
+        {
+            get
+            {
+                UnityPluginInfo info;
+                SandWaterException.Check(NativeUnity.swUnity_GetPluginInfo(out info));
+                return info;
+            }
+        }
+
+        /// <summary>What the render thread did with this world: state, counters, the last errors.</summary>
+        public UnityWorldStatus Status
+        {
+            get
+            {
+                UnityWorldStatus s;
+                SandWaterException.Check(NativeUnity.swUnity_GetStatus(id, out s));
+                return s;
+            }
+        }
+
+        /// <summary>Throws the last error of a queued command, step or creation, if any since the last call.</summary>
+        public void ThrowIfFailed()
+        {
+            UnityWorldStatus s = Status;
+            if (s.state == UnityWorldState.Failed || s.state == UnityWorldState.Lost)
+                throw new SandWaterException(Result.BackendUnavailable, s.reason);
+            if (s.commandsFailed + s.stepsFailed > reportedFailures)
+            {
+                reportedFailures = s.commandsFailed + s.stepsFailed;
+                throw new SandWaterException(s.lastError, s.lastErrorMessage);
+            }
+        }
+        uint reportedFailures;
+
+        // Queued commands: their form is checked now, the rest on the render thread (see Status).
+        public void AddSandBox(Vec3 lo, Vec3 hi, float wetness = 0f, Vec3 velocity = default(Vec3))
+        {
+            BoxDef box = BoxDef.Default();
+            box.lo = lo; box.hi = hi; box.velocity = velocity; box.wetness = wetness;
+            SandWaterException.Check(NativeUnity.swUnity_AddSandBox(id, ref box));
+        }
+
+        public void AddWaterBox(Vec3 lo, Vec3 hi, Vec3 velocity = default(Vec3))
+        {
+            BoxDef box = BoxDef.Default();
+            box.lo = lo; box.hi = hi; box.velocity = velocity;
+            SandWaterException.Check(NativeUnity.swUnity_AddWaterBox(id, ref box));
+        }
+
+        public void AddParticles(float[] positions, float[] velocities = null, Phase phase = Phase.Sand, float[] wetness = null)
+        {
+            int n = positions == null ? 0 : positions.Length / 3;
+            GCHandle p = positions == null ? default(GCHandle) : GCHandle.Alloc(positions, GCHandleType.Pinned);
+            GCHandle v = velocities == null ? default(GCHandle) : GCHandle.Alloc(velocities, GCHandleType.Pinned);
+            GCHandle w = wetness == null ? default(GCHandle) : GCHandle.Alloc(wetness, GCHandleType.Pinned);
+            try
+            {
+                if ((positions != null && positions.Length % 3 != 0) || (velocities != null && velocities.Length != 3 * n) ||
+                    (wetness != null && wetness.Length != n))
+                    throw new SandWaterException(Result.InvalidArgument, "AddParticles: array lengths do not match the particle count");
+                ParticlesDef def = ParticlesDef.Default();
+                def.phase = phase;
+                def.count = (uint)n;
+                def.positions = p.IsAllocated ? p.AddrOfPinnedObject() : IntPtr.Zero;
+                def.velocities = v.IsAllocated ? v.AddrOfPinnedObject() : IntPtr.Zero;
+                def.wetness = w.IsAllocated ? w.AddrOfPinnedObject() : IntPtr.Zero;
+                SandWaterException.Check(NativeUnity.swUnity_AddParticles(id, ref def));  // copied now
+            }
+            finally
+            {
+                if (p.IsAllocated) p.Free();
+                if (v.IsAllocated) v.Free();
+                if (w.IsAllocated) w.Free();
+            }
+        }
+
+        /// <summary>Returns the faucet's handle in this world (1, 2, ...).</summary>
+        public uint AddFaucet(Vec3 position, Vec3 direction, float speed, float radius, float rate)
+        {
+            FaucetDef def = FaucetDef.Default();
+            def.position = position; def.direction = direction; def.speed = speed; def.radius = radius; def.rate = rate;
+            uint faucet;
+            SandWaterException.Check(NativeUnity.swUnity_CreateFaucet(id, ref def, out faucet));
+            return faucet;
+        }
+
+        /// <summary>Applies enabled, position, direction, speed and rate of def.</summary>
+        public void SetFaucet(uint faucet, FaucetDef def) { SandWaterException.Check(NativeUnity.swUnity_SetFaucet(id, faucet, ref def)); }
+        public void DestroyFaucet(uint faucet) { SandWaterException.Check(NativeUnity.swUnity_DestroyFaucet(id, faucet)); }
+
+        /// <summary>Returns the collider's handle in this world (1, 2, ...).</summary>
+        public uint AddCollider(ColliderDef def)
+        {
+            uint collider;
+            SandWaterException.Check(NativeUnity.swUnity_CreateCollider(id, ref def, out collider));
+            return collider;
+        }
+
+        public void SetColliderTransform(uint collider, Vec3 position, Quat rotation)
+        {
+            SandWaterException.Check(NativeUnity.swUnity_SetColliderTransform(id, collider, position, rotation));
+        }
+
+        public void SetColliderVelocity(uint collider, Vec3 linear, Vec3 angular)
+        {
+            SandWaterException.Check(NativeUnity.swUnity_SetColliderVelocity(id, collider, linear, angular));
+        }
+
+        public void DestroyCollider(uint collider) { SandWaterException.Check(NativeUnity.swUnity_DestroyCollider(id, collider)); }
+        public void SetParams(ModelParams p) { SandWaterException.Check(NativeUnity.swUnity_SetParams(id, ref p)); }
+
+        /// <summary>The buffers the render thread copies into the snapshot after each change.</summary>
+        public void SetReadback(params BufferType[] types)
+        {
+            uint mask = 0;
+            foreach (BufferType t in types) mask |= 1u << (int)t;
+            SandWaterException.Check(NativeUnity.swUnity_SetReadback(id, mask));
+        }
+
+        /// <summary>The stats of the last snapshot (Result.NotReady before the render thread ran the world).</summary>
+        public Stats GetStats()
+        {
+            Stats s;
+            SandWaterException.Check(NativeUnity.swUnity_GetStats(id, out s));
+            return s;
+        }
+
+        public float[] CopyPositions() { return Copy<float>(BufferType.Positions, 3); }
+        public float[] CopyVelocities() { return Copy<float>(BufferType.Velocities, 3); }
+        public float[] CopyWetness() { return Copy<float>(BufferType.Wetness, 1); }
+        public float[] CopyRadius() { return Copy<float>(BufferType.Radius, 1); }
+        public byte[] CopyPhase() { return Copy<byte>(BufferType.Phase, 1); }
+        public uint[] CopyIds() { return Copy<uint>(BufferType.Ids, 1); }
+
+        T[] Copy<T>(BufferType type, int perParticle) where T : struct
+        {
+            for (;;)
+            {
+                uint count;
+                SandWaterException.Check(NativeUnity.swUnity_CopyBuffer(id, type, IntPtr.Zero, 0, out count));
+                var result = new T[count * perParticle];
+                GCHandle h = GCHandle.Alloc(result, GCHandleType.Pinned);
+                try
+                {
+                    Result r = NativeUnity.swUnity_CopyBuffer(id, type, h.AddrOfPinnedObject(), count, out count);
+                    if (r == Result.Capacity) continue;  // a newer snapshot grew in between: ask again
+                    SandWaterException.Check(r);
+                    if (result.Length == count * perParticle) return result;
+                    var exact = new T[count * perParticle];  // it shrank: copy only what it holds
+                    Array.Copy(result, exact, exact.Length);
+                    return exact;
+                }
+                finally
+                {
+                    h.Free();
+                }
+            }
+        }
+
+        /// <summary>Data for a Step event; pass it pinned (PinnedRing) to IssuePluginEventAndData.</summary>
+        public UnityStepData StepData(float dt, uint substeps = 0)
+        {
+            var d = new UnityStepData();
+            d.structSize = (uint)Marshal.SizeOf(typeof(UnityStepData));
+            d.world = id;
+            d.dt = dt;
+            d.substeps = substeps;
+            return d;
+        }
+
+        /// <summary>Data for a Draw event; width = height = 0 draws over the current viewport.</summary>
+        public UnityDrawData DrawData(UnityCamera camera, int width = 0, int height = 0)
+        {
+            var d = new UnityDrawData();
+            d.structSize = (uint)Marshal.SizeOf(typeof(UnityDrawData));
+            d.world = id;
+            d.camera = camera;
+            d.width = width;
+            d.height = height;
+            return d;
+        }
+
+        /// <summary>The handle goes stale now; the render thread destroys the world at its next event.</summary>
+        public void Dispose()
+        {
+            if (id.index1 != 0) NativeUnity.swUnity_DestroyWorld(id);
+            id = default(UnityWorldId);
+        }
+    }
+
+    /// <summary>
+    /// A few pinned structs used in turn, for event data: the render thread reads an event's data
+    /// when it runs the event, maybe a frame later, so the main thread must not overwrite that one
+    /// meanwhile. With N slots a slot is reused only after N - 1 newer events.
+    /// </summary>
+    public sealed class PinnedRing<T> : IDisposable where T : struct
+    {
+        readonly T[] slots;
+        GCHandle handle;
+        int next;
+
+        public PinnedRing(int size = 4)
+        {
+            if (size < 2) throw new ArgumentOutOfRangeException("size", "a ring needs at least 2 slots");
+            slots = new T[size];
+            handle = GCHandle.Alloc(slots, GCHandleType.Pinned);
+        }
+
+        /// <summary>Stores value in the next slot and returns its address, valid until Dispose.</summary>
+        public IntPtr Push(T value)
+        {
+            if (!handle.IsAllocated) throw new ObjectDisposedException("PinnedRing");
+            int i = next;
+            next = (next + 1) % slots.Length;
+            slots[i] = value;
+            return Marshal.UnsafeAddrOfPinnedArrayElement(slots, i);
+        }
+
+        public void Dispose() { if (handle.IsAllocated) handle.Free(); }
+    }
+}

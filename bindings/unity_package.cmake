@@ -1,0 +1,28 @@
+# unity_package: the Unity package (UPM layout) assembled under the build tree, ready for Unity's
+# Package Manager (Add package from disk... -> <build>/unity/com.sandwater.sandwater/package.json):
+#   package.json, Runtime/ (the C# bindings and their .asmdef), Plugins/x86_64/libsandwater.so.
+# Built with the library (ALL): a copy, so cheap. tests/unity checks its layout.
+set(sw_unity_source ${PROJECT_SOURCE_DIR}/bindings/unity)
+set(SANDWATER_UNITY_PACKAGE_DIR ${PROJECT_BINARY_DIR}/unity/com.sandwater.sandwater)
+set(SANDWATER_UNITY_PACKAGE_DIR ${SANDWATER_UNITY_PACKAGE_DIR} PARENT_SCOPE)
+
+# package.json carries the library's version; a mismatch is a release mistake, caught here.
+file(READ ${sw_unity_source}/package.json sw_package_json)
+string(REGEX MATCH "\"version\"[ \t]*:[ \t]*\"([0-9.]+)\"" sw_unused "${sw_package_json}")
+if(NOT CMAKE_MATCH_1 STREQUAL PROJECT_VERSION)
+  message(FATAL_ERROR "bindings/unity/package.json has version '${CMAKE_MATCH_1}', the project is ${PROJECT_VERSION}")
+endif()
+
+file(GLOB_RECURSE sw_unity_files CONFIGURE_DEPENDS ${sw_unity_source}/Runtime/*)
+set(sw_stamp ${PROJECT_BINARY_DIR}/unity/package.stamp)
+add_custom_command(OUTPUT ${sw_stamp}
+  COMMAND ${CMAKE_COMMAND} -E rm -rf ${SANDWATER_UNITY_PACKAGE_DIR}
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${SANDWATER_UNITY_PACKAGE_DIR}/Plugins/x86_64
+  COMMAND ${CMAKE_COMMAND} -E copy ${sw_unity_source}/package.json ${SANDWATER_UNITY_PACKAGE_DIR}/package.json
+  COMMAND ${CMAKE_COMMAND} -E copy_directory ${sw_unity_source}/Runtime ${SANDWATER_UNITY_PACKAGE_DIR}/Runtime
+  # The real file under the name DllImport("sandwater") looks for (not the soname symlink).
+  COMMAND ${CMAKE_COMMAND} -E copy $<TARGET_FILE:sandwater> ${SANDWATER_UNITY_PACKAGE_DIR}/Plugins/x86_64/libsandwater.so
+  COMMAND ${CMAKE_COMMAND} -E touch ${sw_stamp}
+  DEPENDS sandwater ${sw_unity_source}/package.json ${sw_unity_files}
+  COMMENT "Assembling the Unity package in ${SANDWATER_UNITY_PACKAGE_DIR}" VERBATIM)
+add_custom_target(unity_package ALL DEPENDS ${sw_stamp})

@@ -1,0 +1,21 @@
+# ctest driver: the Unity package under the build tree has the UPM layout and the built library.
+foreach(f package.json Runtime/SandWater.asmdef Runtime/Native.cs Runtime/NativeUnity.cs Runtime/World.cs
+          Runtime/HostedWorld.cs Runtime/Unity/SandWaterEvents.cs Runtime/Unity/SandWaterSample.cs
+          Plugins/x86_64/libsandwater.so)
+  if(NOT EXISTS "${PACKAGE}/${f}")
+    message(FATAL_ERROR "the Unity package ${PACKAGE} lacks ${f} (build the unity_package target)")
+  endif()
+endforeach()
+if(IS_SYMLINK "${PACKAGE}/Plugins/x86_64/libsandwater.so")
+  message(FATAL_ERROR "Plugins/x86_64/libsandwater.so is a symlink; Unity needs the file")
+endif()
+file(SHA256 "${PACKAGE}/Plugins/x86_64/libsandwater.so" packaged)
+file(SHA256 "${LIBRARY}" built)
+if(NOT packaged STREQUAL built)
+  message(FATAL_ERROR "the packaged libsandwater.so is not the library built here (rebuild unity_package)")
+endif()
+file(READ "${PACKAGE}/package.json" json)
+if(NOT json MATCHES "\"name\"[ \t]*:[ \t]*\"com\\.sandwater\\.sandwater\"")
+  message(FATAL_ERROR "package.json names no com.sandwater.sandwater package")
+endif()
+message(STATUS "Unity package layout OK: ${PACKAGE}")

@@ -1,0 +1,240 @@
+// The C# bindings under Mono, against the built libsandwater (no Unity): every mirrored struct's
+// size and field offsets against the library's own (swGetStructLayout / swGetFieldOffset), a cpu
+// world with sand and a faucet stepped and read back, and errors coming back as exceptions that
+// carry the library's message. Ends with "N passed, N failed"; exit status 0 only if none failed.
+using System;
+using System.Collections.Generic;
+using System.Linq;
+using System.Reflection;
+using System.Runtime.InteropServices;
+using SandWater;
+
+static class SandWaterTests
+{
+    static int passed, failed;
+
+    static void Check(bool ok, string what)
+    {
+        if (ok) { ++passed; return; }
+        ++failed;
+        Console.WriteLine("FAILED: " + what);
+    }
+
+    static void Near(double a, double b, double tolerance, string what)
+    {
+        Check(Math.Abs(a - b) <= tolerance, what + ": " + a + " vs " + b);
+    }
+
+    // The call must throw a SandWaterException with this code and a message naming `mentions`.
+    static void Throws(Result code, string mentions, Action call, string what)
+    {
+        try
+        {
+            call();
+            Check(false, what + ": no exception");
+        }
+        catch (SandWaterException e)
+        {
+            Check(e.Code == code, what + ": code " + e.Code + ", expected " + code + " (" + e.NativeMessage + ")");
+            Check(e.NativeMessage.Contains(mentions), what + ": message \"" + e.NativeMessage + "\" names " + mentions);
+            Check(e.Message.Contains(e.NativeMessage), what + ": Message carries the native text");
+        }
+    }
+
+    static string NativeString(IntPtr p) { return p == IntPtr.Zero ? null : Marshal.PtrToStringAnsi(p); }
+
+    static void StructLayouts()
+    {
+        var mirrored = typeof(World).Assembly.GetTypes()
+            .Where(t => t.IsValueType && t.GetCustomAttributes(typeof(NativeStructAttribute), false).Length > 0)
+            .ToDictionary(t => ((NativeStructAttribute)t.GetCustomAttributes(typeof(NativeStructAttribute), false)[0]).Name);
+        var native = new List<string>();
+        for (uint i = 0; ; ++i)
+        {
+            string name = NativeString(Native.swGetStructName(i));
+            if (name == null) break;
+            native.Add(name);
+        }
+        Check(native.Count >= 22, "the library lists its public structs (" + native.Count + ")");
+        foreach (string name in native)
+        {
+            Type t;
+            if (!mirrored.TryGetValue(name, out t))
+            {
+                Check(false, name + " has no C# mirror");
+                continue;
+            }
+            uint size;
+            Check(Native.swGetStructLayout(name, out size) == Result.Ok, "swGetStructLayout(" + name + ")");
+            Check(Marshal.SizeOf(t) == size, name + ": Marshal.SizeOf(" + t.Name + ") = " + Marshal.SizeOf(t) + ", native " + size);
+            var nativeFields = new List<string>();
+            for (uint f = 0; ; ++f)
+            {
+                string field = NativeString(Native.swGetFieldName(name, f));
+                if (field == null) break;
+                nativeFields.Add(field);
+            }
+            var fields = t.GetFields(BindingFlags.Instance | BindingFlags.Public | BindingFlags.NonPublic).Select(f => f.Name).ToList();
+            Check(fields.SequenceEqual(nativeFields),
+                  name + ": fields " + string.Join(",", fields.ToArray()) + " vs native " + string.Join(",", nativeFields.ToArray()));
+            foreach (string field in nativeFields)
+            {
+                if (!fields.Contains(field)) continue;
+                uint offset;
+                Check(Native.swGetFieldOffset(name, field, out offset) == Result.Ok, "swGetFieldOffset(" + name + ", " + field + ")");
+                long managed = Marshal.OffsetOf(t, field).ToInt64();
+                Check(managed == offset, name + "." + field + ": Marshal.OffsetOf = " + managed + ", native " + offset);
+            }
+        }
+        foreach (string name in mirrored.Keys) Check(native.Contains(name), "C# mirrors " + name + ", which the library does not list");
+        uint ignored;
+        Check(Native.swGetStructLayout("swNoSuchStruct", out ignored) == Result.UnknownName, "an unknown struct name is refused");
+    }
+
+    static WorldDef SmallWorld()
+    {
+        WorldDef def = WorldDef.Default();
+        def.backend = Backend.Cpu;
+        def.domainMax = new Vec3(0.4f, 0.4f, 0.4f);
+        def.maxParticles = 6000;
+        def.threadCount = 1;
+        return def;
+    }
+
+    static void WorldRoundTrip()
+    {
+        Check(Library.Version == 100u, "version 0.1.0 is 100: " + Library.Version);
+        Check(Library.VersionString == "0.1.0", "version string " + Library.VersionString);
+        ParamInfo[] parameters = Library.Parameters();
+        Check(parameters.Length == 26 && parameters[0].Name == "k_s", "26 parameters, the first k_s: " + parameters.Length);
+        Check(Library.PassName(Pass.Forces) == "forces", "pass name " + Library.PassName(Pass.Forces));
+
+        using (var world = new World(SmallWorld()))
+        {
+            WorldInfo info = world.Info;
+            Check(info.backend == Backend.Cpu && info.backendName == "cpu", "cpu world: " + info.backendName);
+            Near(info.particleRadius, 0.01, 1e-7, "R");
+            Check(info.gridCells != null && info.gridCells.Length == 3 && info.gridCells[0] == 20, "grid cells " +
+                  (info.gridCells == null ? "null" : string.Join(",", info.gridCells.Select(c => c.ToString()).ToArray())));
+
+            int sand = world.AddSandBox(new Vec3(0.02f, 0f, 0.02f), new Vec3(0.18f, 0.06f, 0.18f));
+            Check(sand == 8 * 8 * 3, "an 8 x 8 x 3 lattice of grains: " + sand);
+            Faucet tap = world.AddFaucet(new Vec3(0.1f, 0.3f, 0.1f), new Vec3(0f, -1f, 0f), 1f, 0.02f, 3000f);
+            Check(tap.IsValid, "the faucet is valid");
+            // Structs by value (swVec3, swQuat) reach the library intact.
+            tap.SetPose(new Vec3(0.12f, 0.3f, 0.11f), new Vec3(0f, -1f, 0f));
+            tap.SetRate(1.5f, 2500f);
+            FaucetDef fd = tap.GetDef();
+            Near(fd.position.x, 0.12, 1e-6, "faucet x after SetPose");
+            Near(fd.position.z, 0.11, 1e-6, "faucet z after SetPose");
+            Near(fd.speed, 1.5, 1e-6, "faucet speed after SetRate");
+            Near(fd.rate, 2500, 1e-3, "faucet rate after SetRate");
+            Collider paddle = world.AddCollider(Shape.Box, new Vec3(0.3f, 0.1f, 0.3f), null, new Vec3(0.02f, 0.02f, 0.02f),
+                                                kinematic: true);
+            paddle.SetTransform(new Vec3(0.31f, 0.12f, 0.3f), new Quat(0f, 0.38268343f, 0f, 0.92387953f));
+            paddle.SetVelocity(new Vec3(0f, 0f, 0f), new Vec3(0f, 0f, 0f));
+            ColliderDef cd = paddle.GetDef();
+            Near(cd.position.y, 0.12, 1e-6, "collider y after SetTransform");
+            Near(cd.rotation.y, 0.38268343, 1e-5, "collider rotation after SetTransform");
+
+            world.SetParam("k_p", 8f);
+            Near(world.GetParam("k_p"), 8.0, 1e-6, "k_p after SetParam");
+
+            for (int frame = 0; frame < 20; ++frame) world.Step(1f / 60f);
+            Stats s = world.GetStats();
+            Check(s.backend == Backend.Cpu, "stats backend");
+            Check(s.sandCount == 192, "sand count kept: " + s.sandCount);
+            Check(s.fluidCount + s.wetCount + s.overwetCount > 0, "the faucet poured");
+            Check(tap.Emitted > 0, "faucet emitted " + tap.Emitted);
+            Near(s.time, 20.0 / 60.0, 1e-5, "simulated time");
+            Near(s.waterTotal, s.waterEmitted, 1e-3 * s.waterEmitted + 1e-9, "water conserved");
+            Check(s.passMs != null && s.passMs.Length == 8, "eight pass times");
+            Check(s.renderer.StartsWith("cpu"), "renderer text " + s.renderer);
+
+            float[] positions = world.CopyPositions();
+            float[] wetness = world.CopyWetness();
+            uint[] ids = world.CopyIds();
+            byte[] phase = world.CopyPhase();
+            float[] radius = world.CopyRadius();
+            int n = (int)s.particleCount;
+            Check(positions.Length == 3 * n && wetness.Length == n && ids.Length == n && phase.Length == n && radius.Length == n,
+                  "array lengths for " + n + " particles");
+            Check(positions.All(x => !float.IsNaN(x) && x >= 0f && x <= 0.4f), "positions inside the domain");
+            Check(wetness.All(w => w >= 0f), "wetness is never negative");
+            Check(ids.Distinct().Count() == n, "ids unique");
+            Check(phase.Count(p => p == (byte)Phase.Sand) == 192, "192 sand phases");
+            Check(world.CopyVelocities().Length == 3 * n && world.CopyAngularVelocities().Length == 3 * n, "velocity arrays");
+
+            int added = world.AddParticles(new float[] { 0.3f, 0.3f, 0.3f, 0.32f, 0.3f, 0.3f }, null, Phase.Sand);
+            Check(added == 2, "two explicit grains: " + added);
+            Check(world.GetStats().sandCount == 194, "194 grains");
+
+            // Errors: exceptions with the code and the library's message; nothing changed.
+            Stats before = world.GetStats();
+            Throws(Result.InvalidBox, "swWorld_AddSandBox",
+                   () => world.AddSandBox(new Vec3(0.2f, 0.2f, 0.2f), new Vec3(0.1f, 0.1f, 0.1f)), "inverted box");
+            Throws(Result.NotFinite, "dt", () => world.Step(float.NaN), "NaN dt");
+            Throws(Result.UnknownName, "no_such_parameter", () => world.SetParam("no_such_parameter", 1f), "unknown parameter");
+            Throws(Result.OutOfRange, "speed", () => tap.SetRate(-1f, 10f), "negative faucet speed");
+            Throws(Result.InvalidArgument, "static",
+                   () => world.AddCollider(Shape.Sphere, new Vec3(0.3f, 0.3f, 0.3f), radius: 0.02f).SetVelocity(new Vec3(1, 0, 0), new Vec3()),
+                   "velocity of a static collider");
+            Throws(Result.OutOfRange, "outside the domain",
+                   () => world.AddParticles(new float[] { 0.1f, 0.1f, 0.1f, 0.1f, 2f, 0.1f }), "a particle outside the domain");
+            Throws(Result.InvalidArgument, "3 floats", () => world.AddParticles(new float[] { 0.1f, 0.1f }), "a short positions array");
+            Stats after = world.GetStats();
+            Check(after.particleCount == before.particleCount && after.time == before.time, "failed calls changed nothing");
+            tap.Destroy();
+            Throws(Result.StaleId, "emitter", () => tap.SetEnabled(false), "destroyed faucet");
+
+            world.Dispose();
+            Check(!world.IsValid, "disposed");
+        }
+
+        WorldDef tooBig = SmallWorld();
+        tooBig.maxParticles = 0;
+        Throws(Result.OutOfRange, "maxParticles", () => new World(tooBig).Dispose(), "maxParticles 0");
+        var stale = new World(SmallWorld());
+        stale.Dispose();
+        Throws(Result.StaleId, "world id", () => stale.Step(0.01f), "a disposed world");
+    }
+
+    static void UnityParts()
+    {
+        Check(NativeUnity.GetRenderEventFunc() != IntPtr.Zero, "GetRenderEventFunc");
+        Check(NativeUnity.GetRenderEventAndDataFunc() != IntPtr.Zero, "GetRenderEventAndDataFunc");
+        // No Unity here: the plugin is not loaded and hosted worlds say so.
+        Throws(Result.BackendUnavailable, "UnityPluginLoad", () => new HostedWorld(SmallWorld()), "hosted world without Unity");
+
+        using (var ring = new PinnedRing<UnityStepData>(3))
+        {
+            var addresses = new List<IntPtr>();
+            for (int i = 0; i < 4; ++i)
+            {
+                var d = new UnityStepData { structSize = (uint)Marshal.SizeOf(typeof(UnityStepData)), dt = 0.01f * (i + 1) };
+                addresses.Add(ring.Push(d));
+            }
+            var read = (UnityStepData)Marshal.PtrToStructure(addresses[1], typeof(UnityStepData));
+            Near(read.dt, 0.02, 1e-7, "a ring slot holds what was pushed");
+            Check(addresses[3] == addresses[0], "the ring wraps after its size");
+            Check(addresses[1].ToInt64() - addresses[0].ToInt64() == Marshal.SizeOf(typeof(UnityStepData)), "slots are consecutive");
+        }
+    }
+
+    static int Main()
+    {
+        try
+        {
+            StructLayouts();
+            WorldRoundTrip();
+            UnityParts();
+        }
+        catch (Exception e)
+        {
+            ++failed;
+            Console.WriteLine("FAILED: unexpected " + e);
+        }
+        Console.WriteLine(passed + " passed, " + failed + " failed");
+        return failed == 0 ? 0 : 1;
+    }
+}
