@@ -29,8 +29,15 @@ if(SANDWATER_MCS AND SANDWATER_MONO)
     COMMENT "Compiling the C# bindings' Unity-side files against a UnityEngine stand-in" VERBATIM)
   add_custom_target(sandwater_csharp_tests ALL DEPENDS ${sw_cs_exe} ${sw_cs_unity})
   add_test(NAME unity_csharp COMMAND ${SANDWATER_MONO} ${sw_cs_exe})
-  set_tests_properties(unity_csharp PROPERTIES LABELS unity TIMEOUT 120
-    ENVIRONMENT "LD_LIBRARY_PATH=$<TARGET_FILE_DIR:sandwater>;SANDWATER_BACKEND="
+  set(sw_cs_env "LD_LIBRARY_PATH=$<TARGET_FILE_DIR:sandwater>;SANDWATER_BACKEND=")
+  # A sanitized library (the debug-asan preset) loads into mono only behind the sanitizer runtime;
+  # mono's own allocations are not the library's, so leak checking is off there.
+  if(CMAKE_CXX_FLAGS MATCHES "-fsanitize=address")
+    execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libasan.so OUTPUT_VARIABLE sw_libasan
+                    OUTPUT_STRIP_TRAILING_WHITESPACE)
+    list(APPEND sw_cs_env "LD_PRELOAD=${sw_libasan}" "ASAN_OPTIONS=detect_leaks=0")
+  endif()
+  set_tests_properties(unity_csharp PROPERTIES LABELS unity TIMEOUT 120 ENVIRONMENT "${sw_cs_env}"
     FAIL_REGULAR_EXPRESSION "[1-9][0-9]* failed")
 else()
   message(STATUS "sandwater: mcs or mono not found (Debian: mono-mcs, mono-runtime); the C# test will skip")
