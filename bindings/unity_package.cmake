@@ -4,7 +4,6 @@
 # Built with the library (ALL): a copy, so cheap. tests/unity checks its layout.
 set(sw_unity_source ${PROJECT_SOURCE_DIR}/bindings/unity)
 set(SANDWATER_UNITY_PACKAGE_DIR ${PROJECT_BINARY_DIR}/unity/com.sandwater.sandwater)
-set(SANDWATER_UNITY_PACKAGE_DIR ${SANDWATER_UNITY_PACKAGE_DIR} PARENT_SCOPE)
 
 # package.json carries the library's version; a mismatch is a release mistake, caught here.
 file(READ ${sw_unity_source}/package.json sw_package_json)
