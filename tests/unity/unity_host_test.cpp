@@ -498,13 +498,15 @@ TEST_F(UnityHostTest, OpenGLCoreHostCreatesStepsAndDrawsAGlWorldInItsOwnContext)
     renderWithData(SW_UNITY_EVENT_DRAW, &fromViewport);
     st = status(sw, world);
     const std::vector<unsigned char> pixels = target.read();
-    // TODO(renderer): when unity_draw.cpp calls swWorld_Render, replace these four expectations with:
+    // TODO(renderer): when unity_draw.cpp calls swWorld_Render, replace the four expectations below
+    // (draws 0, drawsFailed 2, BACKEND_UNAVAILABLE, "not built yet") and the all-background check with:
     //   EXPECT_EQ(st.draws, 2u); EXPECT_EQ(st.drawsFailed, 0u); EXPECT_EQ(st.lastDrawResult, SW_OK);
-    //   and, in `pixels` (64 x 64, top view of the domain, x to the right, z up the image after
-    //   the camera's up = -z), non-background pixels (not pure blue 0,0,255) over the sand quarter
-    //   x, z < 0.2 (e.g. at least half of the pixels of the 16 x 16 block around the quarter's
-    //   centre, image column ~ (0.1 - 0.2) / (2 * 1.2 * tan(15 deg)) * 64 + 32 and the matching row),
-    //   and only background in the opposite quarter x, z > 0.25 beyond the faucet's stream.
+    //   and in `pixels` (64 x 64, glReadPixels order: row 0 at the bottom): the camera looks straight
+    //   down from 1.2 m with up = -z and a 30 deg fov, so 32 pixels span 1.2 tan(15 deg) = 0.32 m and
+    //   the sand quarter (x, z in [0.02, 0.18]) covers columns 14..30 and rows 34..50. Expect most
+    //   of those pixels (say >= 80% of the inner block, columns 17..27 x rows 37..47) to differ from
+    //   the blue background (0, 0, 255), and every pixel of the opposite quarter (columns >= 40,
+    //   rows <= 24: x, z > 0.25, away from the faucet's stream at x = z = 0.1) to stay background.
     EXPECT_EQ(st.draws, 0u);
     EXPECT_EQ(st.drawsFailed, 2u);
     EXPECT_EQ(st.lastDrawResult, SW_ERROR_BACKEND_UNAVAILABLE);
