@@ -498,24 +498,28 @@ TEST_F(UnityHostTest, OpenGLCoreHostCreatesStepsAndDrawsAGlWorldInItsOwnContext)
     renderWithData(SW_UNITY_EVENT_DRAW, &fromViewport);
     st = status(sw, world);
     const std::vector<unsigned char> pixels = target.read();
-    // TODO(renderer): when unity_draw.cpp calls swWorld_Render, replace the four expectations below
-    // (draws 0, drawsFailed 2, BACKEND_UNAVAILABLE, "not built yet") and the all-background check with:
-    //   EXPECT_EQ(st.draws, 2u); EXPECT_EQ(st.drawsFailed, 0u); EXPECT_EQ(st.lastDrawResult, SW_OK);
-    //   and in `pixels` (64 x 64, glReadPixels order: row 0 at the bottom): the camera looks straight
-    //   down from 1.2 m with up = -z and a 30 deg fov, so 32 pixels span 1.2 tan(15 deg) = 0.32 m and
-    //   the sand quarter (x, z in [0.02, 0.18]) covers columns 14..30 and rows 34..50. Expect most
-    //   of those pixels (say >= 80% of the inner block, columns 17..27 x rows 37..47) to differ from
-    //   the blue background (0, 0, 255), and every pixel of the opposite quarter (columns >= 40,
-    //   rows <= 24: x, z > 0.25, away from the faucet's stream at x = z = 0.1) to stay background.
-    EXPECT_EQ(st.draws, 0u);
-    EXPECT_EQ(st.drawsFailed, 2u);
-    EXPECT_EQ(st.lastDrawResult, SW_ERROR_BACKEND_UNAVAILABLE);
-    EXPECT_NE(std::string(st.lastDrawMessage).find("the renderer is not built yet"), std::string::npos)
-        << st.lastDrawMessage;
-    int background = 0;
-    for (size_t p = 0; p < pixels.size(); p += 4)
-        background += pixels[p] == 0 && pixels[p + 1] == 0 && pixels[p + 2] == 255 ? 1 : 0;
-    EXPECT_EQ(background, 64 * 64) << "an unavailable draw leaves the target as it was";
+    // The draw reached the renderer. pixels (64 x 64, glReadPixels order: row 0 at the bottom): the
+    // camera looks straight down from 1.2 m with up = -z and a 30 deg fov, so 32 pixels span
+    // 1.2 tan(15 deg) = 0.32 m and the sand quarter (x, z in [0.02, 0.18]) covers columns 14..30
+    // and rows 34..50. The opposite quarter (columns >= 40, rows <= 24: x, z > 0.25, away from the
+    // faucet's stream at x = z = 0.1) holds no particle: the renderer's background, one colour,
+    // written over the test's blue (the renderer writes every pixel; no ground layer for Unity).
+    EXPECT_EQ(st.draws, 2u);
+    EXPECT_EQ(st.drawsFailed, 0u);
+    EXPECT_EQ(st.lastDrawResult, SW_OK) << st.lastDrawMessage;
+    auto at = [&](int col, int row) { return &pixels[(size_t(row) * 64 + size_t(col)) * 4]; };
+    const uint8_t* bg = at(63, 0);
+    EXPECT_FALSE(bg[0] == 0 && bg[1] == 0 && bg[2] == 255) << "the renderer wrote its background";
+    int farOff = 0, sandDiffers = 0, sandTotal = 0;
+    for (int row = 0; row <= 24; ++row)
+        for (int col = 40; col < 64; ++col) farOff += std::memcmp(at(col, row), bg, 3) != 0 ? 1 : 0;
+    for (int row = 37; row <= 47; ++row)
+        for (int col = 17; col <= 27; ++col) {
+            ++sandTotal;
+            sandDiffers += std::memcmp(at(col, row), bg, 3) != 0 ? 1 : 0;
+        }
+    EXPECT_EQ(farOff, 0) << "nothing is drawn where there is no sand";
+    EXPECT_GE(sandDiffers * 10, sandTotal * 8) << sandDiffers << " of " << sandTotal << " sand pixels drawn";
 
     // Malformed draw data is rejected before the world is touched.
     swUnityDrawData badCamera = drawData(world, 64, 64);
@@ -526,7 +530,7 @@ TEST_F(UnityHostTest, OpenGLCoreHostCreatesStepsAndDrawsAGlWorldInItsOwnContext)
     renderWithData(SW_UNITY_EVENT_DRAW, &badSizeDraw);
     render(SW_UNITY_EVENT_DRAW);
     EXPECT_EQ(pluginInfo(sw).eventsRejected, rejectedBeforeDraw + 3);
-    EXPECT_EQ(status(sw, world).drawsFailed, 2u);
+    EXPECT_EQ(status(sw, world).drawsFailed, 0u) << "rejected events never reach the renderer";
 
     // A command that the library refuses on the render thread is dropped, counted, and explained.
     swBoxDef inverted = sandQuarter(sw);
