@@ -85,6 +85,12 @@ constexpr Field kStats[] = {
     SW_FIELD(swStats, substepsTotal), SW_FIELD(swStats, lastSubsteps), SW_FIELD(swStats, substepDt),
     SW_FIELD(swStats, maxSpeed), SW_FIELD(swStats, flags), SW_FIELD(swStats, lastStepMs), SW_FIELD(swStats, passMs),
     SW_FIELD(swStats, backend), SW_FIELD(swStats, renderer)};
+constexpr Field kCamera[] = {SW_FIELD(swCamera, eye), SW_FIELD(swCamera, target), SW_FIELD(swCamera, up),
+                             SW_FIELD(swCamera, fovYDegrees)};
+constexpr Field kRenderDef[] = {SW_FIELD(swRenderDef, structSize), SW_FIELD(swRenderDef, autoCamera),
+                                SW_FIELD(swRenderDef, camera), SW_FIELD(swRenderDef, lightDirection),
+                                SW_FIELD(swRenderDef, background), SW_FIELD(swRenderDef, layers),
+                                SW_FIELD(swRenderDef, glGetProcAddress)};
 // sandwater_unity.h
 constexpr Field kUnityWorldId[] = {SW_FIELD(swUnityWorldId, index1), SW_FIELD(swUnityWorldId, generation)};
 constexpr Field kUnityStepData[] = {SW_FIELD(swUnityStepData, structSize), SW_FIELD(swUnityStepData, world),
@@ -120,7 +126,8 @@ constexpr StructLayout kStructs[] = {
     SW_STRUCT(swModelParams, kModelParams), SW_STRUCT(swParamInfo, kParamInfo), SW_STRUCT(swWorldDef, kWorldDef),
     SW_STRUCT(swWorldInfo, kWorldInfo), SW_STRUCT(swBoxDef, kBoxDef), SW_STRUCT(swParticlesDef, kParticlesDef),
     SW_STRUCT(swFaucetDef, kFaucetDef), SW_STRUCT(swColliderDef, kColliderDef), SW_STRUCT(swBufferView, kBufferView),
-    SW_STRUCT(swGLBufferView, kGLBufferView), SW_STRUCT(swStats, kStats),
+    SW_STRUCT(swGLBufferView, kGLBufferView), SW_STRUCT(swStats, kStats), SW_STRUCT(swCamera, kCamera),
+    SW_STRUCT(swRenderDef, kRenderDef),
     SW_STRUCT(swUnityWorldId, kUnityWorldId), SW_STRUCT(swUnityStepData, kUnityStepData),
     SW_STRUCT(swUnityCamera, kUnityCamera), SW_STRUCT(swUnityDrawData, kUnityDrawData),
     SW_STRUCT(swUnityWorldStatus, kUnityWorldStatus), SW_STRUCT(swUnityPluginInfo, kUnityPluginInfo)};

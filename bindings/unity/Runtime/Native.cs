@@ -197,6 +197,24 @@ namespace SandWater
     [NativeStruct("swGLBufferView"), StructLayout(LayoutKind.Sequential)]
     public struct GLBufferView { public uint name, offset, count, stride; }
 
+    [NativeStruct("swCamera"), StructLayout(LayoutKind.Sequential)]
+    public struct RenderCamera { public Vec3 eye, target, up; public float fovYDegrees; }
+
+    [Flags]
+    public enum RenderLayer : uint { Sand = 1u << 0, Water = 1u << 1, Ground = 1u << 2, Colliders = 1u << 3, Ssao = 1u << 4, All = 0x1F }
+
+    [NativeStruct("swRenderDef"), StructLayout(LayoutKind.Sequential)]
+    public struct RenderDef
+    {
+        public uint structSize;
+        public int autoCamera;
+        public RenderCamera camera;
+        public Vec3 lightDirection;
+        [MarshalAs(UnmanagedType.ByValArray, SizeConst = 4)] public float[] background;
+        public RenderLayer layers;
+        public IntPtr glGetProcAddress;  // void* (*)(const char*)
+    }
+
     [NativeStruct("swStats"), StructLayout(LayoutKind.Sequential, CharSet = CharSet.Ansi)]
     public struct Stats
     {
@@ -267,6 +285,10 @@ namespace SandWater
         [DllImport(Library, CallingConvention = C)] public static extern Result swWorld_MapBuffer(WorldId world, BufferType type, out BufferView outView);
         [DllImport(Library, CallingConvention = C)] public static extern Result swWorld_UnmapBuffer(WorldId world, BufferType type);
         [DllImport(Library, CallingConvention = C)] public static extern Result swWorld_GetGLBuffer(WorldId world, BufferType type, out GLBufferView outView);
+        [DllImport(Library, CallingConvention = C)] public static extern RenderDef swDefaultRenderDef();
+        [DllImport(Library, CallingConvention = C)] public static extern Result swWorld_GetAutoCamera(WorldId world, float aspect, out RenderCamera outCamera);
+        [DllImport(Library, CallingConvention = C)] public static extern Result swWorld_Render(WorldId world, ref RenderDef def, uint width, uint height);
+        [DllImport(Library, CallingConvention = C)] public static extern Result swWorld_RenderImage(WorldId world, ref RenderDef def, uint width, uint height, [Out] byte[] rgba);
         [DllImport(Library, CallingConvention = C)] public static extern IntPtr swPassName(uint pass);
         [DllImport(Library, CallingConvention = C)] public static extern Result swWorld_GetStats(WorldId world, out Stats outStats);
         [DllImport(Library, CallingConvention = C)] public static extern Result swWorld_ClearFlags(WorldId world);
