@@ -1852,7 +1852,7 @@ typedef struct LayoutField {
 /* What this compiler makes of the header, against what the library was compiled with. */
 #define LAYOUT_FIELD(S, f) { #S, #f, offsetof(S, f) }
 static const LayoutField kLayoutFields[] = {
-    LAYOUT_FIELD(swVec3, z), LAYOUT_FIELD(swQuat, w), LAYOUT_FIELD(swEmitterId, world),
+    LAYOUT_FIELD(swVec3, z), LAYOUT_FIELD(swRenderDef, layers), LAYOUT_FIELD(swRenderDef, glGetProcAddress), LAYOUT_FIELD(swCamera, fovYDegrees), LAYOUT_FIELD(swQuat, w), LAYOUT_FIELD(swEmitterId, world),
     LAYOUT_FIELD(swModelParams, k_s), LAYOUT_FIELD(swModelParams, lubrication), LAYOUT_FIELD(swWorldDef, seed),
     LAYOUT_FIELD(swWorldDef, params), LAYOUT_FIELD(swWorldDef, glGetProcAddress), LAYOUT_FIELD(swWorldInfo, gridCells),
     LAYOUT_FIELD(swWorldInfo, bytesAllocated), LAYOUT_FIELD(swWorldInfo, renderer), LAYOUT_FIELD(swBoxDef, wetness),
@@ -1874,6 +1874,7 @@ static void test_struct_layouts(void)
         {"swParticlesDef", sizeof(swParticlesDef)}, {"swFaucetDef", sizeof(swFaucetDef)},
         {"swColliderDef", sizeof(swColliderDef)}, {"swBufferView", sizeof(swBufferView)},
         {"swGLBufferView", sizeof(swGLBufferView)}, {"swStats", sizeof(swStats)},
+        {"swCamera", sizeof(swCamera)}, {"swRenderDef", sizeof(swRenderDef)},
         {"swUnityWorldId", sizeof(swUnityWorldId)}, {"swUnityStepData", sizeof(swUnityStepData)},
         {"swUnityCamera", sizeof(swUnityCamera)}, {"swUnityDrawData", sizeof(swUnityDrawData)},
         {"swUnityWorldStatus", sizeof(swUnityWorldStatus)}, {"swUnityPluginInfo", sizeof(swUnityPluginInfo)},
