@@ -150,10 +150,14 @@ def test_calls_from_two_threads_are_serialised(world):
     errors, steps, reads = [], [0], [0]
 
     def stepper():
-        try:  # keeps stepping until the main thread has read often enough, so the two interleave
+        try:  # steps, then lets the main thread read once before the next step, so the two interleave
             while reads[0] < 20 and steps[0] < 2000:
+                seen = reads[0]
                 world.step(1 / 240)
                 steps[0] += 1
+                deadline = time.monotonic() + 5.0  # a lock handed straight back could starve the reader
+                while reads[0] == seen and time.monotonic() < deadline:
+                    time.sleep(0.0002)
         except Exception as error:  # reported below
             errors.append(error)
 
