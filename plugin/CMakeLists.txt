@@ -70,8 +70,9 @@ if(SANDWATER_HAVE_GL)
   string(REPLACE ";" "|" gl_include_arg "${gl_includes}")
   add_custom_command(OUTPUT ${gl_generated}
     COMMAND ${CMAKE_COMMAND} -DOUTPUT=${gl_generated} -DBINDINGS=${gl_dir}/shaders/bindings.h
-            -DSHADERS=${gl_shader_arg} -DINCLUDES=${gl_include_arg} -P ${gl_dir}/embed_shaders.cmake
-    DEPENDS ${gl_shaders} ${gl_includes} ${gl_dir}/shaders/bindings.h ${gl_dir}/embed_shaders.cmake
+            -DSHADERS=${gl_shader_arg} -DINCLUDES=${gl_include_arg} -DNAMESPACE=sw::gl::shaders
+            -DSOURCE=plugin/backends/gl/shaders -P ${CMAKE_CURRENT_SOURCE_DIR}/embed_shaders.cmake
+    DEPENDS ${gl_shaders} ${gl_includes} ${gl_dir}/shaders/bindings.h ${CMAKE_CURRENT_SOURCE_DIR}/embed_shaders.cmake
     COMMENT "Embedding the gl backend's compute shaders" VERBATIM)
 
   # An object library, for the sandwater library once the backend is wired (hidden symbols), and
@@ -111,9 +112,10 @@ if(SANDWATER_HAVE_GL)
   string(REPLACE ";" "|" render_include_arg "${render_includes}")
   add_custom_command(OUTPUT ${render_generated}
     COMMAND ${CMAKE_COMMAND} -DOUTPUT=${render_generated} -DBINDINGS=${render_dir}/shaders/render_bindings.h
-            -DSHADERS=${render_shader_arg} -DINCLUDES=${render_include_arg} -P ${render_dir}/embed_render_shaders.cmake
+            -DSHADERS=${render_shader_arg} -DINCLUDES=${render_include_arg} -DNAMESPACE=sw::render::shaders
+            -DSOURCE=plugin/render/shaders -P ${CMAKE_CURRENT_SOURCE_DIR}/embed_shaders.cmake
     DEPENDS ${render_shaders} ${render_includes} ${render_dir}/shaders/render_bindings.h
-            ${render_dir}/embed_render_shaders.cmake
+            ${CMAKE_CURRENT_SOURCE_DIR}/embed_shaders.cmake
     COMMENT "Embedding the renderer's shaders" VERBATIM)
 
   add_library(sandwater_render OBJECT

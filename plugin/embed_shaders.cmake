@@ -1,16 +1,18 @@
-# Build step: turns each .comp shader into a C++ string in one generated header. Each source gets
-# "#version 430 core", then shaders/bindings.h (the binding layout shared with the C++), then
-# "#line 1" so that compiler messages give the line numbers of the .comp file itself. A line
+# Build step: turns GLSL shaders into C++ strings in one generated header, for the gl backend's
+# compute shaders (backends/gl/shaders/*.comp) and the renderer's (render/shaders/*.vert, *.frag).
+# Each source gets "#version 430 core", then BINDINGS (the binding layout shared with the C++), then
+# "#line 1 0" so that compiler messages give the line numbers of the shader file itself. A line
 # `#include "name.glsl"` is replaced by that file from INCLUDES, between #line directives: its lines
-# report as source string k (the k-th include, from 1), the .comp's as source string 0.
-# Called with -DOUTPUT=<header> -DBINDINGS=<bindings.h> -DSHADERS=<a.comp|b.comp|...>
-#             -DINCLUDES=<x.glsl|y.glsl|...>.
+# report as source string k (the k-th include, from 1), the shader's as source string 0.
+# foo.comp becomes NAMESPACE::foo, foo.vert NAMESPACE::foo_vert; NAMESPACE::all[] lists them by name.
+# Called with -DOUTPUT=<header> -DBINDINGS=<bindings.h> -DSHADERS=<a.comp|b.vert|...>
+#             -DINCLUDES=<x.glsl|y.glsl|...> -DNAMESPACE=<sw::gl::shaders> -DSOURCE=<folder, for the comment>.
 string(REPLACE "|" ";" shader_list "${SHADERS}")
 string(REPLACE "|" ";" include_list "${INCLUDES}")
 file(READ "${BINDINGS}" bindings_text)
 set(delimiter "sw_glsl")
-set(body "// Generated from plugin/backends/gl/shaders by embed_shaders.cmake; do not edit.\n")
-string(APPEND body "#pragma once\n\nnamespace sw::gl::shaders {\n\n")
+set(body "// Generated from ${SOURCE} by plugin/embed_shaders.cmake; do not edit.\n")
+string(APPEND body "#pragma once\n\nnamespace ${NAMESPACE} {\n\n")
 set(table "")
 
 # Expands the includes of `text` into `out`; `string_number` counts includes for #line.
@@ -21,7 +23,7 @@ function(expand_includes text out)
     math(EXPR number "${number} + 1")
     get_filename_component(include_name "${include}" NAME)
     set(directive "#include \"${include_name}\"")
-    string(FIND "${text}" "${directive}" at)  # line numbers from the .comp as written
+    string(FIND "${text}" "${directive}" at)  # line numbers from the shader as written
     if(at EQUAL -1)
       continue()
     endif()
@@ -40,6 +42,12 @@ endfunction()
 
 foreach(shader IN LISTS shader_list)
   get_filename_component(name "${shader}" NAME_WE)
+  get_filename_component(file_name "${shader}" NAME)
+  get_filename_component(extension "${shader}" LAST_EXT)
+  string(SUBSTRING "${extension}" 1 -1 stage)
+  if(NOT stage STREQUAL "comp")
+    set(name "${name}_${stage}")
+  endif()
   file(READ "${shader}" shader_text)
   expand_includes("${shader_text}" shader_text)
   set(source "#version 430 core\n${bindings_text}#line 1 0\n${shader_text}")
@@ -47,9 +55,9 @@ foreach(shader IN LISTS shader_list)
   if(NOT clash EQUAL -1)
     message(FATAL_ERROR "${shader} contains the raw string delimiter )${delimiter}\"")
   endif()
-  string(APPEND body "// ${name}.comp\ninline constexpr const char ${name}[] = R\"${delimiter}(${source})${delimiter}\";\n\n")
+  string(APPEND body "// ${file_name}\ninline constexpr const char ${name}[] = R\"${delimiter}(${source})${delimiter}\";\n\n")
   string(APPEND table "    {\"${name}\", ${name}},\n")
 endforeach()
 string(APPEND body "struct EmbeddedShader {\n  const char* name;\n  const char* source;\n};\n\n")
-string(APPEND body "inline constexpr EmbeddedShader all[] = {\n${table}};\n\n}  // namespace sw::gl::shaders\n")
+string(APPEND body "inline constexpr EmbeddedShader all[] = {\n${table}};\n\n}  // namespace ${NAMESPACE}\n")
 file(WRITE "${OUTPUT}" "${body}")
