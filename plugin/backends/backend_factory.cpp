@@ -21,14 +21,8 @@ std::unique_ptr<Backend> createBackend(const BackendOptions& o, std::string& mes
             }
         case SW_BACKEND_GL:
 #if SANDWATER_HAVE_GL
-        {
-            // A headless context is current on the creating thread once made; the world's calls bind
-            // it for themselves, so creation puts back what the thread had current (the header's rule).
-            const gl::EglThreadState before = gl::EglThreadState::capture();
-            std::unique_ptr<Backend> backend = createGlBackend(o, message);
-            if (o.glContext == SW_GL_CONTEXT_OWN) before.restore(nullptr);
-            return backend;
-        }
+            // createGlBackend puts back what the thread had current once its own context is made.
+            return createGlBackend(o, message);
 #else
             message = "the gl backend is not built in this version of sandwater (no EGL headers at build time); "
                       "use SW_BACKEND_CPU or AUTO";

@@ -82,8 +82,6 @@ public:
     virtual const char* name() const = 0;
     /// gl: the GL_RENDERER string; cpu: "cpu, N threads".
     virtual std::string renderer() const = 0;
-    /// True when the backend runs on a software rasteriser (llvmpipe): `auto` then prefers cpu.
-    virtual bool software() const { return false; }
     virtual uint32_t count() const = 0;
     virtual uint32_t threadCount() const = 0;
     virtual uint64_t bytesAllocated() const = 0;

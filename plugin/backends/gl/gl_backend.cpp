@@ -60,7 +60,6 @@ public:
 
     const char* name() const override { return "gl"; }
     std::string renderer() const override { return ctx_->info().renderer; }
-    bool software() const override { return ctx_->info().software; }
     uint32_t count() const override { return n_; }
     uint32_t threadCount() const override { return 1; }
     uint64_t bytesAllocated() const override { return bytes_; }
@@ -85,14 +84,6 @@ public:
     void unbind() override;
 
 private:
-    struct Bound {  // binds the context for one method
-        GlBackend& b;
-        bool ok;
-        explicit Bound(GlBackend& backend) : b(backend), ok(backend.bind(nullptr)) {}
-        ~Bound() {
-            if (ok) b.unbind();
-        }
-    };
     struct Program {
         ComputeProgram program;
         GLint count = -1, stage = -1, mode = -1, contacts = -1;
@@ -104,6 +95,7 @@ private:
         gl_.BindBufferBase(GL_SHADER_STORAGE_BUFFER, binding, buffer.id());
     }
     void uploadConstants(const SimConstants& c);
+    void uploadColliders(const SimConstants& c);
     void bindState(const StateSet& s) const;
     bool allocate(GlBuffer& buffer, size_t bytes, std::string* message);
     void moveState(const Program& p, uint32_t stage, const GlBuffer& order);
@@ -147,6 +139,7 @@ private:
     std::vector<float> mappedF_[SW_BUFFER_COUNT_];
     std::vector<uint8_t> mappedPhase_;
     std::vector<uint32_t> mappedIds_, scratchU_;
+    std::vector<GlCollider> colliderScratch_;  // host copy of the colliders, reused every substep
 };
 
 bool GlBackend::build(Program& p, const char* name, const char* source, std::string& message) {
@@ -179,7 +172,7 @@ bool GlBackend::allocate(GlBuffer& buffer, size_t bytes, std::string* message) {
 }
 
 bool GlBackend::init(std::string& message) {
-    Bound bound(*this);
+    GlBindScope bound(*ctx_, nullptr);  // every public method binds the context for itself (nests)
     namespace s = gl::shaders;
     if (!build(grid_, "grid", s::grid, message) || !build(lists_, "neighbour_lists", s::neighbour_lists, message) ||
         !build(move_, "move", s::move, message) || !build(density_, "density", s::density, message) ||
@@ -289,8 +282,12 @@ void GlBackend::uploadConstants(const SimConstants& c) {
         ubo_.upload(0, sizeof k, &k);
     }
     gl_.BindBufferBase(GL_UNIFORM_BUFFER, SW_UBO_CONSTANTS, ubo_.id());
-    // Colliders, every substep (kinematic ones move).
-    std::vector<GlCollider> shapes(c.colliderCount);
+}
+
+// Colliders, every substep (kinematic ones move).
+void GlBackend::uploadColliders(const SimConstants& c) {
+    std::vector<GlCollider>& shapes = colliderScratch_;
+    shapes.resize(c.colliderCount);
     for (uint32_t i = 0; i < c.colliderCount; ++i) {
         const ColliderShape& s = c.colliders[i];
         GlCollider& g = shapes[i];
@@ -320,8 +317,8 @@ void GlBackend::uploadConstants(const SimConstants& c) {
 }
 
 GlBackend::~GlBackend() {
-    Bound bound(*this);
-    if (bound.ok && !queries_.empty()) gl_.DeleteQueries(GLsizei(queries_.size()), queries_.data());
+    GlBindScope bound(*ctx_, nullptr);
+    if (bound.bound() && !queries_.empty()) gl_.DeleteQueries(GLsizei(queries_.size()), queries_.data());
 }
 
 void GlBackend::stamp(uint32_t pass) {
@@ -338,8 +335,8 @@ void GlBackend::stamp(uint32_t pass) {
 
 bool GlBackend::passTimes(float* ms) {
     std::fill(ms, ms + SW_PASS_COUNT, 0.0f);
-    Bound bound(*this);
-    if (!bound.ok) return false;
+    GlBindScope bound(*ctx_, nullptr);
+    if (!bound.bound()) return false;
     GLuint64 previous = 0;
     for (size_t k = 0; k < stampPass_.size(); ++k) {
         GLuint64 t = 0;
@@ -357,7 +354,7 @@ bool GlBackend::passTimes(float* ms) {
 void GlBackend::append(const NewParticles& in, const SimConstants& c) {
     const uint32_t k = in.size();
     if (k == 0) return;
-    Bound bound(*this);
+    GlBindScope bound(*ctx_, nullptr);
     std::vector<float> pos(4 * size_t(k)), vel(4 * size_t(k)), omega(4 * size_t(k), 0.0f);
     std::vector<uint32_t> water(k), info(2 * size_t(k));
     for (uint32_t a = 0; a < k; ++a) {
@@ -413,9 +410,10 @@ void GlBackend::moveState(const Program& p, uint32_t stage, const GlBuffer& orde
 }
 
 void GlBackend::buildGrid(const SimConstants& c) {
-    Bound bound(*this);
+    GlBindScope bound(*ctx_, nullptr);
     stamp(SW_PASS_BUILD_GRID);
     uploadConstants(c);
+    uploadColliders(c);
     if (n_ == 0) return;
     const uint32_t cells = c.gridDims[0] * c.gridDims[1] * c.gridDims[2];
     if (cells != cells_ || cellStart_.size() == 0) {
@@ -455,7 +453,7 @@ void GlBackend::buildGrid(const SimConstants& c) {
 // ------------------------------------------------------------------ passes: density, forces
 
 void GlBackend::density(const SimConstants&) {
-    Bound bound(*this);
+    GlBindScope bound(*ctx_, nullptr);
     stamp(SW_PASS_DENSITY);
     if (n_ == 0 || fluid_ == 0) return;
     bindState(state_[cur_]);
@@ -467,7 +465,7 @@ void GlBackend::density(const SimConstants&) {
 }
 
 void GlBackend::forces(const SimConstants& c) {
-    Bound bound(*this);
+    GlBindScope bound(*ctx_, nullptr);
     stamp(SW_PASS_FORCES);
     if (n_ == 0) return;
     bindState(state_[cur_]);
@@ -508,7 +506,7 @@ void GlBackend::transfer(uint32_t mode, uint32_t lastStage) {
 
 void GlBackend::absorb(const SimConstants&) {
     absorbed_ = false;
-    Bound bound(*this);
+    GlBindScope bound(*ctx_, nullptr);
     stamp(SW_PASS_ABSORB);
     if (n_ == 0 || fluid_ == 0) return;
     transfer(0, 4);  // roles, count, gather, settle, keep
@@ -518,7 +516,7 @@ void GlBackend::absorb(const SimConstants&) {
 
 void GlBackend::spread(const SimConstants& c) {
     const double rate = std::min(1.0, double(c.p.k_p) * double(c.dt));
-    Bound bound(*this);
+    GlBindScope bound(*ctx_, nullptr);
     stamp(SW_PASS_SPREAD);
     // Only overwet grains give: none can exist unless the last stats saw one or water came in since.
     if (toWaterUnits(c.p.w_threshold) != overwetUnits_) maybeOverwet_ = true;  // the threshold moved
@@ -529,7 +527,7 @@ void GlBackend::spread(const SimConstants& c) {
 // ------------------------------------------------------------------ pass: integrate
 
 void GlBackend::integrate(const SimConstants&) {
-    Bound bound(*this);
+    GlBindScope bound(*ctx_, nullptr);
     stamp(SW_PASS_INTEGRATE);
     if (n_ == 0) return;
     bindState(state_[cur_]);
@@ -544,7 +542,7 @@ void GlBackend::integrate(const SimConstants&) {
 // ------------------------------------------------------------------ pass: compact
 
 void GlBackend::compact(const SimConstants&) {
-    Bound bound(*this);
+    GlBindScope bound(*ctx_, nullptr);
     stamp(SW_PASS_COMPACT);
     if (absorbed_) removeAbsorbed();
     stamp(SW_PASS_COUNT);
@@ -569,9 +567,9 @@ void GlBackend::removeAbsorbed() {
 Reduction GlBackend::reduce(const SimConstants& c) {
     Reduction r;
     r.particles = n_;
-    Bound bound(*this);
-    if (!bound.ok) return r;
-    uploadConstants(c);  // w_threshold and the count as of now
+    GlBindScope bound(*ctx_, nullptr);
+    if (!bound.bound()) return r;
+    uploadConstants(c);  // w_threshold as of now (the colliders are not read here)
     if (n_ == 0) {  // nothing ran, but flags from earlier steps may wait
         uint32_t flags[4] = {0, 0, 0, 0};
         flags_.download(0, sizeof flags, flags);
@@ -619,8 +617,8 @@ Reduction GlBackend::reduce(const SimConstants& c) {
 
 swBufferView GlBackend::map(swBufferType type) {
     swBufferView v{nullptr, n_, 0};
-    Bound bound(*this);
-    if (!bound.ok) return v;
+    GlBindScope bound(*ctx_, nullptr);
+    if (!bound.bound()) return v;
     gl_.MemoryBarrier(kReadBarrier);
     const StateSet& s = state_[cur_];
     const size_t t = size_t(type);
@@ -685,8 +683,8 @@ bool GlBackend::glBuffer(swBufferType type, swGLBufferView& out) {
         default: return false;
     }
     // Work still in flight finishes before anyone reads the buffer.
-    Bound bound(*this);
-    if (bound.ok) gl_.MemoryBarrier(GL_ALL_BARRIER_BITS);
+    GlBindScope bound(*ctx_, nullptr);
+    if (bound.bound()) gl_.MemoryBarrier(GL_ALL_BARRIER_BITS);
     return true;
 }
 
