@@ -30,7 +30,7 @@ SIZE = "160x90"
 
 
 def read_png(path):
-    """Decodes an 8-bit RGBA, non-interlaced PNG (what the capture tool writes) to (H, W, 4) uint8."""
+    """Decodes the capture tool's PNG (8-bit RGBA, not interlaced, rows filtered none or up) to (H, W, 4) uint8."""
     data = pathlib.Path(path).read_bytes()
     assert data[:8] == b"\x89PNG\r\n\x1a\n", path
     pos, idat, width = 8, b"", None
@@ -44,27 +44,12 @@ def read_png(path):
             idat += body
         pos += 12 + length
     raw = np.frombuffer(zlib.decompress(idat), dtype=np.uint8).reshape(height, width * 4 + 1)
+    # The capture tool filters each row with "none" (0) or "up" (2) only; anything else is not its PNG.
     out = np.zeros((height, width * 4), dtype=np.int32)
     for y in range(height):
         kind, row = raw[y, 0], raw[y, 1:].astype(np.int32)
-        up = out[y - 1] if y > 0 else np.zeros_like(row)
-        if kind == 0:
-            out[y] = row
-        elif kind == 2:
-            out[y] = (row + up) & 255
-        else:  # Sub, Average, Paeth: byte by byte
-            for x in range(width * 4):
-                left = out[y, x - 4] if x >= 4 else 0
-                upper_left = up[x - 4] if x >= 4 else 0
-                if kind == 1:
-                    predictor = left
-                elif kind == 3:
-                    predictor = (left + up[x]) // 2
-                else:
-                    p = left + up[x] - upper_left
-                    pa, pb, pc = abs(p - left), abs(p - up[x]), abs(p - upper_left)
-                    predictor = left if pa <= pb and pa <= pc else (up[x] if pb <= pc else upper_left)
-                out[y, x] = (row[x] + predictor) & 255
+        assert kind in (0, 2), f"{path}: row filter {kind}, not one the capture tool writes"
+        out[y] = row if kind == 0 or y == 0 else (row + out[y - 1]) & 255
     return out.astype(np.uint8).reshape(height, width, 4)
 
 
