@@ -34,6 +34,13 @@ if(UNIX)
   target_link_libraries(sandwater_benchmark PRIVATE m)
 endif()
 
+# A hash of every particle array after a fixed mixed run (both models, both backends): run before and
+# after a change that must not change behaviour, and compare.
+add_executable(sandwater_state_hash bench/state_hash.c)
+set_target_properties(sandwater_state_hash PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
+target_compile_options(sandwater_state_hash PRIVATE ${SANDWATER_SAMPLE_WARNINGS})
+target_link_libraries(sandwater_state_hash PRIVATE sandwater::sandwater)
+
 # The renderer's benchmark: a ~20k-particle faucet-on-sand scene, simulation and rendering timed apart.
 add_executable(render_bench render_bench.c)
 set_target_properties(render_bench PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
