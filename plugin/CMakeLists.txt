@@ -3,7 +3,18 @@ add_library(sandwater SHARED
   core/params.cpp
   core/world.cpp
   core/thread_pool.cpp
+  core/sim_constants.cpp
+  model/uniforms.cpp
   backends/cpu/cpu_backend.cpp
+  backends/cpu/grid.cpp
+  backends/cpu/neighbour_lists.cpp
+  backends/cpu/move.cpp
+  backends/cpu/density.cpp
+  backends/cpu/forces.cpp
+  backends/cpu/forces_static.cpp
+  backends/cpu/transfer.cpp
+  backends/cpu/integrate.cpp
+  backends/cpu/reduce.cpp
   backends/backend_factory.cpp
   render/camera.cpp
   render/render_factory.cpp

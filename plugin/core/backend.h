@@ -14,16 +14,18 @@
 #include <vector>
 
 #include "core/sph_kernels.h"
+#include "model/model.h"
 
 namespace sw {
 
 using Vec3 = Eigen::Vector3f;
 using Quat = Eigen::Quaternionf;
 
-/// Water is counted in integer units of 2^-24 wetness, so that transfers conserve it exactly.
-constexpr double kWaterUnit = 1.0 / 16777216.0;
-inline uint32_t toWaterUnits(float w) { return uint32_t(std::llround(double(w) * 16777216.0)); }
-inline float fromWaterUnits(uint32_t units) { return float(double(units) * kWaterUnit); }
+/// Water is counted in integer units of 2^-24 wetness, so that transfers conserve it exactly
+/// (plugin/model/units.glsl).
+constexpr double kWaterUnit = 1.0 / double(SW_WATER_UNITS);
+using model::fromWaterUnits;
+using model::toWaterUnits;
 
 /// One solid surface as the particles see it during a substep.
 struct ColliderShape {
@@ -48,7 +50,17 @@ struct SimConstants {
     SphKernels kernels{1.0f};
     const ColliderShape* colliders = nullptr;
     uint32_t colliderCount = 0;
+    uint32_t maxContacts = 0;        // contact history slots per grain (static model), else 0
+    /// All of the above as the model reads it (plugin/model/uniforms.h), and the colliders in the
+    /// model's layout: what the cpu passes read and the gl backend uploads. refreshUniforms() fills
+    /// them; the core calls it whenever a field above changes.
+    model::Uniforms u{};
+    const model::Collider* modelColliders = nullptr;
+    void refreshUniforms();
 };
+
+/// A collider in the model's layout (plugin/model/types.glsl).
+model::Collider toModelCollider(const ColliderShape& s);
 
 /// Particles to append (host arrays).
 struct NewParticles {

@@ -1,8 +1,11 @@
 // SPH smoothing kernels of Mueller et al. 2003 (the paper's section 3.1), support radius h.
-// Header-only so that every backend and the kernel tests use the same arithmetic.
+// The coefficients are computed here (the core puts them in the model's uniforms); the kernels
+// themselves are plugin/model/kernels.glsl, which every backend and the kernel tests use.
 #pragma once
 
 #include <cmath>
+
+#include "model/model.h"
 
 namespace sw {
 
@@ -23,22 +26,11 @@ struct SphKernels {
         viscLapCoef = float(45.0 / (3.14159265358979323846 * std::pow(hd, 6)));
     }
     /// poly6 W(r) from r^2; zero outside the support.
-    float poly6(float r2) const {
-        if (r2 >= h2) return 0.0f;
-        const float d = h2 - r2;
-        return poly6Coef * d * d * d;
-    }
+    float poly6(float r2) const { return model::kernelPoly6(r2, h2, poly6Coef); }
     /// Scalar s such that grad W_spiky(x) = s * x, for |x| = r > 0; zero outside the support.
-    float spikyGradScale(float r) const {
-        if (r >= h || r <= 0.0f) return 0.0f;
-        const float d = h - r;
-        return spikyGradCoef * d * d / r;
-    }
+    float spikyGradScale(float r) const { return model::kernelSpikyGradScale(r, h, spikyGradCoef); }
     /// Laplacian of the viscosity kernel at distance r.
-    float viscLaplacian(float r) const {
-        if (r >= h) return 0.0f;
-        return viscLapCoef * (h - r);
-    }
+    float viscLaplacian(float r) const { return model::kernelViscLaplacian(r, h, viscLapCoef); }
     /// The spiky kernel itself (for the normalisation test): 15 / (pi h^6) (h - r)^3.
     float spiky(float r) const {
         if (r >= h) return 0.0f;

@@ -32,13 +32,14 @@ std::unique_ptr<World> World::create(const swWorldDef& def, swResult& code, std:
     c.domainMax = toVec(def.domainMax);
     c.kernels = SphKernels(c.h);
     c.model = def.model == SW_MODEL_DEFAULT ? SW_MODEL_STATIC : def.model;
+    // Contact history slots exist only in the static model.
+    c.maxContacts = c.model == SW_MODEL_STATIC ? def.maxContactsPerGrain : 0u;
     w->setParams(def.params);
 
     const bool byAuto = def.backend == SW_BACKEND_AUTO;
     std::string autoWhy;  // "cpu: ..." or "gl: ...", from the once-per-process probe
     swBackend backend = byAuto ? resolveAutoBackend(&autoWhy) : def.backend;
-    // Contact history slots exist only in the static model.
-    const uint32_t contactSlots = c.model == SW_MODEL_STATIC ? def.maxContactsPerGrain : 0u;
+    const uint32_t contactSlots = c.maxContacts;
     BackendOptions options;
     options.backend = backend;
     options.capacity = def.maxParticles;
@@ -103,6 +104,7 @@ void World::setParams(const swModelParams& p) {
         c.gridDims[a] = std::max<uint32_t>(1, uint32_t(std::ceil((c.domainMax[a] - c.domainMin[a]) / c.cellSize)));
         info_.gridCells[a] = c.gridDims[a];
     }
+    c.refreshUniforms();
 }
 
 swWorldInfo World::currentInfo() const {
@@ -369,6 +371,10 @@ void World::substep(float dt) {
         if (col.alive) colliderShapes_.push_back(col.shape);
     c.colliders = colliderShapes_.data();
     c.colliderCount = uint32_t(colliderShapes_.size());
+    modelColliders_.clear();
+    for (const ColliderShape& s : colliderShapes_) modelColliders_.push_back(toModelCollider(s));
+    c.modelColliders = modelColliders_.data();
+    c.refreshUniforms();
 
     auto t = Clock::now();
     auto lap = [&](swPass pass) {

@@ -118,6 +118,7 @@ private:
     std::vector<Faucet> faucets_;
     std::vector<Collider> colliders_;
     std::vector<ColliderShape> colliderShapes_;  // live colliders, in slot order
+    std::vector<model::Collider> modelColliders_;  // the same in the model's layout
     uint64_t seed_ = 0;
     uint32_t nextId_ = 0;
     uint32_t flags_ = 0;

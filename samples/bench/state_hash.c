@@ -13,7 +13,7 @@
  * phase, ids, angular velocities: order included, so a different sort shows), then one of the stats
  * (counts and water totals).
  *
- *   sandwater_state_hash [--backend cpu,gl] [--model paper,static] [--substeps 400]
+ *   sandwater_state_hash [--backend cpu,gl] [--model paper,static] [--substeps 400] [--dump FILE]
  */
 #include <sandwater/sandwater.h>
 
@@ -51,6 +51,36 @@ static uint64_t hash_buffer(swWorldId w, swBufferType type, size_t bytes) {
     for (i = 0; i < v.count; ++i) h = fnv1a(h, (const uint8_t*)v.data + (size_t)i * v.stride, bytes);
     swWorld_UnmapBuffer(w, type);
     return h;
+}
+
+static const char* dump_path = NULL;
+
+/* --dump FILE: every particle as text (id, phase, position, velocity, wetness), in the world's order. */
+static void dump(swWorldId w, const char* tag) {
+    swBufferView pos, vel, wet, ph, ids;
+    uint32_t i;
+    char path[1024];
+    FILE* f;
+    snprintf(path, sizeof path, "%s.%s", dump_path, tag);
+    f = fopen(path, "w");
+    if (!f) return;
+    swWorld_MapBuffer(w, SW_BUFFER_POSITIONS, &pos);
+    swWorld_MapBuffer(w, SW_BUFFER_VELOCITIES, &vel);
+    swWorld_MapBuffer(w, SW_BUFFER_WETNESS, &wet);
+    swWorld_MapBuffer(w, SW_BUFFER_PHASE, &ph);
+    swWorld_MapBuffer(w, SW_BUFFER_IDS, &ids);
+    for (i = 0; i < pos.count; ++i) {
+        const float* x = (const float*)((const uint8_t*)pos.data + (size_t)i * pos.stride);
+        const float* v = (const float*)((const uint8_t*)vel.data + (size_t)i * vel.stride);
+        fprintf(f, "%u %u %.9g %.9g %.9g %.9g %.9g %.9g %.9g\n", ((const uint32_t*)ids.data)[i],
+                (unsigned)((const uint8_t*)ph.data)[i], x[0], x[1], x[2], v[0], v[1], v[2], ((const float*)wet.data)[i]);
+    }
+    swWorld_UnmapBuffer(w, SW_BUFFER_POSITIONS);
+    swWorld_UnmapBuffer(w, SW_BUFFER_VELOCITIES);
+    swWorld_UnmapBuffer(w, SW_BUFFER_WETNESS);
+    swWorld_UnmapBuffer(w, SW_BUFFER_PHASE);
+    swWorld_UnmapBuffer(w, SW_BUFFER_IDS);
+    fclose(f);
 }
 
 static int run(swBackend backend, swModel model, int substeps) {
@@ -135,9 +165,12 @@ static int run(swBackend backend, swModel model, int substeps) {
     plane.rotation = (swQuat){0, 0, 0.3826834f, 0.9238795f}; /* 45 degrees about z: a slope at +x */
     if (!check(swWorld_CreateCollider(w, &plane, &id), "plane")) return 0;
 
-    for (done = 0; done < substeps; done += 20)
+    for (done = 0; done + 20 <= substeps; done += 20)
         if (!check(swWorld_Step(w, 20 * 1.25e-4f, 20), "step")) return 0;
+    if (substeps < 20 && !check(swWorld_Step(w, substeps * 1.25e-4f, (uint32_t)substeps), "step")) return 0;
 
+    if (dump_path) dump(w, backend == SW_BACKEND_GL ? (model == SW_MODEL_PAPER ? "gl_paper" : "gl_static")
+                                                     : (model == SW_MODEL_PAPER ? "cpu_paper" : "cpu_static"));
     if (!check(swWorld_GetStats(w, &s), "stats")) return 0;
     hs = 14695981039346656037ull;
     hs = fnv1a(hs, &s.particleCount, sizeof s.particleCount);
@@ -170,13 +203,14 @@ int main(int argc, char** argv) {
         if (!strcmp(argv[a], "--backend") && a + 1 < argc) backends = argv[++a];
         else if (!strcmp(argv[a], "--model") && a + 1 < argc) models = argv[++a];
         else if (!strcmp(argv[a], "--substeps") && a + 1 < argc) substeps = atoi(argv[++a]);
+        else if (!strcmp(argv[a], "--dump") && a + 1 < argc) dump_path = argv[++a];
         else {
-            fprintf(stderr, "usage: %s [--backend cpu,gl] [--model paper,static] [--substeps 400]\n", argv[0]);
+            fprintf(stderr, "usage: %s [--backend cpu,gl] [--model paper,static] [--substeps 400] [--dump FILE]\n", argv[0]);
             return 2;
         }
     }
-    if (substeps <= 0 || substeps % 20) {
-        fprintf(stderr, "error: --substeps must be a positive multiple of 20\n");
+    if (substeps <= 0 || (substeps > 20 && substeps % 20)) {
+        fprintf(stderr, "error: --substeps must be 1-20 or a multiple of 20\n");
         return 2;
     }
     if (strstr(backends, "cpu")) {

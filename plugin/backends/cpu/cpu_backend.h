@@ -1,4 +1,6 @@
-// The cpu backend: the reference implementation of every pass, in C++ on all cores.
+// The cpu backend: every pass in C++ on all cores, one file per pass named as its shader in the gl
+// backend (grid, neighbour_lists, move, density, forces, forces_static, transfer, integrate,
+// reduce), each calling the model's formulas (plugin/model) that the shaders call too.
 #pragma once
 
 #include "core/backend.h"
@@ -47,9 +49,10 @@ private:
     template <class T>
     void permute(std::vector<T>& data, std::vector<T>& scratch);
     void permuteContacts();
+    void neighbourLists(const SimConstants& c);
     void grainForcesStatic(uint32_t i, const SimConstants& c);
-    template <class IsGiver, class IsPair, class GiveUnits>
-    void transferWater(const SimConstants& c, IsGiver&& isGiver, IsPair&& isPair, GiveUnits&& giveUnits);
+    template <class IsPair, class GiveUnits>
+    void transferWater(const SimConstants& c, bool spreading, IsPair&& isPair, GiveUnits&& giveUnits);
 
     ThreadPool pool_;
     uint32_t cap_ = 0, n_ = 0;
@@ -60,10 +63,8 @@ private:
     std::vector<uint32_t> id_;
     // Grid.
     std::vector<uint32_t> cell_, perm_, cellStart_, cellCursor_;
-    static constexpr uint32_t kMaxListed = 64;  // neighbour list slots per particle
-    std::vector<uint32_t> neighbours_, neighbourCount_;
-    // Wetness transfer: water in integer units (wet_ mirrors it as float), roles and offers.
-    enum : uint8_t { kNone = 0, kReceiver = 1, kGiver = 2 };
+    std::vector<uint32_t> neighbours_, neighbourCount_;  // SW_MAX_LISTED slots per particle
+    // Wetness transfer: water in integer units (wet_ mirrors it as float), roles (SW_ROLE_*) and offers.
     std::vector<uint32_t> water_;
     std::vector<uint8_t> role_, dead_;
     std::vector<uint32_t> recvCount_, firstReceiver_, offerShare_, offerRest_, room_;
@@ -74,7 +75,7 @@ private:
     }
     // Static model: per grain, maxContacts_ slots of (partner key, tangential spring, rolling
     // spring), kept across substeps and re-sorts; a partner key is the partner's stable id, or
-    // kWallKey + wall index.
+    // SW_WALL_KEY + wall index.
     uint32_t maxContacts_ = 0;
     std::vector<uint32_t> contactKey_, contactKeyScratch_;
     std::vector<F4> contactXi_, contactXiScratch_;      // tangential spring displacement, m

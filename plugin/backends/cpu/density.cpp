@@ -1,0 +1,22 @@
+// Pass density (density.comp): SPH density and pressure of each fluid particle.
+#include "backends/cpu/neighbours.h"
+
+namespace sw {
+
+void CpuBackend::density(const SimConstants& c) {
+    model::Physics m{c.u};
+    pool_.parallelFor(n_, [&](uint32_t b, uint32_t e) {
+        for (uint32_t i = b; i < e; ++i) {
+            if (phase_[i] != SW_PHASE_FLUID) continue;
+            float sum = m.poly6(0.0f);
+            forNeighbours(i, c, [&](uint32_t j, const model::vec3&, float r2) {
+                if (phase_[j] == SW_PHASE_FLUID) sum += m.poly6(r2);
+            });
+            const float rho = c.u.fluidMass * sum;
+            density_[i] = rho;
+            pressure_[i] = m.fluidPressure(rho);
+        }
+    });
+}
+
+}  // namespace sw

@@ -1,0 +1,32 @@
+// Pass integrate (integrate.comp): symplectic Euler with the speed cap, the fluid's wall boundary
+// (project out, remove the velocity into the wall), radius from wetness, spin (static model), and
+// the domain clamp, all the model's (plugin/model/integrate.glsl).
+#include "backends/cpu/neighbours.h"
+#include "backends/cpu/wall_list.h"
+
+namespace sw {
+
+void CpuBackend::integrate(const SimConstants& c) {
+    model::Physics m{c.u};
+    const float dt = c.u.dt;
+    pool_.parallelFor(n_, [&](uint32_t b, uint32_t e) {
+        bool clamped = false;
+        for (uint32_t i = b; i < e; ++i) {
+            model::vec3 v = m.stepVelocity(v3(vel_[i]), v3(acc_[i]), clamped);
+            model::vec3 x = v3(pos_[i]) + v * dt;
+            if (phase_[i] == SW_PHASE_FLUID) {
+                forWalls(m, c, x, c.u.fluidRadius,
+                         [&](const model::WallContact& s, uint32_t) { m.fluidWallResponse(s, x, v); });
+                radius_[i] = c.u.fluidRadius;
+            } else {
+                radius_[i] = m.grainRadius(wet_[i]);
+                if (c.model == SW_MODEL_STATIC) store(omega_[i], v3(omega_[i]) + v3(spinAcc_[i]) * dt);
+            }
+            store(pos_[i], m.clampToDomain(x));
+            store(vel_[i], v);
+        }
+        if (clamped) flags_.fetch_or(SW_FLAG_SPEED_CLAMPED, std::memory_order_relaxed);
+    });
+}
+
+}  // namespace sw

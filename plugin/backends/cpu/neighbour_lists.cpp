@@ -1,0 +1,21 @@
+// Pass build_grid, its last part (neighbour_lists.comp): each particle lists every other particle
+// within the cell size in the 27 cells around it, in grid order; valid until integrate moves them.
+#include "backends/cpu/neighbours.h"
+
+namespace sw {
+
+void CpuBackend::neighbourLists(const SimConstants& c) {
+    pool_.parallelFor(n_, [&](uint32_t b, uint32_t e) {
+        for (uint32_t i = b; i < e; ++i) {
+            uint32_t* list = &neighbours_[size_t(i) * SW_MAX_LISTED];
+            uint32_t count = 0;
+            scanCells(i, c, [&](uint32_t j, const model::vec3&, float) {
+                if (count < SW_MAX_LISTED) list[count] = j;
+                ++count;
+            });
+            neighbourCount_[i] = count;
+        }
+    });
+}
+
+}  // namespace sw

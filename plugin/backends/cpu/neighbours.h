@@ -1,0 +1,57 @@
+// Every particle within the cell size of particle i, in grid order (neighbours.glsl in the gl
+// backend): from its neighbour list, or by scanning the 27 cells when the list overflowed; the
+// same particles in the same order either way. Included by the passes that visit neighbours.
+#pragma once
+
+#include "backends/cpu/cpu_backend.h"
+
+#include <Eigen/Core>
+
+#include <algorithm>
+
+namespace sw {
+
+inline model::vec3 v3(const F4& a) { return model::vec3(a.x, a.y, a.z); }
+inline void store(F4& a, const model::vec3& v) { a.x = v.x; a.y = v.y; a.z = v.z; }
+
+template <class Fn>
+void CpuBackend::forNeighbours(uint32_t i, const SimConstants& c, Fn&& fn) const {
+    const uint32_t count = neighbourCount_[i];
+    if (count > SW_MAX_LISTED) {
+        scanCells(i, c, fn);
+        return;
+    }
+    const model::vec3 xi = v3(pos_[i]);
+    const uint32_t* list = &neighbours_[size_t(i) * SW_MAX_LISTED];
+    for (uint32_t k = 0; k < count; ++k) {
+        const uint32_t j = list[k];
+        const model::vec3 d = xi - v3(pos_[j]);
+        fn(j, d, dot(d, d));
+    }
+}
+
+template <class Fn>
+void CpuBackend::scanCells(uint32_t i, const SimConstants& c, Fn&& fn) const {
+    const uint32_t nx = c.gridDims[0], ny = c.gridDims[1], nz = c.gridDims[2];
+    const uint32_t cell = cell_[i];
+    const int cx = int(cell % nx), cy = int((cell / nx) % ny), cz = int(cell / (nx * ny));
+    const model::vec3 xi = v3(pos_[i]);
+    // The reach test runs on the padded 4-float positions (4th float always 0) in one SIMD step; it
+    // is symmetric in i and j, and fn gets d and r2 from the same formula as forNeighbours.
+    using Vec4Map = Eigen::Map<const Eigen::Vector4f, Eigen::Aligned16>;
+    const Eigen::Vector4f xi4 = Vec4Map(&pos_[i].x);
+    const float h2 = c.cellSize * c.cellSize;
+    const int x0 = std::max(cx - 1, 0), x1 = std::min(cx + 1, int(nx) - 1);
+    for (int z = std::max(cz - 1, 0); z <= std::min(cz + 1, int(nz) - 1); ++z)
+        for (int y = std::max(cy - 1, 0); y <= std::min(cy + 1, int(ny) - 1); ++y) {
+            const uint32_t row = nx * (uint32_t(y) + ny * uint32_t(z));
+            const uint32_t b = cellStart_[row + uint32_t(x0)], e = cellStart_[row + uint32_t(x1) + 1];
+            for (uint32_t j = b; j < e; ++j) {
+                if ((xi4 - Vec4Map(&pos_[j].x)).squaredNorm() >= h2 || j == i) continue;
+                const model::vec3 d = xi - v3(pos_[j]);
+                fn(j, d, dot(d, d));
+            }
+        }
+}
+
+}  // namespace sw

@@ -1,0 +1,34 @@
+// The whole world's sums for the stats (reduce.comp): counts by phase and wetness, water totals in
+// integer units, the fastest particle, the flags the passes raised.
+#include "backends/cpu/neighbours.h"
+
+namespace sw {
+
+Reduction CpuBackend::reduce(const SimConstants& c) {
+    Reduction r;
+    r.particles = n_;
+    float maxSpeed2 = 0.0f;
+    uint64_t total = 0, inSand = 0;
+    for (uint32_t i = 0; i < n_; ++i) {
+        const float w = wet_[i];
+        total += water_[i];
+        if (phase_[i] == SW_PHASE_FLUID) {
+            ++r.fluid;
+        } else {
+            ++r.sand;
+            inSand += water_[i];
+            if (w <= 0.0f) ++r.dry;
+            else if (w <= c.u.w_threshold) ++r.wet;
+            else ++r.overwet;
+        }
+        const model::vec3 v = v3(vel_[i]);
+        maxSpeed2 = std::max(maxSpeed2, dot(v, v));
+    }
+    r.waterTotal = double(total) * kWaterUnit;
+    r.waterInSand = double(inSand) * kWaterUnit;
+    r.maxSpeed = std::sqrt(maxSpeed2);
+    r.flags = flags_.exchange(0);
+    return r;
+}
+
+}  // namespace sw

@@ -1,0 +1,33 @@
+// SPH water (the paper's section 3.1, Mueller et al. 2003) and its coupling with the grains
+// (section 4.3). Needs the substep's constants C.
+
+float poly6(float r2) { return kernelPoly6(r2, C.h2, C.poly6Coef); }
+float spikyGradScale(float r) { return kernelSpikyGradScale(r, C.h, C.spikyGradCoef); }
+float viscLaplacian(float r) { return kernelViscLaplacian(r, C.h, C.viscLapCoef); }
+
+// Pressure of a fluid particle of density rho: p = k (rho - rho0), negative pressure kept at the
+// share `tension` of it.
+float fluidPressure(float rho) {
+  float excess = rho - C.rho0;
+  return C.k * (excess >= 0.0f ? excess : C.tension * excess);
+}
+
+// Adds to f the force on fluid particle i from fluid particle j (Mueller 2003 eqs. 2 and 3 times
+// V_i, pairwise symmetric): d = x_i - x_j at distance r, densities, pressures and velocities.
+void addFluidPairForce(SW_INOUT(vec3) f, vec3 d, float r, float rhoI, float pI, vec3 vi, float rhoJ, float pJ,
+                       vec3 vj) {
+  float m2 = C.fluidMass * C.fluidMass;
+  float rr = rhoI * rhoJ;
+  float pressureCoef = -m2 * (pI + pJ) / (2.0f * rr);
+  f += (pressureCoef * spikyGradScale(r)) * d;
+  f += (C.mu * m2 / rr * viscLaplacian(r)) * (vj - vi);
+}
+
+// Force on a fluid particle from a grain (eqs. 9 and 10); the grain receives the negative.
+// x_fg = x_fluid - x_grain at distance r; the fluid's velocity, pressure and volume m / rho.
+vec3 couplingOnFluid(vec3 x_fg, float r, vec3 v_f, vec3 v_g, float p_f, float V_f) {
+  float gs = spikyGradScale(r);
+  float lap = viscLaplacian(r);
+  float vv = V_f * C.grainVolume;
+  return (-(vv * 0.25f) * (p_f + C.p_g) * gs) * x_fg + (C.mu * vv * 0.5f * lap) * (v_g - v_f);
+}
