@@ -4,7 +4,6 @@ add_library(sandwater SHARED
   core/world.cpp
   core/thread_pool.cpp
   core/sim_constants.cpp
-  model/uniforms.cpp
   backends/cpu/cpu_backend.cpp
   backends/cpu/grid.cpp
   backends/cpu/neighbour_lists.cpp
@@ -45,7 +44,7 @@ endif()
 
 # Internal headers for white-box tests (kernels); not installed.
 add_library(sandwater_internal INTERFACE)
-target_include_directories(sandwater_internal INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(sandwater_internal INTERFACE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/capi/include)
 
 # The gl backend (headless EGL context, compute programs, prefix sum, passes), built where the EGL
 # headers are found. libEGL itself is loaded at run time (backends/gl/egl_loader.cpp) and GL entry
@@ -73,17 +72,25 @@ if(SANDWATER_HAVE_GL)
       transfer integrate reduce)
   list(TRANSFORM gl_shader_names PREPEND ${gl_dir}/shaders/ OUTPUT_VARIABLE gl_shaders)
   list(TRANSFORM gl_shaders APPEND .comp)
-  # Included by the .comp files; common.glsl first (the others use it).
-  set(gl_includes ${gl_dir}/shaders/common.glsl ${gl_dir}/shaders/neighbours.glsl ${gl_dir}/shaders/walls.glsl
-      ${gl_dir}/shaders/coupling.glsl)
+  # Included by the .comp files: the model (plugin/model, shared with the cpu backend), then the gl
+  # backend's own glue (common.glsl first: the others use it). The model's #defines and the gl binding
+  # points are prepended to every shader; the uniform block is written at run time from the C++
+  # declaration (model/uniforms.h) and put after the #version line.
+  set(model_dir ${CMAKE_CURRENT_SOURCE_DIR}/model)
+  set(gl_includes ${model_dir}/types.glsl ${model_dir}/grid.glsl ${model_dir}/units.glsl
+      ${model_dir}/sph.glsl ${model_dir}/dem.glsl ${model_dir}/static_contact.glsl ${model_dir}/walls.glsl
+      ${model_dir}/integrate.glsl
+      ${gl_dir}/shaders/common.glsl ${gl_dir}/shaders/neighbours.glsl ${gl_dir}/shaders/wall_list.glsl)
+  set(gl_prepended ${model_dir}/constants.h ${gl_dir}/shaders/bindings.h)
   set(gl_generated ${CMAKE_CURRENT_BINARY_DIR}/generated/sandwater_gl_shaders.h)
   string(REPLACE ";" "|" gl_shader_arg "${gl_shaders}")
   string(REPLACE ";" "|" gl_include_arg "${gl_includes}")
+  string(REPLACE ";" "|" gl_prepended_arg "${gl_prepended}")
   add_custom_command(OUTPUT ${gl_generated}
-    COMMAND ${CMAKE_COMMAND} -DOUTPUT=${gl_generated} -DBINDINGS=${gl_dir}/shaders/bindings.h
+    COMMAND ${CMAKE_COMMAND} -DOUTPUT=${gl_generated} -DBINDINGS=${gl_prepended_arg}
             -DSHADERS=${gl_shader_arg} -DINCLUDES=${gl_include_arg} -DNAMESPACE=sw::gl::shaders
             -DSOURCE=plugin/backends/gl/shaders -P ${CMAKE_CURRENT_SOURCE_DIR}/embed_shaders.cmake
-    DEPENDS ${gl_shaders} ${gl_includes} ${gl_dir}/shaders/bindings.h ${CMAKE_CURRENT_SOURCE_DIR}/embed_shaders.cmake
+    DEPENDS ${gl_shaders} ${gl_includes} ${gl_prepended} ${CMAKE_CURRENT_SOURCE_DIR}/embed_shaders.cmake
     COMMENT "Embedding the gl backend's compute shaders" VERBATIM)
 
   # An object library, for the sandwater library once the backend is wired (hidden symbols), and

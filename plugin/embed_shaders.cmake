@@ -1,15 +1,21 @@
 # Build step: turns GLSL shaders into C++ strings in one generated header, for the gl backend's
 # compute shaders (backends/gl/shaders/*.comp) and the renderer's (render/shaders/*.vert, *.frag).
-# Each source gets "#version 430 core", then BINDINGS (the binding layout shared with the C++), then
-# "#line 1 0" so that compiler messages give the line numbers of the shader file itself. A line
+# Each source gets "#version 430 core", then the BINDINGS files in order (#define-only headers shared
+# with the C++: binding points, capacities), then "#line 1 0" so that compiler messages give the
+# line numbers of the shader file itself. A line
 # `#include "name.glsl"` is replaced by that file from INCLUDES, between #line directives: its lines
 # report as source string k (the k-th include, from 1), the shader's as source string 0.
 # foo.comp becomes NAMESPACE::foo, foo.vert NAMESPACE::foo_vert; NAMESPACE::all[] lists them by name.
-# Called with -DOUTPUT=<header> -DBINDINGS=<bindings.h> -DSHADERS=<a.comp|b.vert|...>
+# Called with -DOUTPUT=<header> -DBINDINGS=<a.h|b.h> -DSHADERS=<a.comp|b.vert|...>
 #             -DINCLUDES=<x.glsl|y.glsl|...> -DNAMESPACE=<sw::gl::shaders> -DSOURCE=<folder, for the comment>.
 string(REPLACE "|" ";" shader_list "${SHADERS}")
 string(REPLACE "|" ";" include_list "${INCLUDES}")
-file(READ "${BINDINGS}" bindings_text)
+string(REPLACE "|" ";" bindings_list "${BINDINGS}")
+set(bindings_text "")
+foreach(bindings IN LISTS bindings_list)
+  file(READ "${bindings}" text)
+  string(APPEND bindings_text "${text}")
+endforeach()
 set(delimiter "sw_glsl")
 set(body "// Generated from ${SOURCE} by plugin/embed_shaders.cmake; do not edit.\n")
 string(APPEND body "#pragma once\n\nnamespace ${NAMESPACE} {\n\n")

@@ -1,6 +1,6 @@
 // SPH smoothing kernels of Mueller et al. 2003 (the paper's section 3.1), support radius h.
 // The coefficients are computed here (the core puts them in the model's uniforms); the kernels
-// themselves are plugin/model/kernels.glsl, which every backend and the kernel tests use.
+// themselves are the model's (plugin/model/sph.glsl), which every backend and the kernel tests use.
 #pragma once
 
 #include <cmath>
@@ -24,13 +24,18 @@ struct SphKernels {
         poly6Coef = float(315.0 / (64.0 * 3.14159265358979323846 * std::pow(hd, 9)));
         spikyGradCoef = float(-45.0 / (3.14159265358979323846 * std::pow(hd, 6)));
         viscLapCoef = float(45.0 / (3.14159265358979323846 * std::pow(hd, 6)));
+        u_.h = h;
+        u_.h2 = h2;
+        u_.poly6Coef = poly6Coef;
+        u_.spikyGradCoef = spikyGradCoef;
+        u_.viscLapCoef = viscLapCoef;
     }
     /// poly6 W(r) from r^2; zero outside the support.
-    float poly6(float r2) const { return model::kernelPoly6(r2, h2, poly6Coef); }
+    float poly6(float r2) const { return model::Physics{u_}.poly6(r2); }
     /// Scalar s such that grad W_spiky(x) = s * x, for |x| = r > 0; zero outside the support.
-    float spikyGradScale(float r) const { return model::kernelSpikyGradScale(r, h, spikyGradCoef); }
+    float spikyGradScale(float r) const { return model::Physics{u_}.spikyGradScale(r); }
     /// Laplacian of the viscosity kernel at distance r.
-    float viscLaplacian(float r) const { return model::kernelViscLaplacian(r, h, viscLapCoef); }
+    float viscLaplacian(float r) const { return model::Physics{u_}.viscLaplacian(r); }
     /// The spiky kernel itself (for the normalisation test): 15 / (pi h^6) (h - r)^3.
     float spiky(float r) const {
         if (r >= h) return 0.0f;
@@ -44,6 +49,9 @@ struct SphKernels {
         return float(15.0 / (2.0 * 3.14159265358979323846 * hd * hd * hd) *
                      (-rd * rd * rd / (2 * hd * hd * hd) + rd * rd / (hd * hd) + hd / (2 * rd) - 1.0));
     }
+
+private:
+    model::Uniforms u_{};  // the kernel's fields only, for evaluating the model's kernels on the host
 };
 
 }  // namespace sw

@@ -4,6 +4,9 @@
 // A grain's radius at wetness w (eq. 8): the pores fill and the grain shrinks.
 float grainRadius(float w) { return C.R - C.k_r * w; }
 
+// The share of its excess water an overwet grain passes on in one substep, k_p dt (eq. 14), at most all.
+double spreadRate() { return min(double(1), double(C.k_p) * double(C.dt)); }
+
 // The unit normal from grain j to grain i, d = x_i - x_j at distance r. Two grains at one point
 // have no direction between them: the one with the lower id (iFirst) is pushed up, the other down,
 // so that they part and the pair's forces stay equal and opposite.

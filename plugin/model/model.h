@@ -8,9 +8,8 @@
 //   shim.h            the C++ side of the GLSL types and built-ins the model uses
 //   types.glsl        Collider, WallContact
 //   grid.glsl         the grid's cells
-//   kernels.glsl      SPH kernels from their coefficients
 //   units.glsl        water units, 64-bit shares, the transfer's roles and shares
-//   sph.glsl          SPH pressure and viscosity, fluid-grain coupling          (Physics)
+//   sph.glsl          SPH kernels, pressure and viscosity, fluid-grain coupling (Physics)
 //   dem.glsl          grain radius, contact normal, the paper's DEM             (Physics)
 //   static_contact.glsl  the static model's contact law and cohesion            (Physics)
 //   walls.glsl        domain faces and collider distances                       (Physics)
@@ -35,7 +34,6 @@ namespace sw::model {
 #pragma GCC diagnostic ignored "-Wunused-function"
 namespace {
 #include "model/grid.glsl"
-#include "model/kernels.glsl"
 #include "model/units.glsl"
 }  // namespace
 #pragma GCC diagnostic pop

@@ -1,9 +1,25 @@
 // SPH water (the paper's section 3.1, Mueller et al. 2003) and its coupling with the grains
 // (section 4.3). Needs the substep's constants C.
 
-float poly6(float r2) { return kernelPoly6(r2, C.h2, C.poly6Coef); }
-float spikyGradScale(float r) { return kernelSpikyGradScale(r, C.h, C.spikyGradCoef); }
-float viscLaplacian(float r) { return kernelViscLaplacian(r, C.h, C.viscLapCoef); }
+// The smoothing kernels, support radius C.h, from the coefficients in C: poly6Coef = 315 /
+// (64 pi h^9), spikyGradCoef = -45 / (pi h^6), viscLapCoef = 45 / (pi h^6) (sw::SphKernels
+// computes them). poly6 W(r) from r^2; zero outside the support.
+float poly6(float r2) {
+  if (r2 >= C.h2) return 0.0f;
+  float d = C.h2 - r2;
+  return C.poly6Coef * d * d * d;
+}
+// The scalar s such that grad W_spiky(x) = s x, for |x| = r > 0; zero outside the support.
+float spikyGradScale(float r) {
+  if (r >= C.h || r <= 0.0f) return 0.0f;
+  float d = C.h - r;
+  return C.spikyGradCoef * d * d / r;
+}
+// The Laplacian of the viscosity kernel at distance r.
+float viscLaplacian(float r) {
+  if (r >= C.h) return 0.0f;
+  return C.viscLapCoef * (C.h - r);
+}
 
 // Pressure of a fluid particle of density rho: p = k (rho - rho0), negative pressure kept at the
 // share `tension` of it.

@@ -68,9 +68,40 @@ inline void copyParams(Uniforms& u, const swModelParams& p) {
 #undef SW_MODEL_COPY_PARAM
 }
 
-/// What every compute shader starts with after its #version line: the values of sandwater.h that the
-/// model uses (phases, models, shapes, flags) as #defines, and the uniform block `C`, all written from
-/// the C++ declarations.
-std::string glslPrelude(unsigned uniformBinding);
+/// What every simulation shader starts with after its #version line, written from the C++
+/// declarations: the values of sandwater.h that the model uses (phases, models, shapes, flags) as
+/// #defines, the GLSL side of the shim (SW_OUT, SW_INOUT, xyz), and the uniform block `C`.
+inline std::string glslPrelude(unsigned uniformBinding) {
+    std::string s = "// Written by sw::model::glslPrelude() from sandwater.h and plugin/model/uniforms.h.\n";
+    auto define = [&](const char* name, unsigned value) {
+        s += "#define " + std::string(name) + " " + std::to_string(value) + "u\n";
+    };
+#define SW_MODEL_DEFINE(name) define(#name, unsigned(name));
+    SW_MODEL_DEFINE(SW_PHASE_FLUID) SW_MODEL_DEFINE(SW_PHASE_SAND)
+    SW_MODEL_DEFINE(SW_MODEL_PAPER) SW_MODEL_DEFINE(SW_MODEL_STATIC)
+    SW_MODEL_DEFINE(SW_SHAPE_PLANE) SW_MODEL_DEFINE(SW_SHAPE_BOX) SW_MODEL_DEFINE(SW_SHAPE_SPHERE)
+    SW_MODEL_DEFINE(SW_SHAPE_CAPSULE)
+    SW_MODEL_DEFINE(SW_FLAG_SPEED_CLAMPED) SW_MODEL_DEFINE(SW_FLAG_CONTACT_CAPACITY)
+#undef SW_MODEL_DEFINE
+    s += "#define SW_OUT(T) out T\n#define SW_INOUT(T) inout T\n";
+    s += "layout(std140, binding = " + std::to_string(uniformBinding) + ") uniform Constants {\n";
+#define SW_MODEL_GLSL_FIELD(type, name) s += "  " #type " " #name ";\n";
+#define SW_MODEL_GLSL_PARAM(name) s += "  float " #name ";\n";
+    SW_MODEL_UNIFORM_FIELDS(SW_MODEL_GLSL_FIELD, SW_MODEL_GLSL_PARAM)
+#undef SW_MODEL_GLSL_FIELD
+#undef SW_MODEL_GLSL_PARAM
+    s += "} C;\n";
+    s += "vec3 xyz(vec4 v) { return v.xyz; }\n";
+    return s;
+}
+
+/// A simulation shader's source as embedded (its #version line first) with the prelude put after
+/// that line.
+inline std::string withGlslPrelude(const char* embedded, unsigned uniformBinding) {
+    std::string source = embedded;
+    const size_t eol = source.find('\n');
+    source.insert(eol == std::string::npos ? source.size() : eol + 1, glslPrelude(uniformBinding));
+    return source;
+}
 
 }  // namespace sw::model

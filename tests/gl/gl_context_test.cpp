@@ -10,6 +10,7 @@
 #include "backends/gl/egl_loader.h"
 #include "backends/gl/gl_compute.h"
 #include "backends/gl/shaders/bindings.h"
+#include "model/uniforms.h"
 #include "gl_test_util.h"
 #include "sandwater_gl_shaders.h"
 
@@ -107,7 +108,10 @@ TEST_F(GlContextTest, EveryEmbeddedShaderCompilesWithTheSharedBindings) {
     EXPECT_NE(std::strstr(shader.source, "#define SW_SCAN_BLOCK_SIZE 512"), nullptr) << shader.name;
     ComputeProgram program;
     std::string error;
-    EXPECT_TRUE(program.build(gl(), shader.name, shader.source, &error)) << error;
+    // As the backend builds them: the model's prelude (the uniform block, sandwater.h's values) after
+    // the #version line.
+    const std::string source = sw::model::withGlslPrelude(shader.source, SW_UBO_CONSTANTS);
+    EXPECT_TRUE(program.build(gl(), shader.name, source.c_str(), &error)) << error;
     EXPECT_NE(program.id(), 0u);
   }
   static_assert(SW_SCAN_BLOCK_SIZE == 2 * SW_SCAN_WG_SIZE, "two values per invocation");

@@ -99,7 +99,7 @@ void CpuBackend::absorb(const SimConstants& c) {
 
 // An overwet grain gives k_p (w - w_threshold) dt (eq. 14) to the dry or wet grains it touches.
 void CpuBackend::spread(const SimConstants& c) {
-    const double rate = std::min(1.0, double(c.u.k_p) * double(c.u.dt));
+    const double rate = model::Physics{c.u}.spreadRate();
     if (rate <= 0.0) return;
     const uint32_t thUnits = toWaterUnits(c.u.w_threshold);
     transferWater(

@@ -7,6 +7,7 @@
 #include "backends/gl/gl_compute.h"
 #include "backends/gl/gl_context.h"
 #include "backends/gl/shaders/bindings.h"
+#include "model/model.h"
 #include "sandwater_gl_shaders.h"
 
 #include <algorithm>
@@ -19,29 +20,6 @@ namespace sw {
 namespace {
 
 using namespace gl;
-
-// The substep's constants as the shaders' uniform block (common.glsl, std140): four 16-byte
-// vectors, then 4-byte scalars in the same order.
-struct GlConstants {
-    float gravity[4], domainMin[4], domainMax[4];
-    uint32_t gridDims[4];  // w: particle count
-    float params[26];      // swModelParams from k_s to lubrication, in the header's order
-    float R, h, h2, dt, cellSize;
-    float grainMass, fluidMass, grainVolume, fluidRadius;
-    float poly6Coef, spikyGradCoef, viscLapCoef;
-    uint32_t model, colliderCount, maxContacts, pad[3];
-};
-static_assert(offsetof(swModelParams, lubrication) - offsetof(swModelParams, k_s) == 25 * sizeof(float),
-              "swModelParams' floats from k_s to lubrication are the uniform block's params");
-static_assert(sizeof(GlConstants) % 16 == 0, "std140 block size");
-
-struct GlCollider {
-    float position[4];         // w: shape
-    float rotation[4];         // x, y, z, w
-    float halfExtents[4];      // w: radius
-    float linearVelocity[4];   // w: halfHeight
-    float angularVelocity[4];
-};
 
 // The particle state that buildGrid reorders and compact shrinks, one buffer each.
 struct StateSet {
@@ -88,7 +66,7 @@ private:
         ComputeProgram program;
         GLint count = -1, stage = -1, mode = -1, contacts = -1;
     };
-    bool build(Program& p, const char* name, const char* source, std::string& message);
+    bool build(Program& p, const char* name, const char* embedded, std::string& message);
     void use(const Program& p, uint32_t stage = 0, uint32_t mode = 0) const;
     void dispatch(const Program& p, uint32_t count) const;  // then a storage barrier
     void ssbo(GLuint binding, const GlBuffer& buffer) const {
@@ -129,7 +107,7 @@ private:
     bool absorbed_ = false;  // absorb ran this substep: compact has work to check
     bool maybeOverwet_ = true;  // false once the stats saw no giver of spread and no water came in since
     uint32_t overwetUnits_ = 0; // the w_threshold (in water units) of that count
-    GlConstants constants_{};
+    model::Uniforms constants_{};
     // GPU timestamps: query names, and which pass each one starts, since the last passTimes().
     std::vector<GLuint> queries_;
     std::vector<uint32_t> stampPass_;
@@ -139,12 +117,12 @@ private:
     std::vector<float> mappedF_[SW_BUFFER_COUNT_];
     std::vector<uint8_t> mappedPhase_;
     std::vector<uint32_t> mappedIds_, scratchU_;
-    std::vector<GlCollider> colliderScratch_;  // host copy of the colliders, reused every substep
 };
 
-bool GlBackend::build(Program& p, const char* name, const char* source, std::string& message) {
+bool GlBackend::build(Program& p, const char* name, const char* embedded, std::string& message) {
     std::string error;
-    if (!p.program.build(gl_, name, source, &error)) {
+    const std::string source = model::withGlslPrelude(embedded, SW_UBO_CONSTANTS);
+    if (!p.program.build(gl_, name, source.c_str(), &error)) {
         message = "the gl backend's shader " + std::string(name) + " does not build on " + ctx_->info().renderer +
                   ": " + error;
         return false;
@@ -216,7 +194,7 @@ bool GlBackend::init(std::string& message) {
     perParticle_ = uint32_t(perParticle);
     const size_t groups = (n + SW_WG_SIZE - 1) / SW_WG_SIZE;
     if (!allocate(flags_, 16, &message) || !allocate(partials_, groups * SW_REDUCE_WORDS * 4, &message) ||
-        !allocate(ubo_, sizeof(GlConstants), &message) || !allocate(colliders_, sizeof(GlCollider), &message))
+        !allocate(ubo_, sizeof(model::Uniforms), &message) || !allocate(colliders_, sizeof(model::Collider), &message))
         return false;
     const uint32_t zero[4] = {0, 0, 0, 0};
     flags_.upload(0, sizeof zero, zero);
@@ -252,30 +230,11 @@ void GlBackend::bindState(const StateSet& s) const {
     ssbo(SW_BIND_INFO, s.info);
 }
 
+// The substep's constants as the core filled them (the model's block, plugin/model/uniforms.h),
+// with this backend's particle count and contact slots; uploaded when they change.
 void GlBackend::uploadConstants(const SimConstants& c) {
-    GlConstants k{};
-    for (int a = 0; a < 3; ++a) {
-        k.gravity[a] = c.gravity[a];
-        k.domainMin[a] = c.domainMin[a];
-        k.domainMax[a] = c.domainMax[a];
-        k.gridDims[a] = c.gridDims[a];
-    }
-    k.gridDims[3] = n_;
-    std::memcpy(k.params, &c.p.k_s, sizeof k.params);
-    k.R = c.R;
-    k.h = c.h;
-    k.h2 = c.kernels.h2;
-    k.dt = c.dt;
-    k.cellSize = c.cellSize;
-    k.grainMass = c.grainMass;
-    k.fluidMass = c.fluidMass;
-    k.grainVolume = c.grainVolume;
-    k.fluidRadius = c.fluidRadius;
-    k.poly6Coef = c.kernels.poly6Coef;
-    k.spikyGradCoef = c.kernels.spikyGradCoef;
-    k.viscLapCoef = c.kernels.viscLapCoef;
-    k.model = uint32_t(c.model);
-    k.colliderCount = c.colliderCount;
+    model::Uniforms k = c.u;
+    k.gridDims.w = n_;
     k.maxContacts = maxContacts_;
     if (std::memcmp(&k, &constants_, sizeof k) != 0) {
         constants_ = k;
@@ -284,36 +243,15 @@ void GlBackend::uploadConstants(const SimConstants& c) {
     gl_.BindBufferBase(GL_UNIFORM_BUFFER, SW_UBO_CONSTANTS, ubo_.id());
 }
 
-// Colliders, every substep (kinematic ones move).
+// Colliders, every substep (kinematic ones move), in the model's layout as the core made them.
 void GlBackend::uploadColliders(const SimConstants& c) {
-    std::vector<GlCollider>& shapes = colliderScratch_;
-    shapes.resize(c.colliderCount);
-    for (uint32_t i = 0; i < c.colliderCount; ++i) {
-        const ColliderShape& s = c.colliders[i];
-        GlCollider& g = shapes[i];
-        for (int a = 0; a < 3; ++a) {
-            g.position[a] = s.position[a];
-            g.halfExtents[a] = s.halfExtents[a];
-            g.linearVelocity[a] = s.linearVelocity[a];
-            g.angularVelocity[a] = s.angularVelocity[a];
-        }
-        g.position[3] = float(s.shape);
-        g.rotation[0] = s.rotation.x();
-        g.rotation[1] = s.rotation.y();
-        g.rotation[2] = s.rotation.z();
-        g.rotation[3] = s.rotation.w();
-        g.halfExtents[3] = s.radius;
-        g.linearVelocity[3] = s.halfHeight;
-        g.angularVelocity[3] = 0.0f;
+    if (c.colliderCount == 0) return;
+    const size_t bytes = size_t(c.colliderCount) * sizeof(model::Collider);
+    if (colliders_.size() < bytes) {
+        bytes_ -= colliders_.size();
+        allocate(colliders_, bytes, nullptr);
     }
-    if (!shapes.empty()) {
-        const size_t bytes = shapes.size() * sizeof(GlCollider);
-        if (colliders_.size() < bytes) {
-            bytes_ -= colliders_.size();
-            allocate(colliders_, bytes, nullptr);
-        }
-        colliders_.upload(0, bytes, shapes.data());
-    }
+    colliders_.upload(0, bytes, c.modelColliders);
 }
 
 GlBackend::~GlBackend() {
@@ -352,6 +290,7 @@ bool GlBackend::passTimes(float* ms) {
 // ------------------------------------------------------------------ emit
 
 void GlBackend::append(const NewParticles& in, const SimConstants& c) {
+    model::Physics m{c.u};
     const uint32_t k = in.size();
     if (k == 0) return;
     GlBindScope bound(*ctx_, nullptr);
@@ -365,7 +304,7 @@ void GlBackend::append(const NewParticles& in, const SimConstants& c) {
             pos[4 * a + d] = in.positions[3 * a + d];
             vel[4 * a + d] = in.velocities[3 * a + d];
         }
-        pos[4 * a + 3] = fluid ? c.fluidRadius : c.R - c.p.k_r * wet;
+        pos[4 * a + 3] = fluid ? c.u.fluidRadius : m.grainRadius(wet);
         vel[4 * a + 3] = wet;
         water[a] = units;
         info[2 * a] = in.phase[a];
@@ -515,7 +454,7 @@ void GlBackend::absorb(const SimConstants&) {
 }
 
 void GlBackend::spread(const SimConstants& c) {
-    const double rate = std::min(1.0, double(c.p.k_p) * double(c.dt));
+    const double rate = model::Physics{c.u}.spreadRate();
     GlBindScope bound(*ctx_, nullptr);
     stamp(SW_PASS_SPREAD);
     // Only overwet grains give: none can exist unless the last stats saw one or water came in since.

@@ -1,5 +1,6 @@
 // SSBO binding points and work-group sizes, shared by the C++ host code and every GLSL shader:
-// the embedding step prepends this file to each .comp source, and the C++ includes it. Only
+// the embedding step prepends this file to each .comp source (after plugin/model/constants.h, which
+// holds the capacities and markers the cpu backend shares too), and the C++ includes it. Only
 // #define lines and comments, so that it is valid as C++ and as GLSL.
 #ifndef SW_GL_BINDINGS_H
 #define SW_GL_BINDINGS_H
@@ -15,12 +16,9 @@
 // The simulation passes (every other .comp): one invocation per particle (or per cell), work
 // groups of SW_WG_SIZE, dispatched as a 2D grid of groups when there are more than 65535.
 #define SW_WG_SIZE 128
-#define SW_MAX_LISTED 64           // neighbour list slots per particle (as the cpu backend)
-#define SW_NBR_STRIDE 65           // uints per particle in the list buffer: count, then the slots
-#define SW_NO_CONTACT 0xFFFFFFFFu  // contact slot key: end of the grain's list
-#define SW_WALL_KEY 0xFFFF0000u    // + wall index: 0-5 the domain faces, 6+ the colliders
+#define SW_NBR_STRIDE 65           // uints per particle in the list buffer: count, then SW_MAX_LISTED slots
 
-// Uniform block with the substep's constants (common.glsl, GlConstants in gl_backend.cpp).
+// Uniform block with the substep's constants (sw::model::Uniforms, plugin/model/uniforms.h).
 #define SW_UBO_CONSTANTS 0
 
 // Particle state (double-buffered where buildGrid reorders it and compact removes from it):
@@ -34,7 +32,7 @@
 #define SW_BIND_DENSITY 7   // vec2: density, pressure (fluid)
 #define SW_BIND_NBR 8       // uint[n * SW_NBR_STRIDE]: neighbour count, then up to 64 indices
 #define SW_BIND_CELL_START 9  // uint[cells + 1]: first particle of each cell, in sorted order
-#define SW_BIND_COLLIDERS 10  // GlCollider[colliderCount]
+#define SW_BIND_COLLIDERS 10  // Collider[colliderCount] (plugin/model/types.glsl)
 #define SW_BIND_FLAGS 11      // uint[4]: swFlags raised by the passes (atomicOr), spare
 // Static model contact slots, maxContacts per grain: history (sorted copy from the last substep)
 // and current (written by the forces pass). uvec4: xyz the spring's float bits, w the partner key.
@@ -43,7 +41,7 @@
 #define SW_BIND_CUR_XI 14
 #define SW_BIND_CUR_ROLL 15
 
-// Grid build (grid.comp) and reordering (reorder.comp): the second state set is bound at
+// Grid build (grid.comp) and reordering (move.comp): the second state set is bound at
 // SW_BIND_*_OUT; compaction uses the same bindings.
 #define SW_BIND_CELL 5         // uint: cell of each particle (grid.comp only)
 #define SW_BIND_CELL_LOCAL 6   // uint: atomic arrival slot within the cell (unordered)

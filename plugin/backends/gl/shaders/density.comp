@@ -1,4 +1,6 @@
-// Pass density: SPH density and pressure of each fluid particle (CpuBackend::density).
+// Pass density: SPH density and pressure of each fluid particle (the cpu backend's density.cpp).
+#include "sph.glsl"
+#include "grid.glsl"
 #include "common.glsl"
 
 layout(std430, binding = SW_BIND_POS) readonly buffer Pos { vec4 pos[]; };
@@ -10,15 +12,14 @@ layout(std430, binding = SW_BIND_DENSITY) writeonly buffer Density { vec2 densit
 float gSum;
 
 void visit(uint j, vec3 d, float r2) {
-  if (info[j].x == PHASE_FLUID) gSum += poly6(r2);
+  if (info[j].x == SW_PHASE_FLUID) gSum += poly6(r2);
 }
 
 void main() {
   uint i = globalIndex();
-  if (i >= uCount || info[i].x != PHASE_FLUID) return;
-  gSum = poly6(0.0);
+  if (i >= uCount || info[i].x != SW_PHASE_FLUID) return;
+  gSum = poly6(0.0f);
   forNeighbours(i, pos[i].xyz);
   float rho = C.fluidMass * gSum;
-  float excess = rho - C.rho0;
-  densityPressure[i] = vec2(rho, C.k * (excess >= 0.0 ? excess : C.tension * excess));
+  densityPressure[i] = vec2(rho, fluidPressure(rho));
 }

@@ -1,4 +1,4 @@
-// Pass build_grid, part 1: the stable counting sort by cell (buildGrid in cpu_backend.cpp).
+// Pass build_grid, part 1: the stable counting sort by cell (the cpu backend's grid.cpp).
 //  uStage 0: each particle's cell, and an arrival slot in it from an atomic counter (integer
 //            atomics: the counts are exact, the slots unordered);
 //  (the host scans the counts into cell starts)
@@ -6,6 +6,7 @@
 //  uStage 2: each particle's rank in its cell = how many of the cell's particles have a lower
 //            index; perm[start + rank] = i. This puts every cell in index order: stable, and the
 //            same on every run.
+#include "grid.glsl"
 #include "common.glsl"
 
 layout(std430, binding = SW_BIND_POS) readonly buffer Pos { vec4 pos[]; };

@@ -1,6 +1,11 @@
 // Pass integrate: symplectic Euler with the speed cap, the fluid's wall boundary (project out,
-// remove the velocity into the wall), radius from wetness, spin (static model), domain clamp.
-// Mirrors CpuBackend::integrate.
+// remove the velocity into the wall), radius from wetness, spin (static model), domain clamp; the
+// cpu backend's integrate.cpp, the formulas the model's (model/integrate.glsl).
+#include "types.glsl"
+#include "grid.glsl"
+#include "dem.glsl"
+#include "walls.glsl"
+#include "integrate.glsl"
 #include "common.glsl"
 
 layout(std430, binding = SW_BIND_POS) buffer Pos { vec4 pos[]; };
@@ -11,39 +16,28 @@ layout(std430, binding = SW_BIND_ACC) readonly buffer Acc { vec4 acc[]; };
 layout(std430, binding = SW_BIND_SPIN_ACC) readonly buffer SpinAcc { vec4 spinAcc[]; };
 layout(std430, binding = SW_BIND_FLAGS) buffer Flags { uint flags[]; };
 
-#include "walls.glsl"
+#include "wall_list.glsl"
 
 void main() {
   uint i = globalIndex();
   if (i >= uCount) return;
   vec4 vi = vel[i];
-  vec3 v = vi.xyz + acc[i].xyz * C.dt;
-  float speed = length(v);
-  if (speed > C.max_speed) {
-    v *= C.max_speed / speed;
-    atomicOr(flags[0], 4u);  // SW_FLAG_SPEED_CLAMPED
-  }
+  bool clamped = false;
+  vec3 v = stepVelocity(vi.xyz, acc[i].xyz, clamped);
+  if (clamped) atomicOr(flags[0], SW_FLAG_SPEED_CLAMPED);
   vec3 x = pos[i].xyz + v * C.dt;
   float radius;
-  if (info[i].x == PHASE_FLUID) {
-    float rf = C.fluidRadius;
+  if (info[i].x == SW_PHASE_FLUID) {
     uint walls = wallCount();
     for (uint w = 0u; w < walls; ++w) {
-      float dist;
-      vec3 n, vs;
-      wallContact(w, x, dist, n, vs);
-      if (dist < rf) {
-        x += (rf - dist) * n;
-        float into = dot(v - vs, n);
-        if (into < 0.0) v -= into * n;
-      }
+      WallContact s = wallAt(w, x);
+      if (s.distance < C.fluidRadius) fluidWallResponse(s, x, v);
     }
-    radius = rf;
+    radius = C.fluidRadius;
   } else {
-    radius = C.R - C.k_r * vi.w;
-    if (C.model == MODEL_STATIC) omega[i] = vec4(omega[i].xyz + spinAcc[i].xyz * C.dt, 0.0);
+    radius = grainRadius(vi.w);
+    if (C.model == SW_MODEL_STATIC) omega[i] = vec4(omega[i].xyz + spinAcc[i].xyz * C.dt, 0.0f);
   }
-  x = clamp(x, C.domainMin.xyz, C.domainMax.xyz);
-  pos[i] = vec4(x, radius);
+  pos[i] = vec4(clampToDomain(x), radius);
   vel[i] = vec4(v, vi.w);
 }

@@ -3,7 +3,8 @@
 //  uStage 1, compact: particle i goes to slot order[i] if keep[i] (order: exclusive scan of keep),
 //            so survivors keep their order.
 // Grains carry their contact slots (static model) from the current set to the history set: only
-// the slots in use plus the end marker, as permuteContacts does.
+// the slots in use plus the end marker, as the cpu backend's move.cpp does.
+#include "grid.glsl"
 #include "common.glsl"
 
 layout(std430, binding = SW_BIND_POS) readonly buffer Pos { vec4 pos[]; };
@@ -44,7 +45,7 @@ void main() {
   waterOut[to] = water[from];
   uvec2 inf = info[from];
   infoOut[to] = inf;
-  if (uContacts == 0u || inf.x != PHASE_SAND) return;
+  if (uContacts == 0u || inf.x != SW_PHASE_SAND) return;
   uint K = C.maxContacts;
   uint src = from * K, dst = to * K;
   for (uint s = 0u; s < K; ++s) {

@@ -1,6 +1,7 @@
 // Pass build_grid, part 3: neighbour lists, valid until integrate moves the particles. Each
 // particle lists every other particle within the cell size in the 27 cells around it, in grid
-// order (rows of x-adjacent cells are contiguous in the sorted order), as scanCells does.
+// order (rows of x-adjacent cells are contiguous in the sorted order), as the cpu backend's neighbour_lists.cpp does.
+#include "grid.glsl"
 #include "common.glsl"
 
 layout(std430, binding = SW_BIND_POS) readonly buffer Pos { vec4 pos[]; };

@@ -1,6 +1,6 @@
 // Every particle within the cell size of particle i, in grid order: from its neighbour list, or by
 // scanning the 27 cells when the list overflowed; the same particles in the same order either way
-// (forNeighbours / scanCells in cpu_backend.cpp). Calls visit(j, d = x_i - x_j, |d|^2), which the
+// (forNeighbours / scanCells in the cpu backend's neighbours.h). Calls visit(j, d = x_i - x_j, |d|^2), which the
 // including shader defines. Needs positions at SW_BIND_POS, lists at SW_BIND_NBR and the cell
 // starts at SW_BIND_CELL_START.
 layout(std430, binding = SW_BIND_NBR) readonly buffer Neighbours { uint nbr[]; };

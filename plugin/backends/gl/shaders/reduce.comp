@@ -1,8 +1,10 @@
-// Whole-world sums for the stats (CpuBackend::reduce), one row of SW_REDUCE_WORDS uints per work
+// Whole-world sums for the stats (the cpu backend's reduce.cpp), one row of SW_REDUCE_WORDS uints per work
 // group, summed by the host: fluid, sand, dry, wet, overwet counts; water total and water in sand
 // as 64-bit integers (lo, hi); the largest squared speed (float bits: max is order-free); grains
 // above w_threshold in water units (the givers of spread, exactly as transfer.comp decides); and
 // in group 0's row, the flags the passes raised.
+#include "grid.glsl"
+#include "units.glsl"
 #include "common.glsl"
 
 layout(std430, binding = SW_BIND_VEL) readonly buffer Vel { vec4 vel[]; };
@@ -25,7 +27,7 @@ void main() {
     vec4 v = vel[i];
     uint units = water[i];
     total = u64(units);
-    if (info[i].x == PHASE_FLUID) {
+    if (info[i].x == SW_PHASE_FLUID) {
       fluid = 1u;
     } else {
       sand = 1u;

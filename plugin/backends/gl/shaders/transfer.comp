@@ -1,6 +1,7 @@
 // Passes absorb (uMode 0: fluid -> grains within h) and spread (uMode 1: overwet grains -> the
 // grains they touch): one transfer of water in integer units as the paper's gathers (section 5),
-// exactly as CpuBackend::transferWater, one stage per dispatch:
+// exactly as the cpu backend's transfer.cpp, one stage per dispatch, with the model's roles and
+// shares (model/units.glsl):
 //  uStage 0 roles:  receivers are grains below w_threshold; givers per uMode;
 //  uStage 1 count:  each giver counts its receivers and splits what it gives (remainder to the first);
 //  uStage 2 gather: each receiver sums its offers and takes them, or the same fraction of each
@@ -8,6 +9,9 @@
 //  uStage 3 settle: each giver recomputes what each receiver took and loses exactly that;
 //  uStage 4 keep:   (absorb) fluid left without water is marked for removal by compact.
 // No atomics: every sum is a gather in neighbour order, so results are exact and repeatable.
+#include "grid.glsl"
+#include "units.glsl"
+#include "dem.glsl"
 #include "common.glsl"
 
 layout(std430, binding = SW_BIND_POS) readonly buffer Pos { vec4 pos[]; };
@@ -24,10 +28,6 @@ layout(std430, binding = SW_BIND_KEEP_T) writeonly buffer Keep { uint keep[]; };
 uniform uint uMode;   // 0 absorb, 1 spread
 uniform uint uStage;
 
-#define ROLE_NONE 0u
-#define ROLE_RECEIVER 1u
-#define ROLE_GIVER 2u
-
 uint gI, gStage, gCount, gFirst;
 uvec2 gSum;
 
@@ -39,27 +39,25 @@ bool isPair(uint i, uint j, float r2) {
 
 uint offerTo(uint giver, uint receiver) {
   uvec4 o = offer[giver];
-  return o.z + (o.y == receiver ? o.w : 0u);
+  return offerTo(o.z, o.w, o.y, receiver);
 }
 
 uint taken(uint amount, uint receiver) {
   uvec4 t = offered[receiver];
-  uvec2 total = t.xy;
-  if (le64(total, u64(t.z))) return amount;
-  return div64(mul32(amount, t.z), total);
+  return takenShare(amount, t.xy, t.z);
 }
 
 void visit(uint j, vec3 d, float r2) {
   if (gStage == 1u) {  // count: giver gI, receivers j
-    if (role[j] != ROLE_RECEIVER || !isPair(gI, j, r2)) return;
+    if (role[j] != SW_ROLE_RECEIVER || !isPair(gI, j, r2)) return;
     if (gCount++ == 0u) gFirst = j;
   } else if (gStage == 2u || gStage == 5u) {  // gather: receiver gI, givers j (5: what is taken)
-    if (role[j] == ROLE_GIVER && offer[j].x != 0u && isPair(j, gI, r2)) {
+    if (role[j] == SW_ROLE_GIVER && offer[j].x != 0u && isPair(j, gI, r2)) {
       uint amount = offerTo(j, gI);
       gSum = add64(gSum, u64(gStage == 2u ? amount : taken(amount, gI)));
     }
   } else {  // settle: giver gI, receivers j
-    if (role[j] == ROLE_RECEIVER && isPair(gI, j, r2)) gSum = add64(gSum, u64(taken(offerTo(gI, j), j)));
+    if (role[j] == SW_ROLE_RECEIVER && isPair(gI, j, r2)) gSum = add64(gSum, u64(taken(offerTo(gI, j), j)));
   }
 }
 
@@ -76,38 +74,25 @@ void main() {
   gI = i;
   gStage = uStage;
   if (uStage == 0u) {
-    uint r = ROLE_NONE;
-    uint w = water[i];
-    if (phase == PHASE_SAND && w < th) r = ROLE_RECEIVER;
-    else if (uMode == 0u ? (phase == PHASE_FLUID && w > 0u) : (phase == PHASE_SAND && w > th)) r = ROLE_GIVER;
-    role[i] = r;
+    role[i] = waterRole(uMode == 1u, phase, water[i], th);
     offer[i] = uvec4(0u);
   } else if (uStage == 1u) {
-    if (role[i] != ROLE_GIVER) return;
+    if (role[i] != SW_ROLE_GIVER) return;
     gCount = 0u;
     gFirst = 0u;
     forNeighbours(i, pos[i].xyz);
     if (gCount == 0u) return;
     uint w = water[i];
-    uint give;
-    if (uMode == 0u) {
-      give = w;
-    } else {
-      double rate = min(1.0lf, double(C.k_p) * double(C.dt));
-      uint excess = w - th;
-      uint part = uint(rate * double(excess));
-      give = part != 0u ? part : excess;
-    }
+    uint give = uMode == 0u ? w : spreadGive(w, th, spreadRate());
     give = min(w, give);
-    uint share = give / gCount;
-    offer[i] = uvec4(gCount, gFirst, share, give - share * gCount);
+    offer[i] = uvec4(gCount, gFirst, offerShare(give, gCount), offerRest(give, gCount));
   } else if (uStage == 2u) {
-    if (role[i] != ROLE_RECEIVER) return;
+    if (role[i] != SW_ROLE_RECEIVER) return;
     uint maxUnits = toWaterUnits(C.w_max);
     gSum = uvec2(0u);
     forNeighbours(i, pos[i].xyz);
     uvec2 total = gSum;
-    uint room = maxUnits - min(maxUnits, water[i]);
+    uint room = waterRoom(water[i], maxUnits);
     offered[i] = uvec4(total, room, 0u);
     if (total == uvec2(0u)) return;
     uvec2 gain = total;
@@ -118,13 +103,13 @@ void main() {
       forNeighbours(i, pos[i].xyz);
       gain = gSum;
     }
-    setWater(i, water[i] + gain.x);
+    setWater(i, water[i] + low32(gain));
   } else if (uStage == 3u) {
-    if (role[i] != ROLE_GIVER || offer[i].x == 0u) return;
+    if (role[i] != SW_ROLE_GIVER || offer[i].x == 0u) return;
     gSum = uvec2(0u);
     forNeighbours(i, pos[i].xyz);
-    setWater(i, water[i] - gSum.x);
+    setWater(i, water[i] - low32(gSum));
   } else {
-    keep[i] = (phase == PHASE_FLUID && water[i] == 0u) ? 0u : 1u;
+    keep[i] = (phase == SW_PHASE_FLUID && water[i] == 0u) ? 0u : 1u;
   }
 }
