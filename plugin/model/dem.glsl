@@ -4,6 +4,12 @@
 // A grain's radius at wetness w (eq. 8): the pores fill and the grain shrinks.
 float grainRadius(float w) { return C.R - C.k_r * w; }
 
+// What the stats count a grain of wetness w as: dry (0), wet up to w_threshold (1), overwet (2).
+#define SW_GRAIN_DRY 0u
+#define SW_GRAIN_WET 1u
+#define SW_GRAIN_OVERWET 2u
+uint grainState(float w) { return w <= 0.0f ? SW_GRAIN_DRY : (w <= C.w_threshold ? SW_GRAIN_WET : SW_GRAIN_OVERWET); }
+
 // The share of its excess water an overwet grain passes on in one substep, k_p dt (eq. 14), at most all.
 double spreadRate() { return min(double(1), double(C.k_p) * double(C.dt)); }
 

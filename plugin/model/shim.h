@@ -32,10 +32,13 @@ struct alignas(16) vec4 {
     float x, y, z, w;
     vec4() = default;
     constexpr vec4(float x_, float y_, float z_, float w_) : x(x_), y(y_), z(z_), w(w_) {}
+    constexpr vec4(const vec3& v, float w_) : x(v.x), y(v.y), z(v.z), w(w_) {}
     float operator[](uint a) const { return (&x)[a]; }
 };
 struct alignas(16) uvec4 {
     uint x, y, z, w;
+    uvec4() = default;
+    constexpr uvec4(uint x_, uint y_, uint z_, uint w_) : x(x_), y(y_), z(z_), w(w_) {}
 };
 
 inline vec3 operator+(const vec3& a, const vec3& b) { return vec3(a.x + b.x, a.y + b.y, a.z + b.z); }

@@ -6,7 +6,25 @@ find_package(GTest REQUIRED)
 find_package(OpenGL REQUIRED COMPONENTS EGL)
 include(GoogleTest)
 
-add_executable(sandwater_gl_test gl_context_test.cpp gl_prefix_sum_test.cpp)
+# The model agreement test's probe shader, embedded like the backend's (plugin/embed_shaders.cmake),
+# with the model's .glsl files as its includes.
+set(model_dir ${PROJECT_SOURCE_DIR}/plugin/model)
+set(probe_includes ${model_dir}/types.glsl ${model_dir}/grid.glsl ${model_dir}/units.glsl ${model_dir}/sph.glsl
+    ${model_dir}/dem.glsl ${model_dir}/static_contact.glsl ${model_dir}/walls.glsl ${model_dir}/integrate.glsl
+    ${CMAKE_CURRENT_SOURCE_DIR}/model/probe_types.glsl ${CMAKE_CURRENT_SOURCE_DIR}/model/probe.glsl)
+set(probe_generated ${CMAKE_CURRENT_BINARY_DIR}/generated/sandwater_model_probe.h)
+string(REPLACE ";" "|" probe_include_arg "${probe_includes}")
+add_custom_command(OUTPUT ${probe_generated}
+  COMMAND ${CMAKE_COMMAND} -DOUTPUT=${probe_generated} -DBINDINGS=${model_dir}/constants.h
+          -DSHADERS=${CMAKE_CURRENT_SOURCE_DIR}/model/probe.comp -DINCLUDES=${probe_include_arg}
+          -DNAMESPACE=model_probe::shaders -DSOURCE=tests/gl/model
+          -P ${PROJECT_SOURCE_DIR}/plugin/embed_shaders.cmake
+  DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/model/probe.comp ${probe_includes} ${model_dir}/constants.h
+          ${PROJECT_SOURCE_DIR}/plugin/embed_shaders.cmake
+  COMMENT "Embedding the model agreement test's probe shader" VERBATIM)
+
+add_executable(sandwater_gl_test gl_context_test.cpp gl_prefix_sum_test.cpp model_agreement_test.cpp ${probe_generated})
+target_include_directories(sandwater_gl_test PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated ${CMAKE_CURRENT_SOURCE_DIR})
 # The library too, for one test through the C API (its objects are hidden, so nothing clashes).
 target_link_libraries(sandwater_gl_test PRIVATE sandwater_gl sandwater::sandwater GTest::gtest_main)
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")

@@ -5,21 +5,22 @@
 namespace sw {
 
 Reduction CpuBackend::reduce(const SimConstants& c) {
+    model::Physics m{c.u};
     Reduction r;
     r.particles = n_;
     float maxSpeed2 = 0.0f;
     uint64_t total = 0, inSand = 0;
     for (uint32_t i = 0; i < n_; ++i) {
-        const float w = wet_[i];
         total += water_[i];
         if (phase_[i] == SW_PHASE_FLUID) {
             ++r.fluid;
         } else {
             ++r.sand;
             inSand += water_[i];
-            if (w <= 0.0f) ++r.dry;
-            else if (w <= c.u.w_threshold) ++r.wet;
-            else ++r.overwet;
+            const uint32_t state = m.grainState(wet_[i]);
+            r.dry += state == SW_GRAIN_DRY;
+            r.wet += state == SW_GRAIN_WET;
+            r.overwet += state == SW_GRAIN_OVERWET;
         }
         const model::vec3 v = v3(vel_[i]);
         maxSpeed2 = std::max(maxSpeed2, dot(v, v));

@@ -5,6 +5,7 @@
 // in group 0's row, the flags the passes raised.
 #include "grid.glsl"
 #include "units.glsl"
+#include "dem.glsl"
 #include "common.glsl"
 
 layout(std430, binding = SW_BIND_VEL) readonly buffer Vel { vec4 vel[]; };
@@ -32,9 +33,10 @@ void main() {
     } else {
       sand = 1u;
       inSand = u64(units);
-      if (v.w <= 0.0) dry = 1u;
-      else if (v.w <= C.w_threshold) wet = 1u;
-      else overwet = 1u;
+      uint state = grainState(v.w);
+      dry = state == SW_GRAIN_DRY ? 1u : 0u;
+      wet = state == SW_GRAIN_WET ? 1u : 0u;
+      overwet = state == SW_GRAIN_OVERWET ? 1u : 0u;
       givers = units > toWaterUnits(C.w_threshold) ? 1u : 0u;
     }
     speed2 = dot(v.xyz, v.xyz);
