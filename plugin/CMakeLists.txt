@@ -36,10 +36,12 @@ endif()
 add_library(sandwater_internal INTERFACE)
 target_include_directories(sandwater_internal INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
 
-# The gl backend (headless EGL context, compute programs, prefix sum, passes), built where the EGL
-# headers are found. libEGL itself is loaded at run time (backends/gl/egl_loader.cpp) and GL entry
-# points come through eglGetProcAddress, so the library links neither: it loads and runs on the cpu
-# backend on a machine without EGL. The headers give types and constants only.
+# The gl backend (compute programs, prefix sum, passes) and the renderer, built where the EGL
+# headers are found, on the platform code they share with the Unity plugin (platform/gl: libEGL
+# loaded at run time, the GL function tables, the headless or adopted context). libEGL is loaded by
+# platform/gl/egl_loader.cpp and GL entry points come through eglGetProcAddress, so the library
+# links neither: it loads and runs on the cpu backend on a machine without EGL. The headers give
+# types and constants only.
 option(SANDWATER_WITH_GL "Build the OpenGL 4.3 compute backend (needs the EGL headers)" ON)
 set(SANDWATER_HAVE_GL OFF)
 if(SANDWATER_WITH_GL)
@@ -55,6 +57,27 @@ else()
   message(STATUS "sandwater: SANDWATER_WITH_GL is OFF, building without the gl backend")
 endif()
 set(SANDWATER_HAVE_GL ${SANDWATER_HAVE_GL} PARENT_SCOPE)
+
+# The EGL and GL platform code (platform/gl), an object library for the gl backend, the renderer and
+# the Unity plugin (all in the sandwater library, hidden symbols), and for the white-box tests in
+# tests/gl and tests/render. It links libdl only.
+if(SANDWATER_HAVE_GL)
+  add_library(sandwater_glplatform OBJECT
+    platform/gl/egl_loader.cpp
+    platform/gl/gl_context.cpp
+    platform/gl/gl_draw_api.cpp)
+  target_include_directories(sandwater_glplatform PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+  target_include_directories(sandwater_glplatform SYSTEM PUBLIC ${SANDWATER_EGL_INCLUDE_DIR})
+  target_link_libraries(sandwater_glplatform PUBLIC ${CMAKE_DL_LIBS})
+  set_target_properties(sandwater_glplatform PROPERTIES POSITION_INDEPENDENT_CODE ON
+    CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+  if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+    target_compile_options(sandwater_glplatform PRIVATE -Wall -Wextra -O3)
+  endif()
+  target_sources(sandwater PRIVATE $<TARGET_OBJECTS:sandwater_glplatform>)
+  target_link_libraries(sandwater PRIVATE ${CMAKE_DL_LIBS})
+  target_compile_definitions(sandwater PRIVATE SANDWATER_HAVE_GL=1)
+endif()
 
 if(SANDWATER_HAVE_GL)
   set(gl_dir ${CMAKE_CURRENT_SOURCE_DIR}/backends/gl)
@@ -75,17 +98,15 @@ if(SANDWATER_HAVE_GL)
     DEPENDS ${gl_shaders} ${gl_includes} ${gl_dir}/shaders/bindings.h ${CMAKE_CURRENT_SOURCE_DIR}/embed_shaders.cmake
     COMMENT "Embedding the gl backend's compute shaders" VERBATIM)
 
-  # An object library, for the sandwater library once the backend is wired (hidden symbols), and
-  # for the white-box tests in tests/gl now.
+  # An object library, for the sandwater library (hidden symbols) and for the white-box tests in
+  # tests/gl. A target that links it gets the platform code's usage requirements, not its objects:
+  # link sandwater_glplatform as well.
   add_library(sandwater_gl OBJECT
-    backends/gl/egl_loader.cpp
-    backends/gl/gl_context.cpp
     backends/gl/gl_compute.cpp
     backends/gl/gl_backend.cpp
     ${gl_generated})
   target_include_directories(sandwater_gl PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)
-  target_include_directories(sandwater_gl SYSTEM PUBLIC ${SANDWATER_EGL_INCLUDE_DIR})
-  target_link_libraries(sandwater_gl PUBLIC ${CMAKE_DL_LIBS})
+  target_link_libraries(sandwater_gl PUBLIC sandwater_glplatform)
   set_target_properties(sandwater_gl PROPERTIES POSITION_INDEPENDENT_CODE ON
     CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
   if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
@@ -94,13 +115,11 @@ if(SANDWATER_HAVE_GL)
   target_include_directories(sandwater_gl PRIVATE ${PROJECT_SOURCE_DIR}/capi/include)
   target_link_libraries(sandwater_gl PUBLIC Eigen3::Eigen)
   target_sources(sandwater PRIVATE $<TARGET_OBJECTS:sandwater_gl>)
-  target_link_libraries(sandwater PRIVATE ${CMAKE_DL_LIBS})
-  target_compile_definitions(sandwater PRIVATE SANDWATER_HAVE_GL=1)
 endif()
 
 # The renderer (render/): sphere impostors, SSAO and screen-space water in OpenGL 4.3, drawing from
-# the gl backend's buffers in place or from a copy. Built with the gl backend's building blocks
-# (context, loader) where the EGL headers are found; elsewhere rendering calls report that.
+# the gl backend's buffers in place or from a copy. Built on the platform code (context, loader,
+# function tables) where the EGL headers are found; elsewhere rendering calls report that.
 if(SANDWATER_HAVE_GL)
   set(render_dir ${CMAKE_CURRENT_SOURCE_DIR}/render)
   set(render_shader_names particles.vert sand.frag fluid_depth.frag fluid_thickness.frag fluid_smooth.frag
@@ -119,14 +138,12 @@ if(SANDWATER_HAVE_GL)
     COMMENT "Embedding the renderer's shaders" VERBATIM)
 
   add_library(sandwater_render OBJECT
-    render/gl_draw_api.cpp
     render/renderer.cpp
     render/world_renderer.cpp
     ${render_generated})
   target_include_directories(sandwater_render PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated
                              ${PROJECT_SOURCE_DIR}/capi/include)
-  target_include_directories(sandwater_render SYSTEM PRIVATE ${SANDWATER_EGL_INCLUDE_DIR})
-  target_link_libraries(sandwater_render PRIVATE Eigen3::Eigen)
+  target_link_libraries(sandwater_render PRIVATE sandwater_glplatform Eigen3::Eigen)
   set_target_properties(sandwater_render PROPERTIES POSITION_INDEPENDENT_CODE ON
     CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
   if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")

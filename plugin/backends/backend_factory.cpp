@@ -2,7 +2,7 @@
 #include "backends/cpu/cpu_backend.h"
 #if SANDWATER_HAVE_GL
 #include "backends/gl/gl_backend.h"
-#include "backends/gl/gl_context.h"
+#include "platform/gl/gl_context.h"
 #endif
 
 #include <new>

@@ -13,7 +13,7 @@
 #pragma once
 
 #include "core/backend.h"
-#include "render/gl_draw_api.h"
+#include "platform/gl/gl_draw_api.h"
 
 #include <sandwater/sandwater.h>
 

@@ -11,8 +11,8 @@
 #include "core/world.h"
 #include "core/world_renderer.h"
 
-#include "backends/gl/egl_loader.h"
-#include "backends/gl/gl_context.h"
+#include "platform/gl/egl_loader.h"
+#include "platform/gl/gl_context.h"
 #include "render/camera.h"
 #include "render/renderer.h"
 

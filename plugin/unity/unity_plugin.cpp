@@ -5,7 +5,7 @@
 #include "unity/unity_draw.h"
 
 #if SANDWATER_HAVE_GL
-#include "backends/gl/gl_context.h"
+#include "platform/gl/gl_context.h"
 #endif
 
 #include <cmath>

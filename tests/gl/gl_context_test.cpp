@@ -7,7 +7,7 @@
 
 #include <sandwater/sandwater.h>
 
-#include "backends/gl/egl_loader.h"
+#include "platform/gl/egl_loader.h"
 #include "backends/gl/gl_compute.h"
 #include "backends/gl/shaders/bindings.h"
 #include "gl_test_util.h"

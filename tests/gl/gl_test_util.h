@@ -7,7 +7,7 @@
 #include <memory>
 #include <string>
 
-#include "backends/gl/gl_context.h"
+#include "platform/gl/gl_context.h"
 
 namespace sw::gl::test {
 

@@ -9,9 +9,9 @@ include(GoogleTest)
 add_executable(sandwater_render_test
   render_image_test.cpp render_scene_test.cpp render_engine_test.cpp render_validation_test.cpp)
 target_include_directories(sandwater_render_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/gl)
-# The library, plus the gl building blocks for the test's own context (their symbols are hidden in
-# the library, so nothing clashes).
-target_link_libraries(sandwater_render_test PRIVATE sandwater sandwater_gl OpenGL::EGL GTest::gtest_main)
+# The library, plus the platform code for the test's own context (its symbols are hidden in the
+# library, so nothing clashes).
+target_link_libraries(sandwater_render_test PRIVATE sandwater sandwater_glplatform OpenGL::EGL GTest::gtest_main)
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   target_compile_options(sandwater_render_test PRIVATE -Wall -Wextra)
 endif()

@@ -5,7 +5,7 @@
 #include "backends/gl/gl_backend.h"
 
 #include "backends/gl/gl_compute.h"
-#include "backends/gl/gl_context.h"
+#include "platform/gl/gl_context.h"
 #include "backends/gl/shaders/bindings.h"
 #include "sandwater_gl_shaders.h"
 

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "backends/gl/gl_context.h"
+#include "platform/gl/gl_context.h"
 
 namespace sw::gl {
 

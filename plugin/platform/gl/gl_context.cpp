@@ -1,6 +1,6 @@
-#include "backends/gl/gl_context.h"
+#include "platform/gl/gl_context.h"
 
-#include "backends/gl/egl_loader.h"
+#include "platform/gl/egl_loader.h"
 
 #include <EGL/eglext.h>
 

@@ -1,10 +1,10 @@
-// The OpenGL entry points and enums the renderer needs beyond the compute table of
-// backends/gl/gl_api.h (which stays the gl backend's): vertex arrays, textures, framebuffers, draw
-// calls and the fixed-function state the renderer sets and puts back. Loaded through the same kind
-// of getProc as GlContext uses. Values are from the Khronos registry (gl.xml); they never change.
+// The OpenGL entry points and enums the renderer needs beyond the compute table of gl_api.h:
+// vertex arrays, textures, framebuffers, draw calls and the fixed-function state the renderer sets
+// and puts back. Loaded through the same kind of getProc as GlContext uses. Values are from the
+// Khronos registry (gl.xml); they never change.
 #pragma once
 
-#include "backends/gl/gl_api.h"
+#include "platform/gl/gl_api.h"
 
 #include <string>
 

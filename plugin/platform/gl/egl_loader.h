@@ -1,6 +1,7 @@
 // libEGL, loaded at run time: the library records no NEEDED entry for it, so it loads and runs on
 // the cpu backend where no EGL is installed. The EGL headers give types and constants only; every
-// egl* function is reached through eglLibrary().
+// egl* function is reached through eglLibrary(). Platform code (plugin/platform/gl), shared by the
+// gl backend, the renderer and the Unity plugin.
 #pragma once
 
 #include <EGL/egl.h>
@@ -9,7 +10,7 @@
 
 namespace sw::gl {
 
-// Every core EGL function the gl backend calls (extensions come through GetProcAddress).
+// Every core EGL function the library calls (extensions come through GetProcAddress).
 #define SW_EGL_FUNCTIONS(X) \
   X(GetError)               \
   X(GetProcAddress)         \

@@ -1,6 +1,6 @@
-// An OpenGL 4.3+ context for the gl backend: either a headless one of our own through EGL (the
-// device platform first, for a real GPU without a display; Mesa's surfaceless platform second), or
-// the host engine's context that is current on the calling thread.
+// An OpenGL 4.3+ context for the gl backend, the renderer and the Unity plugin: either a headless
+// one of our own through EGL (the device platform first, for a real GPU without a display; Mesa's
+// surfaceless platform second), or the host engine's context that is current on the calling thread.
 //
 // Threading rule: a GL context is current on one thread at a time. Every call that touches a
 // GlContext (and anything built on it: programs, buffers, passes) is made on the thread where it
@@ -14,7 +14,7 @@
 #include <memory>
 #include <string>
 
-#include "backends/gl/gl_api.h"
+#include "platform/gl/gl_api.h"
 
 namespace sw::gl {
 

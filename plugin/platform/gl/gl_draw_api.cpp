@@ -1,4 +1,4 @@
-#include "render/gl_draw_api.h"
+#include "platform/gl/gl_draw_api.h"
 
 #include <type_traits>
 

@@ -1,5 +1,6 @@
-// The few OpenGL 4.3 core types, enums and entry points the gl backend uses, declared here so that
-// building needs no GL/glcorearb.h (libgl-dev ships only the EGL/GLX side on some systems).
+// The few OpenGL 4.3 core types, enums and entry points that GlContext loads (for the gl backend's
+// compute work; the renderer and the Unity plugin use them too), declared here so that building
+// needs no GL/glcorearb.h (libgl-dev ships only the EGL/GLX side on some systems).
 // Values are from the Khronos registry (gl.xml); they never change.
 #pragma once
 

@@ -1,4 +1,4 @@
-#include "backends/gl/egl_loader.h"
+#include "platform/gl/egl_loader.h"
 
 #include <dlfcn.h>
 
