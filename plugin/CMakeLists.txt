@@ -32,7 +32,7 @@ if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   endif()
 endif()
 
-# Internal headers for white-box tests (kernels); not installed.
+# Internal headers for white-box tests (the SPH kernels, the id pool); not installed.
 add_library(sandwater_internal INTERFACE)
 target_include_directories(sandwater_internal INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
 

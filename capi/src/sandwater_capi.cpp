@@ -3,6 +3,7 @@
 #include <sandwater/sandwater.h>
 
 #include "capi_internal.h"
+#include "core/id_pool.h"
 #include "core/params.h"
 #include "core/world.h"
 #include "render/camera.h"
@@ -14,10 +15,10 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <memory>
 #include <mutex>
 #include <new>
 #include <string>
-#include <vector>
 
 namespace {
 thread_local std::string t_lastError;
@@ -43,40 +44,30 @@ using sw::World;
 using sw::capi::fail;
 using sw::capi::guarded;
 
-// The table of live worlds. Slot index1 = position + 1; the generation grows on every reuse.
+// The table of live worlds (an id pool: index1 = slot + 1, the generation grows on every reuse).
 struct WorldRegistry {
-    struct Slot {
-        std::unique_ptr<World> world;
-        uint32_t generation = 0;
-    };
     std::mutex mutex;
-    std::vector<Slot> slots;
+    sw::IdPool<std::unique_ptr<World>> worlds;
 
     World* find(swWorldId id) {
         std::lock_guard<std::mutex> lock(mutex);
-        if (id.index1 == 0 || id.index1 > slots.size()) return nullptr;
-        Slot& s = slots[id.index1 - 1];
-        return s.world && s.generation == id.generation ? s.world.get() : nullptr;
+        std::unique_ptr<World>* w = worlds.find(sw::slotOfIndex1(id.index1), id.generation);
+        return w ? w->get() : nullptr;
     }
     swWorldId add(std::unique_ptr<World> world) {
         std::lock_guard<std::mutex> lock(mutex);
-        size_t k = 0;
-        while (k < slots.size() && slots[k].world) ++k;
-        if (k == slots.size()) slots.emplace_back();
-        Slot& s = slots[k];
-        s.generation += 1;
-        world->generation = s.generation;
-        s.world = std::move(world);
-        return swWorldId{uint32_t(k + 1), s.generation};
+        World* w = world.get();
+        const sw::SlotId id = worlds.acquire(std::move(world));
+        w->generation = id.generation;
+        return swWorldId{id.index1(), id.generation};
     }
     bool remove(swWorldId id) {
         std::unique_ptr<World> dead;
         {
             std::lock_guard<std::mutex> lock(mutex);
-            if (id.index1 == 0 || id.index1 > slots.size()) return false;
-            Slot& s = slots[id.index1 - 1];
-            if (!s.world || s.generation != id.generation) return false;
-            dead = std::move(s.world);
+            const uint32_t slot = sw::slotOfIndex1(id.index1);
+            if (!worlds.find(slot, id.generation)) return false;
+            dead = worlds.release(slot);
         }
         return true;  // destroyed outside the lock
     }
@@ -103,8 +94,7 @@ struct RegistryTeardown {
         if (!r) return;
         {
             std::lock_guard<std::mutex> lock(r->mutex);
-            for (const WorldRegistry::Slot& s : r->slots)
-                if (s.world) return;  // a live world keeps the table
+            if (!r->worlds.empty()) return;  // a live world keeps the table
         }
         g_registry.store(nullptr, std::memory_order_release);
         delete r;
@@ -205,7 +195,7 @@ struct EmitterRef {
 swResult findFaucet(swEmitterId id, const char* fn, EmitterRef& out) {
     World* w = registry().find(id.world);
     if (!w) return fail(SW_ERROR_STALE_ID, "%s: the emitter's world is destroyed or stale", fn);
-    sw::Faucet* f = id.index1 ? w->faucet(id.index1 - 1, id.generation) : nullptr;
+    sw::Faucet* f = w->faucet(sw::slotOfIndex1(id.index1), id.generation);
     if (!f) return fail(SW_ERROR_STALE_ID, "%s: emitter id {%u, %u} is null, destroyed or stale", fn, id.index1, id.generation);
     out = {w, f};
     return SW_OK;
@@ -219,7 +209,7 @@ struct ColliderRef {
 swResult findCollider(swColliderId id, const char* fn, ColliderRef& out) {
     World* w = registry().find(id.world);
     if (!w) return fail(SW_ERROR_STALE_ID, "%s: the collider's world is destroyed or stale", fn);
-    sw::Collider* c = id.index1 ? w->collider(id.index1 - 1, id.generation) : nullptr;
+    sw::Collider* c = w->collider(sw::slotOfIndex1(id.index1), id.generation);
     if (!c) return fail(SW_ERROR_STALE_ID, "%s: collider id {%u, %u} is null, destroyed or stale", fn, id.index1, id.generation);
     out = {w, c};
     return SW_OK;
@@ -598,8 +588,8 @@ swResult swWorld_CreateFaucet(swWorldId world, const swFaucetDef* def, swEmitter
         if (!(def->radius >= 0.5f * R) || def->radius > 200.0f * R)
             return fail(SW_ERROR_OUT_OF_RANGE, "%s: nozzle radius %g m is outside [R/2, 200 R] = [%g, %g]", fn,
                         double(def->radius), double(0.5f * R), double(200.0f * R));
-        const uint32_t slot = w->createFaucet(*def);
-        *outEmitter = swEmitterId{slot + 1, w->faucetGeneration(slot), world};
+        const sw::SlotId id = w->createFaucet(*def);
+        *outEmitter = swEmitterId{id.index1(), id.generation, world};
         return SW_OK;
     });
 }
@@ -607,13 +597,13 @@ swResult swWorld_CreateFaucet(swWorldId world, const swFaucetDef* def, swEmitter
 swResult swDestroyEmitter(swEmitterId emitter) {
     EmitterRef ref{};
     SW_CHECK(findFaucet(emitter, "swDestroyEmitter", ref));
-    ref.world->destroyFaucet(emitter.index1 - 1);
+    ref.world->destroyFaucet(sw::slotOfIndex1(emitter.index1));
     return SW_OK;
 }
 
 int swEmitter_IsValid(swEmitterId emitter) {
     World* w = registry().find(emitter.world);
-    return w && emitter.index1 && w->faucet(emitter.index1 - 1, emitter.generation) != nullptr;
+    return w && w->faucet(sw::slotOfIndex1(emitter.index1), emitter.generation) != nullptr;
 }
 
 swResult swEmitter_SetEnabled(swEmitterId emitter, int enabled) {
@@ -690,8 +680,8 @@ swResult swWorld_CreateCollider(swWorldId world, const swColliderDef* def, swCol
             return fail(SW_ERROR_OUT_OF_RANGE, "%s: radius %g must be positive", fn, double(def->radius));
         if (def->shape == SW_SHAPE_CAPSULE && def->halfHeight < 0)
             return fail(SW_ERROR_OUT_OF_RANGE, "%s: capsule halfHeight %g must not be negative", fn, double(def->halfHeight));
-        const uint32_t slot = w->createCollider(*def);
-        *outCollider = swColliderId{slot + 1, w->colliderGeneration(slot), world};
+        const sw::SlotId id = w->createCollider(*def);
+        *outCollider = swColliderId{id.index1(), id.generation, world};
         return SW_OK;
     });
 }
@@ -699,13 +689,13 @@ swResult swWorld_CreateCollider(swWorldId world, const swColliderDef* def, swCol
 swResult swDestroyCollider(swColliderId collider) {
     ColliderRef ref{};
     SW_CHECK(findCollider(collider, "swDestroyCollider", ref));
-    ref.world->destroyCollider(collider.index1 - 1);
+    ref.world->destroyCollider(sw::slotOfIndex1(collider.index1));
     return SW_OK;
 }
 
 int swCollider_IsValid(swColliderId collider) {
     World* w = registry().find(collider.world);
-    return w && collider.index1 && w->collider(collider.index1 - 1, collider.generation) != nullptr;
+    return w && w->collider(sw::slotOfIndex1(collider.index1), collider.generation) != nullptr;
 }
 
 swResult swCollider_SetTransform(swColliderId collider, swVec3 position, swQuat rotation) {

@@ -211,34 +211,22 @@ void World::configureFaucet(Faucet& f) {
     f.cursor = 0;
 }
 
-uint32_t World::createFaucet(const swFaucetDef& def) {
-    uint32_t slot = 0;
-    while (slot < faucets_.size() && faucets_[slot].alive) ++slot;
-    if (slot == faucets_.size()) faucets_.emplace_back();
-    Faucet& f = faucets_[slot];
-    const uint32_t generation = f.generation + 1;
-    f = Faucet{};
-    f.generation = generation;
-    f.alive = true;
+SlotId World::createFaucet(const swFaucetDef& def) {
+    const SlotId id = faucets_.acquire(Faucet{});
+    Faucet& f = *faucets_.find(id.slot, id.generation);
     f.def = def;
     f.def.enabled = def.enabled ? 1 : 0;
-    f.rng.seed(seed_, 0x9e3779b97f4a7c15ULL + slot * 2654435761ULL + generation);
+    // The jitter's stream follows the faucet's slot and generation.
+    f.rng.seed(seed_, 0x9e3779b97f4a7c15ULL + id.slot * 2654435761ULL + id.generation);
     configureFaucet(f);
-    return slot;
+    return id;
 }
-
-Faucet* World::faucet(uint32_t slot, uint32_t generation) {
-    if (slot >= faucets_.size() || !faucets_[slot].alive || faucets_[slot].generation != generation) return nullptr;
-    return &faucets_[slot];
-}
-
-void World::destroyFaucet(uint32_t slot) { faucets_[slot].alive = false; }
 
 void World::emit(float dt) {
     const float R = constants_.R;
     const uint32_t cap = info_.maxParticles;
-    for (Faucet& f : faucets_) {
-        if (!f.alive || !f.def.enabled || f.siteU.empty()) continue;
+    faucets_.forEachLive([&](SlotId, Faucet& f) {
+        if (!f.def.enabled || f.siteU.empty()) return;
         Vec3 dir = toVec(f.def.direction).normalized();
         const Vec3 helper = std::abs(dir.y()) < 0.9f ? Vec3::UnitY() : Vec3::UnitX();
         const Vec3 u = dir.cross(helper).normalized();
@@ -281,7 +269,7 @@ void World::emit(float dt) {
                 ++f.emitted;
             }
         }
-    }
+    });
     appendParticles(emitBatch_);
 }
 
@@ -302,31 +290,17 @@ ColliderShape World::shapeFromDef(const swColliderDef& def) {
     return s;
 }
 
-uint32_t World::createCollider(const swColliderDef& def) {
-    uint32_t slot = 0;
-    while (slot < colliders_.size() && colliders_[slot].alive) ++slot;
-    if (slot == colliders_.size()) colliders_.emplace_back();
-    Collider& c = colliders_[slot];
-    c.generation += 1;
-    c.alive = true;
+SlotId World::createCollider(const swColliderDef& def) {
+    Collider c;
     c.def = def;
     c.def.kinematic = def.kinematic ? 1 : 0;
     c.shape = shapeFromDef(def);
-    return slot;
+    return colliders_.acquire(std::move(c));
 }
-
-Collider* World::collider(uint32_t slot, uint32_t generation) {
-    if (slot >= colliders_.size() || !colliders_[slot].alive || colliders_[slot].generation != generation)
-        return nullptr;
-    return &colliders_[slot];
-}
-
-void World::destroyCollider(uint32_t slot) { colliders_[slot].alive = false; }
 
 std::vector<ColliderShape> World::colliderShapes() const {
     std::vector<ColliderShape> shapes;
-    for (const Collider& c : colliders_)
-        if (c.alive) shapes.push_back(c.shape);
+    colliders_.forEachLive([&](SlotId, const Collider& c) { shapes.push_back(c.shape); });
     return shapes;
 }
 
@@ -365,8 +339,7 @@ void World::substep(float dt) {
     SimConstants& c = constants_;
     c.dt = dt;
     colliderShapes_.clear();
-    for (const Collider& col : colliders_)
-        if (col.alive) colliderShapes_.push_back(col.shape);
+    colliders_.forEachLive([&](SlotId, const Collider& col) { colliderShapes_.push_back(col.shape); });
     c.colliders = colliderShapes_.data();
     c.colliderCount = uint32_t(colliderShapes_.size());
 
@@ -386,8 +359,8 @@ void World::substep(float dt) {
     backend_->compact(c);     lap(SW_PASS_COMPACT);
 
     // Kinematic colliders move with their velocities.
-    for (Collider& col : colliders_) {
-        if (!col.alive || !col.def.kinematic) continue;
+    colliders_.forEachLive([&](SlotId, Collider& col) {
+        if (!col.def.kinematic) return;
         ColliderShape& s = col.shape;
         s.position += s.linearVelocity * dt;
         const Eigen::Vector3f wdt = s.angularVelocity * (0.5f * dt);
@@ -397,7 +370,7 @@ void World::substep(float dt) {
         s.rotation = q.normalized();
         col.def.position = {s.position.x(), s.position.y(), s.position.z()};
         col.def.rotation = {s.rotation.x(), s.rotation.y(), s.rotation.z(), s.rotation.w()};
-    }
+    });
     ++substepsTotal_;
 }
 

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "core/backend.h"
+#include "core/id_pool.h"
 #include "core/thread_pool.h"
 #include "core/world_renderer.h"
 
@@ -33,8 +34,6 @@ struct Pcg32 {
 
 struct Faucet {
     swFaucetDef def{};
-    uint32_t generation = 0;
-    bool alive = false;
     float travel = 0;    // distance the stream advanced since the last layer, m
     float pending = 0;   // particles owed to the next layers
     uint64_t emitted = 0;
@@ -47,8 +46,6 @@ struct Faucet {
 struct Collider {
     swColliderDef def{};
     ColliderShape shape;
-    uint32_t generation = 0;
-    bool alive = false;
 };
 
 class World {
@@ -69,16 +66,15 @@ public:
     uint32_t addBox(swPhase phase, const swBoxDef& def);
     uint32_t addParticles(const swParticlesDef& def);
 
-    // Emitters and colliders are addressed by slot index (0-based) and generation.
-    uint32_t createFaucet(const swFaucetDef& def);  // returns slot
-    Faucet* faucet(uint32_t slot, uint32_t generation);
-    void destroyFaucet(uint32_t slot);
-    uint32_t faucetGeneration(uint32_t slot) const { return faucets_[slot].generation; }
+    // Emitters and colliders are addressed by slot index (0-based) and generation (id_pool.h);
+    // a lookup gives null for a destroyed or stale one. Destroy only a live slot.
+    SlotId createFaucet(const swFaucetDef& def);
+    Faucet* faucet(uint32_t slot, uint32_t generation) { return faucets_.find(slot, generation); }
+    void destroyFaucet(uint32_t slot) { faucets_.release(slot); }
     void configureFaucet(Faucet& f);  // rebuild the nozzle lattice after a change of radius
-    uint32_t createCollider(const swColliderDef& def);
-    Collider* collider(uint32_t slot, uint32_t generation);
-    void destroyCollider(uint32_t slot);
-    uint32_t colliderGeneration(uint32_t slot) const { return colliders_[slot].generation; }
+    SlotId createCollider(const swColliderDef& def);
+    Collider* collider(uint32_t slot, uint32_t generation) { return colliders_.find(slot, generation); }
+    void destroyCollider(uint32_t slot) { colliders_.release(slot); }
     static ColliderShape shapeFromDef(const swColliderDef& def);
 
     /// Substep length from the CFL, viscosity and contact-duration rules.
@@ -115,8 +111,8 @@ private:
     swWorldInfo info_{};
     SimConstants constants_{};
     std::unique_ptr<Backend> backend_;
-    std::vector<Faucet> faucets_;
-    std::vector<Collider> colliders_;
+    IdPool<Faucet> faucets_;
+    IdPool<Collider> colliders_;
     std::vector<ColliderShape> colliderShapes_;  // live colliders, in slot order
     uint64_t seed_ = 0;
     uint32_t nextId_ = 0;

@@ -75,9 +75,8 @@ UnityPlugin::~UnityPlugin() {
     std::vector<std::shared_ptr<HostedWorld>> all;
     {
         std::lock_guard<std::mutex> table(tableMutex_);
-        for (Slot& s : slots_)
-            if (s.world) all.push_back(std::move(s.world));
-        slots_.clear();
+        worlds_.forEachLive([&](SlotId, std::shared_ptr<HostedWorld>& h) { all.push_back(std::move(h)); });
+        worlds_.clear();
     }
     // In Unity the device shut down before unload, so gl worlds are gone already; whatever is left
     // is destroyed here (cpu worlds, and gl worlds of a host that never sent Shutdown).
@@ -128,8 +127,7 @@ void UnityPlugin::shutdownDevice() {
     std::vector<std::shared_ptr<HostedWorld>> all;
     {
         std::lock_guard<std::mutex> table(tableMutex_);
-        for (Slot& s : slots_)
-            if (s.world) all.push_back(s.world);
+        worlds_.forEachLive([&](SlotId, const std::shared_ptr<HostedWorld>& h) { all.push_back(h); });
     }
     for (auto& h : all) {
         if (!h->gl || h->world.index1 == 0) continue;
@@ -191,21 +189,16 @@ swUnityWorldId UnityPlugin::createWorld(const swWorldDef& def) {
     h->status.lastDrawResult = SW_OK;
     copyText(h->status.reason, "waiting for the render thread");
     std::lock_guard<std::mutex> table(tableMutex_);
-    size_t k = 0;
-    while (k < slots_.size() && slots_[k].world) ++k;
-    if (k == slots_.size()) slots_.emplace_back();
-    slots_[k].generation += 1;
-    slots_[k].world = std::move(h);
-    return swUnityWorldId{uint32_t(k + 1), slots_[k].generation};
+    const SlotId id = worlds_.acquire(std::move(h));
+    return swUnityWorldId{id.index1(), id.generation};
 }
 
 std::shared_ptr<HostedWorld> UnityPlugin::find(swUnityWorldId id) {
     std::lock_guard<std::mutex> table(tableMutex_);
-    if (id.index1 == 0 || id.index1 > slots_.size()) return nullptr;
-    Slot& s = slots_[id.index1 - 1];
-    if (!s.world || s.generation != id.generation) return nullptr;
-    std::lock_guard<std::mutex> lock(s.world->mutex);
-    return s.world->released ? nullptr : s.world;
+    std::shared_ptr<HostedWorld>* h = worlds_.find(slotOfIndex1(id.index1), id.generation);
+    if (!h) return nullptr;
+    std::lock_guard<std::mutex> lock((*h)->mutex);
+    return (*h)->released ? nullptr : *h;
 }
 
 bool UnityPlugin::release(swUnityWorldId id) {
@@ -222,11 +215,10 @@ swUnityPluginInfo UnityPlugin::info() {
     uint32_t alive = 0;
     {
         std::lock_guard<std::mutex> table(tableMutex_);
-        for (Slot& s : slots_) {
-            if (!s.world) continue;
-            std::lock_guard<std::mutex> lock(s.world->mutex);
-            alive += s.world->released ? 0 : 1;
-        }
+        worlds_.forEachLive([&](SlotId, const std::shared_ptr<HostedWorld>& h) {
+            std::lock_guard<std::mutex> lock(h->mutex);
+            alive += h->released ? 0 : 1;
+        });
     }
     std::lock_guard<std::mutex> lock(infoMutex_);
     swUnityPluginInfo out = info_;
@@ -263,13 +255,12 @@ void UnityPlugin::onRenderEvent(int eventId, const void* data) {
 }
 
 void UnityPlugin::pump() {
-    std::vector<std::pair<size_t, std::shared_ptr<HostedWorld>>> all;
+    std::vector<std::pair<SlotId, std::shared_ptr<HostedWorld>>> all;
     {
         std::lock_guard<std::mutex> table(tableMutex_);
-        for (size_t k = 0; k < slots_.size(); ++k)
-            if (slots_[k].world) all.emplace_back(k, slots_[k].world);
+        worlds_.forEachLive([&](SlotId id, const std::shared_ptr<HostedWorld>& h) { all.emplace_back(id, h); });
     }
-    for (auto& [slot, h] : all) {
+    for (auto& [id, h] : all) {
         bool released;
         {
             std::lock_guard<std::mutex> lock(h->mutex);
@@ -281,7 +272,8 @@ void UnityPlugin::pump() {
         }
         destroyWorldNow(*h);
         std::lock_guard<std::mutex> table(tableMutex_);
-        if (slot < slots_.size() && slots_[slot].world == h) slots_[slot].world.reset();
+        const std::shared_ptr<HostedWorld>* still = worlds_.find(id.slot, id.generation);
+        if (still && *still == h) worlds_.release(id.slot);
     }
 }
 

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "core/id_pool.h"
 #include "unity/unity_abi.h"
 
 #if SANDWATER_HAVE_GL
@@ -85,11 +86,6 @@ public:
     swUnityPluginInfo info();
 
 private:
-    struct Slot {
-        std::shared_ptr<HostedWorld> world;
-        uint32_t generation = 0;
-    };
-
     void initializeDevice();
     void shutdownDevice();
     void probeGl();
@@ -120,7 +116,7 @@ private:
 #endif
 
     std::mutex tableMutex_;
-    std::vector<Slot> slots_;
+    IdPool<std::shared_ptr<HostedWorld>> worlds_;  // a released world keeps its slot until pump destroys it
 
     std::mutex infoMutex_;  // a leaf lock: counters and texts for swUnity_GetPluginInfo
     swUnityPluginInfo info_{};

@@ -25,6 +25,14 @@ if(CMAKE_USE_PTHREADS_INIT)
   endforeach()
 endif()
 
+# The id pool behind every handle table (worlds, emitters, colliders, hosted worlds), white-box.
+add_executable(capi_id_pool id_pool_test.cpp)
+set_target_properties(capi_id_pool PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON CXX_EXTENSIONS OFF)
+target_compile_options(capi_id_pool PRIVATE ${SW_CAPI_STRICT_FLAGS})
+target_link_libraries(capi_id_pool PRIVATE sandwater_internal)
+add_test(NAME capi_id_pool COMMAND capi_id_pool)
+set_tests_properties(capi_id_pool PROPERTIES TIMEOUT 30)
+
 add_test(NAME capi_conformance_c COMMAND capi_conformance_c)
 add_test(NAME capi_conformance_cpp COMMAND capi_conformance_cpp)
 # The backend is chosen by the test itself; an override from the caller's shell must not leak in.
