@@ -56,9 +56,7 @@ struct WorldRegistry {
     }
     swWorldId add(std::unique_ptr<World> world) {
         std::lock_guard<std::mutex> lock(mutex);
-        World* w = world.get();
         const sw::SlotId id = worlds.acquire(std::move(world));
-        w->generation = id.generation;
         return swWorldId{id.index1(), id.generation};
     }
     bool remove(swWorldId id) {
@@ -125,7 +123,7 @@ bool insideDomain(const swWorldInfo& info, const swVec3& p) {
                 #type, (def)->structSize, unsigned(sizeof(type)))
 
 #define SW_NOT_MAPPED(world, fn)                                                                        \
-    if ((world)->mappedMask)                                                                            \
+    if ((world)->anyMapped())                                                                           \
     return fail(SW_ERROR_BUFFER_MAPPED, "%s: the world cannot change while a buffer is mapped", fn)
 
 swResult checkVec(const swVec3& v, const char* fn, const char* what) {
@@ -280,7 +278,7 @@ swResult checkRender(World& w, const swRenderDef* def, uint32_t width, uint32_t 
     if (def->layers & ~uint32_t(SW_RENDER_ALL))
         return fail(SW_ERROR_INVALID_ARGUMENT, "%s: layers 0x%X has bits that are not swRenderLayer (0x%X)", fn,
                     def->layers, def->layers & ~uint32_t(SW_RENDER_ALL));
-    if (w.mappedMask)
+    if (w.anyMapped())
         return fail(SW_ERROR_BUFFER_MAPPED, "%s: the world cannot be rendered while a buffer is mapped (unmap it first)", fn);
     return SW_OK;
 }
@@ -609,7 +607,7 @@ int swEmitter_IsValid(swEmitterId emitter) {
 swResult swEmitter_SetEnabled(swEmitterId emitter, int enabled) {
     EmitterRef ref{};
     SW_CHECK(findFaucet(emitter, "swEmitter_SetEnabled", ref));
-    ref.faucet->def.enabled = enabled ? 1 : 0;
+    ref.faucet->setEnabled(enabled != 0);
     return SW_OK;
 }
 
@@ -618,8 +616,7 @@ swResult swEmitter_SetPose(swEmitterId emitter, swVec3 position, swVec3 directio
     EmitterRef ref{};
     SW_CHECK(findFaucet(emitter, fn, ref));
     SW_CHECK(checkFaucetMotion(*ref.world, position, direction, fn));
-    ref.faucet->def.position = position;
-    ref.faucet->def.direction = direction;
+    ref.faucet->setPose(position, direction);
     return SW_OK;
 }
 
@@ -628,8 +625,7 @@ swResult swEmitter_SetRate(swEmitterId emitter, float speed, float rate) {
     EmitterRef ref{};
     SW_CHECK(findFaucet(emitter, fn, ref));
     SW_CHECK(checkFaucetFlow(*ref.world, speed, rate, fn));
-    ref.faucet->def.speed = speed;
-    ref.faucet->def.rate = rate;
+    ref.faucet->setFlow(speed, rate);
     return SW_OK;
 }
 
@@ -704,9 +700,7 @@ swResult swCollider_SetTransform(swColliderId collider, swVec3 position, swQuat 
     SW_CHECK(findCollider(collider, fn, ref));
     SW_CHECK(checkVec(position, fn, "position"));
     SW_CHECK(checkRotation(rotation, fn));
-    ref.collider->def.position = position;
-    ref.collider->def.rotation = rotation;
-    ref.collider->shape = World::shapeFromDef(ref.collider->def);
+    ref.collider->setTransform(position, rotation);
     return SW_OK;
 }
 
@@ -718,9 +712,7 @@ swResult swCollider_SetVelocity(swColliderId collider, swVec3 linearVelocity, sw
     SW_CHECK(checkVec(angularVelocity, fn, "angularVelocity"));
     if (!ref.collider->def.kinematic)
         return fail(SW_ERROR_INVALID_ARGUMENT, "%s: the collider is static; create it with kinematic = 1 to move it", fn);
-    ref.collider->def.linearVelocity = linearVelocity;
-    ref.collider->def.angularVelocity = angularVelocity;
-    ref.collider->shape = World::shapeFromDef(ref.collider->def);
+    ref.collider->setVelocity(linearVelocity, angularVelocity);
     return SW_OK;
 }
 
@@ -759,10 +751,8 @@ swResult swWorld_MapBuffer(swWorldId world, swBufferType type, swBufferView* out
     SW_REQUIRE(outView, fn);
     if (type < SW_BUFFER_POSITIONS || type >= SW_BUFFER_COUNT_)
         return fail(SW_ERROR_INVALID_ARGUMENT, "%s: %d is not a swBufferType", fn, int(type));
-    const uint32_t bit = 1u << uint32_t(type);
-    if (w->mappedMask & bit) return fail(SW_ERROR_ALREADY_MAPPED, "%s: buffer %d is already mapped", fn, int(type));
+    if (w->isMapped(type)) return fail(SW_ERROR_ALREADY_MAPPED, "%s: buffer %d is already mapped", fn, int(type));
     *outView = w->map(type);
-    w->mappedMask |= bit;
     return SW_OK;
 }
 
@@ -785,10 +775,8 @@ swResult swWorld_UnmapBuffer(swWorldId world, swBufferType type) {
     SW_LOOKUP(w, world, fn);
     if (type < SW_BUFFER_POSITIONS || type >= SW_BUFFER_COUNT_)
         return fail(SW_ERROR_INVALID_ARGUMENT, "%s: %d is not a swBufferType", fn, int(type));
-    const uint32_t bit = 1u << uint32_t(type);
-    if (!(w->mappedMask & bit)) return fail(SW_ERROR_NOT_MAPPED, "%s: buffer %d is not mapped", fn, int(type));
+    if (!w->isMapped(type)) return fail(SW_ERROR_NOT_MAPPED, "%s: buffer %d is not mapped", fn, int(type));
     w->unmap(type);
-    w->mappedMask &= ~bit;
     return SW_OK;
 }
 

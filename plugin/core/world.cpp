@@ -275,7 +275,9 @@ void World::emit(float dt) {
 
 // ------------------------------------------------------------------ colliders
 
-ColliderShape World::shapeFromDef(const swColliderDef& def) {
+namespace {
+
+ColliderShape shapeFromDef(const swColliderDef& def) {
     ColliderShape s;
     s.shape = def.shape;
     s.position = toVec(def.position);
@@ -288,6 +290,20 @@ ColliderShape World::shapeFromDef(const swColliderDef& def) {
         s.angularVelocity = toVec(def.angularVelocity);
     }
     return s;
+}
+
+}  // namespace
+
+void Collider::setTransform(const swVec3& position, const swQuat& rotation) {
+    def.position = position;
+    def.rotation = rotation;
+    shape = shapeFromDef(def);
+}
+
+void Collider::setVelocity(const swVec3& linearVelocity, const swVec3& angularVelocity) {
+    def.linearVelocity = linearVelocity;
+    def.angularVelocity = angularVelocity;
+    shape = shapeFromDef(def);
 }
 
 SlotId World::createCollider(const swColliderDef& def) {

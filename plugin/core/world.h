@@ -32,7 +32,19 @@ struct Pcg32 {
     float uniform() { return float(next() >> 8) * (1.0f / 16777216.0f); }  // [0, 1)
 };
 
+// A faucet of a world (World::createFaucet). The ABI layer changes one only through its setters,
+// after checking the values.
 struct Faucet {
+    void setEnabled(bool enabled) { def.enabled = enabled ? 1 : 0; }
+    void setPose(const swVec3& position, const swVec3& direction) {
+        def.position = position;
+        def.direction = direction;
+    }
+    void setFlow(float speed, float rate) {
+        def.speed = speed;
+        def.rate = rate;
+    }
+
     swFaucetDef def{};
     float travel = 0;    // distance the stream advanced since the last layer, m
     float pending = 0;   // particles owed to the next layers
@@ -43,7 +55,12 @@ struct Faucet {
     Pcg32 rng;
 };
 
+// A collider of a world (World::createCollider). The ABI layer changes one only through its
+// setters, after checking the values; each rebuilds the shape from the def.
 struct Collider {
+    void setTransform(const swVec3& position, const swQuat& rotation);
+    void setVelocity(const swVec3& linearVelocity, const swVec3& angularVelocity);  // kinematic ones
+
     swColliderDef def{};
     ColliderShape shape;
 };
@@ -75,7 +92,6 @@ public:
     SlotId createCollider(const swColliderDef& def);
     Collider* collider(uint32_t slot, uint32_t generation) { return colliders_.find(slot, generation); }
     void destroyCollider(uint32_t slot) { colliders_.release(slot); }
-    static ColliderShape shapeFromDef(const swColliderDef& def);
 
     /// Substep length from the CFL, viscosity and contact-duration rules.
     float stableSubstep() const;
@@ -85,10 +101,20 @@ public:
     swStats stats() const;
     void clearFlags() { flags_ = 0; }
 
-    swBufferView map(swBufferType type) { return backend_->map(type); }
-    void unmap(swBufferType type) { backend_->unmap(type); }
+    /// Host read views of the particle arrays. While any is mapped the ABI layer refuses to step or
+    /// change the world; it maps a buffer only when unmapped, and unmaps only a mapped one.
+    swBufferView map(swBufferType type) {
+        const swBufferView view = backend_->map(type);
+        mappedMask_ |= 1u << uint32_t(type);
+        return view;
+    }
+    void unmap(swBufferType type) {
+        backend_->unmap(type);
+        mappedMask_ &= ~(1u << uint32_t(type));
+    }
+    bool isMapped(swBufferType type) const { return (mappedMask_ >> uint32_t(type)) & 1u; }
+    bool anyMapped() const { return mappedMask_ != 0; }
     bool glBuffer(swBufferType type, swGLBufferView& out) { return backend_->glBuffer(type, out); }
-    uint32_t mappedMask = 0;  // bit per swBufferType, kept by the ABI layer
 
     /// Draws the world (swWorld_Render with rgba null, swWorld_RenderImage otherwise); the renderer is
     /// made on the first call. def is valid. Changes nothing in the world.
@@ -98,8 +124,6 @@ public:
     std::vector<ColliderShape> colliderShapes() const;  // the live colliders, in slot order
     swGLContext glContextMode() const { return glContext_; }  // gl backend: whose context
     swGLGetProcAddress glGetProcAddress() const { return glGetProcAddress_; }
-
-    uint32_t generation = 0;  // of this world's registry slot, set by the ABI layer
 
 private:
     World() = default;
@@ -117,6 +141,7 @@ private:
     uint64_t seed_ = 0;
     uint32_t nextId_ = 0;
     uint32_t flags_ = 0;
+    uint32_t mappedMask_ = 0;  // bit per swBufferType mapped now
     Reduction reduction_{};
     double time_ = 0, waterEmitted_ = 0, waterAdded_ = 0;
     uint64_t substepsTotal_ = 0;
