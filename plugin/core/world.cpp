@@ -1,7 +1,5 @@
 #include "core/world.h"
 
-#include "core/params.h"
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>

@@ -4,13 +4,11 @@
 
 #include "core/backend.h"
 #include "core/id_pool.h"
-#include "core/thread_pool.h"
 #include "core/world_renderer.h"
 
 #include <sandwater/sandwater.h>
 
 #include <memory>
-#include <random>
 #include <string>
 #include <vector>
 
@@ -88,7 +86,6 @@ public:
     SlotId createFaucet(const swFaucetDef& def);
     Faucet* faucet(uint32_t slot, uint32_t generation) { return faucets_.find(slot, generation); }
     void destroyFaucet(uint32_t slot) { faucets_.release(slot); }
-    void configureFaucet(Faucet& f);  // rebuild the nozzle lattice after a change of radius
     SlotId createCollider(const swColliderDef& def);
     Collider* collider(uint32_t slot, uint32_t generation) { return colliders_.find(slot, generation); }
     void destroyCollider(uint32_t slot) { colliders_.release(slot); }
@@ -128,6 +125,7 @@ public:
 private:
     World() = default;
     void substep(float dt);
+    void configureFaucet(Faucet& f);  // lays out the nozzle lattice and its shuffled order
     void emit(float dt);
     void refreshReduction();
     void appendParticles(NewParticles& batch);

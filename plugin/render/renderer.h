@@ -75,8 +75,6 @@ public:
     /// False with *error (nothing written to rgba) if GL reports an error.
     bool render(const Scene& scene, const ParticleSource& particles, uint8_t* rgba, std::string* error);
 
-    const std::string& glRenderer() const { return glRenderer_; }
-
 private:
     Renderer() = default;
     struct Program {
@@ -95,7 +93,7 @@ private:
 
     gl::GlFunctions gl_;
     gl::GlDrawFunctions draw_;
-    std::string glRenderer_;
+    std::string glRenderer_;  // GL_RENDERER, for error messages
     bool alive_ = true;  // false after abandon()
 
     Program sand_, waterDepth_, waterThickness_, quad_, collider_, ssao_, blur_, smooth_, composite_;

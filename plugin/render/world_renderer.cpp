@@ -16,7 +16,6 @@
 #include "render/camera.h"
 #include "render/renderer.h"
 
-#include <cmath>
 #include <cstring>
 
 namespace sw {
