@@ -49,7 +49,7 @@ class GlPrefixSumTest : public GlTest, public ::testing::WithParamInterface<uint
   uint32_t readTotal() {
     uint32_t total = 0;
     gl().BindBuffer(GL_SHADER_STORAGE_BUFFER, scan_.totalBuffer());
-    gl().GetBufferSubData(GL_SHADER_STORAGE_BUFFER, static_cast<GLintptr>(scan_.totalOffset()), 4, &total);
+    gl().GetBufferSubData(GL_SHADER_STORAGE_BUFFER, 0, 4, &total);  // the total is the buffer's first uint
     gl().BindBuffer(GL_SHADER_STORAGE_BUFFER, 0);
     return total;
   }

@@ -76,10 +76,9 @@ class GlPrefixSum {
   // storage, buffer updates and indirect commands. count 0 does nothing.
   void scan(GLuint in, GLuint out, uint32_t count);
 
-  // Where the total (the sum of all `count` inputs) of the last scan lies: a buffer and a byte
-  // offset, valid until the next scan. For count 0 it returns buffer 0.
+  // The buffer whose first uint is the total (the sum of all `count` inputs) of the last scan,
+  // valid until the next scan. For count 0 it returns buffer 0.
   GLuint totalBuffer() const { return totalBuffer_; }
-  size_t totalOffset() const { return 0; }
 
  private:
   void scanLevel(GLuint in, GLuint out, uint32_t count, size_t level);
