@@ -3,13 +3,12 @@
 #pragma once
 
 #include "core/backend.h"
-#include "core/thread_pool.h"
+#include "core/id_pool.h"
 #include "core/world_renderer.h"
 
 #include <sandwater/sandwater.h>
 
 #include <memory>
-#include <random>
 #include <string>
 #include <vector>
 
@@ -31,10 +30,20 @@ struct Pcg32 {
     float uniform() { return float(next() >> 8) * (1.0f / 16777216.0f); }  // [0, 1)
 };
 
+// A faucet of a world (World::createFaucet). The ABI layer changes one only through its setters,
+// after checking the values.
 struct Faucet {
+    void setEnabled(bool enabled) { def.enabled = enabled ? 1 : 0; }
+    void setPose(const swVec3& position, const swVec3& direction) {
+        def.position = position;
+        def.direction = direction;
+    }
+    void setFlow(float speed, float rate) {
+        def.speed = speed;
+        def.rate = rate;
+    }
+
     swFaucetDef def{};
-    uint32_t generation = 0;
-    bool alive = false;
     float travel = 0;    // distance the stream advanced since the last layer, m
     float pending = 0;   // particles owed to the next layers
     uint64_t emitted = 0;
@@ -44,11 +53,14 @@ struct Faucet {
     Pcg32 rng;
 };
 
+// A collider of a world (World::createCollider). The ABI layer changes one only through its
+// setters, after checking the values; each rebuilds the shape from the def.
 struct Collider {
+    void setTransform(const swVec3& position, const swQuat& rotation);
+    void setVelocity(const swVec3& linearVelocity, const swVec3& angularVelocity);  // kinematic ones
+
     swColliderDef def{};
     ColliderShape shape;
-    uint32_t generation = 0;
-    bool alive = false;
 };
 
 class World {
@@ -69,17 +81,14 @@ public:
     uint32_t addBox(swPhase phase, const swBoxDef& def);
     uint32_t addParticles(const swParticlesDef& def);
 
-    // Emitters and colliders are addressed by slot index (0-based) and generation.
-    uint32_t createFaucet(const swFaucetDef& def);  // returns slot
-    Faucet* faucet(uint32_t slot, uint32_t generation);
-    void destroyFaucet(uint32_t slot);
-    uint32_t faucetGeneration(uint32_t slot) const { return faucets_[slot].generation; }
-    void configureFaucet(Faucet& f);  // rebuild the nozzle lattice after a change of radius
-    uint32_t createCollider(const swColliderDef& def);
-    Collider* collider(uint32_t slot, uint32_t generation);
-    void destroyCollider(uint32_t slot);
-    uint32_t colliderGeneration(uint32_t slot) const { return colliders_[slot].generation; }
-    static ColliderShape shapeFromDef(const swColliderDef& def);
+    // Emitters and colliders are addressed by slot index (0-based) and generation (id_pool.h);
+    // a lookup gives null for a destroyed or stale one. Destroy only a live slot.
+    SlotId createFaucet(const swFaucetDef& def);
+    Faucet* faucet(uint32_t slot, uint32_t generation) { return faucets_.find(slot, generation); }
+    void destroyFaucet(uint32_t slot) { faucets_.release(slot); }
+    SlotId createCollider(const swColliderDef& def);
+    Collider* collider(uint32_t slot, uint32_t generation) { return colliders_.find(slot, generation); }
+    void destroyCollider(uint32_t slot) { colliders_.release(slot); }
 
     /// Substep length from the CFL, viscosity and contact-duration rules.
     float stableSubstep() const;
@@ -89,10 +98,20 @@ public:
     swStats stats() const;
     void clearFlags() { flags_ = 0; }
 
-    swBufferView map(swBufferType type) { return backend_->map(type); }
-    void unmap(swBufferType type) { backend_->unmap(type); }
+    /// Host read views of the particle arrays. While any is mapped the ABI layer refuses to step or
+    /// change the world; it maps a buffer only when unmapped, and unmaps only a mapped one.
+    swBufferView map(swBufferType type) {
+        const swBufferView view = backend_->map(type);
+        mappedMask_ |= 1u << uint32_t(type);
+        return view;
+    }
+    void unmap(swBufferType type) {
+        backend_->unmap(type);
+        mappedMask_ &= ~(1u << uint32_t(type));
+    }
+    bool isMapped(swBufferType type) const { return (mappedMask_ >> uint32_t(type)) & 1u; }
+    bool anyMapped() const { return mappedMask_ != 0; }
     bool glBuffer(swBufferType type, swGLBufferView& out) { return backend_->glBuffer(type, out); }
-    uint32_t mappedMask = 0;  // bit per swBufferType, kept by the ABI layer
 
     /// Draws the world (swWorld_Render with rgba null, swWorld_RenderImage otherwise); the renderer is
     /// made on the first call. def is valid. Changes nothing in the world.
@@ -103,11 +122,10 @@ public:
     swGLContext glContextMode() const { return glContext_; }  // gl backend: whose context
     swGLGetProcAddress glGetProcAddress() const { return glGetProcAddress_; }
 
-    uint32_t generation = 0;  // of this world's registry slot, set by the ABI layer
-
 private:
     World() = default;
     void substep(float dt);
+    void configureFaucet(Faucet& f);  // lays out the nozzle lattice and its shuffled order
     void emit(float dt);
     void refreshReduction();
     void appendParticles(NewParticles& batch);
@@ -115,13 +133,14 @@ private:
     swWorldInfo info_{};
     SimConstants constants_{};
     std::unique_ptr<Backend> backend_;
-    std::vector<Faucet> faucets_;
-    std::vector<Collider> colliders_;
+    IdPool<Faucet> faucets_;
+    IdPool<Collider> colliders_;
     std::vector<ColliderShape> colliderShapes_;  // live colliders, in slot order
     std::vector<model::Collider> modelColliders_;  // the same in the model's layout
     uint64_t seed_ = 0;
     uint32_t nextId_ = 0;
     uint32_t flags_ = 0;
+    uint32_t mappedMask_ = 0;  // bit per swBufferType mapped now
     Reduction reduction_{};
     double time_ = 0, waterEmitted_ = 0, waterAdded_ = 0;
     uint64_t substepsTotal_ = 0;
