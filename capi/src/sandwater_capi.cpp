@@ -6,6 +6,9 @@
 #include "core/id_pool.h"
 #include "core/params.h"
 #include "core/world.h"
+#include "model/constants.h"
+
+static_assert(SW_MAX_CONTACTS_PER_GRAIN == 64u, "sandwater.h documents maxContactsPerGrain as 1-64");
 #include "render/camera.h"
 
 #include <algorithm>
@@ -332,8 +335,9 @@ swResult validateWorldDef(const swWorldDef* def, swWorldDef& d, const char* fn) 
     if (d.maxParticles < 1 || d.maxParticles > (1u << 26))
         return fail(SW_ERROR_OUT_OF_RANGE, "%s: maxParticles %u is outside [1, %u]", fn, d.maxParticles, 1u << 26);
     if (d.threadCount > 256) return fail(SW_ERROR_OUT_OF_RANGE, "%s: threadCount %u exceeds 256", fn, d.threadCount);
-    if (d.maxContactsPerGrain < 1 || d.maxContactsPerGrain > 64)
-        return fail(SW_ERROR_OUT_OF_RANGE, "%s: maxContactsPerGrain %u is outside [1, 64]", fn, d.maxContactsPerGrain);
+    if (d.maxContactsPerGrain < 1 || d.maxContactsPerGrain > SW_MAX_CONTACTS_PER_GRAIN)
+        return fail(SW_ERROR_OUT_OF_RANGE, "%s: maxContactsPerGrain %u is outside [1, %u]", fn, d.maxContactsPerGrain,
+                    SW_MAX_CONTACTS_PER_GRAIN);
     std::string message;
     const swResult pr = sw::validateParams(d.params, d.particleRadius, message);
     if (pr != SW_OK) return fail(pr, "%s: %s", fn, message.c_str());

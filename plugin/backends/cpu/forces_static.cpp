@@ -16,8 +16,8 @@ void CpuBackend::grainForcesStatic(uint32_t i, const SimConstants& c) {
     uint32_t* keys = &contactKey_[size_t(i) * K];
     F4* springs = &contactXi_[size_t(i) * K];
     F4* rolls = &contactRoll_[size_t(i) * K];
-    uint32_t oldKeys[64];
-    model::vec3 oldSprings[64], oldRolls[64];
+    uint32_t oldKeys[SW_MAX_CONTACTS_PER_GRAIN];
+    model::vec3 oldSprings[SW_MAX_CONTACTS_PER_GRAIN], oldRolls[SW_MAX_CONTACTS_PER_GRAIN];
     uint32_t oldCount = 0;
     for (; oldCount < K && keys[oldCount] != SW_NO_CONTACT; ++oldCount) {
         oldKeys[oldCount] = keys[oldCount];

@@ -492,7 +492,7 @@ void GlBackend::removeAbsorbed() {
     scan_.scan(keep_.id(), dest_.id(), n_);
     uint32_t kept = n_;
     gl_.BindBuffer(GL_SHADER_STORAGE_BUFFER, scan_.totalBuffer());
-    gl_.GetBufferSubData(GL_SHADER_STORAGE_BUFFER, GLintptr(scan_.totalOffset()), sizeof kept, &kept);
+    gl_.GetBufferSubData(GL_SHADER_STORAGE_BUFFER, 0, sizeof kept, &kept);  // the total is at offset 0
     gl_.BindBuffer(GL_SHADER_STORAGE_BUFFER, 0);
     if (kept == n_) return;
     moveState(move_, 1, dest_);
