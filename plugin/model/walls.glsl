@@ -14,15 +14,11 @@ vec3 rotateQ(vec4 q, vec3 v) {
 WallContact domainWall(uint w, vec3 x) {
   WallContact c;
   uint a = w >> 1u;
-  c.normal = vec3(0.0f);
+  bool low = (w & 1u) == 0u;
+  c.distance = low ? x[a] - C.domainMin[a] : C.domainMax[a] - x[a];
+  float s = low ? 1.0f : -1.0f;
+  c.normal = vec3(a == 0u ? s : 0.0f, a == 1u ? s : 0.0f, a == 2u ? s : 0.0f);
   c.velocity = vec3(0.0f);
-  if ((w & 1u) == 0u) {
-    c.distance = x[a] - C.domainMin[a];
-    c.normal[a] = 1.0f;
-  } else {
-    c.distance = C.domainMax[a] - x[a];
-    c.normal[a] = -1.0f;
-  }
   return c;
 }
 

@@ -9,7 +9,7 @@ void CpuBackend::density(const SimConstants& c) {
         for (uint32_t i = b; i < e; ++i) {
             if (phase_[i] != SW_PHASE_FLUID) continue;
             float sum = m.poly6(0.0f);
-            forNeighbours(i, c, [&](uint32_t j, const model::vec3&, float r2) {
+            forNeighbours(i, c, [&](uint32_t j, const model::vec3&, float r2) SW_VISIT {
                 if (phase_[j] == SW_PHASE_FLUID) sum += m.poly6(r2);
             });
             const float rho = c.u.fluidMass * sum;

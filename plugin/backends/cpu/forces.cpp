@@ -15,7 +15,7 @@ void CpuBackend::forces(const SimConstants& c) {
             if (phase_[i] == SW_PHASE_FLUID) {
                 const float rhoI = density_[i], pI = pressure_[i];
                 const float volI = c.u.fluidMass / rhoI;
-                forNeighbours(i, c, [&](uint32_t j, const model::vec3& d, float r2) {
+                forNeighbours(i, c, [&](uint32_t j, const model::vec3& d, float r2) SW_VISIT {
                     const float r = std::sqrt(r2);
                     const model::vec3 vj = v3(vel_[j]);
                     if (phase_[j] == SW_PHASE_FLUID)
@@ -29,7 +29,7 @@ void CpuBackend::forces(const SimConstants& c) {
             } else {
                 const float wi = wet_[i], ri = radius_[i];
                 const uint32_t idI = id_[i];
-                forNeighbours(i, c, [&](uint32_t j, const model::vec3& d, float r2) {
+                forNeighbours(i, c, [&](uint32_t j, const model::vec3& d, float r2) SW_VISIT {
                     const model::vec3 vj = v3(vel_[j]);
                     if (phase_[j] == SW_PHASE_SAND) {
                         const float contact = ri + radius_[j];
@@ -40,7 +40,7 @@ void CpuBackend::forces(const SimConstants& c) {
                         f -= m.couplingOnFluid(-d, r, vj, vi, pressure_[j], c.u.fluidMass / density_[j]);
                     }
                 });
-                forWalls(m, c, xi, ri, [&](const model::WallContact& s, uint32_t) {
+                forWalls(m, c, xi, ri, [&](const model::WallContact& s, uint32_t) SW_VISIT {
                     f += m.grainWallForce(s.distance, s.normal, vi - s.velocity, ri, wi);
                 });
                 store(acc_[i], m.grainAcceleration(f));

@@ -42,7 +42,7 @@ void CpuBackend::grainForcesStatic(uint32_t i, const SimConstants& c) {
         store(rolls[kept], roll);
         ++kept;
     };
-    forNeighbours(i, c, [&](uint32_t j, const model::vec3& d, float r2) {
+    forNeighbours(i, c, [&](uint32_t j, const model::vec3& d, float r2) SW_VISIT {
         const model::vec3 vj = v3(vel_[j]);
         if (phase_[j] == SW_PHASE_FLUID) {
             if (r2 < c.u.h2) {
@@ -64,7 +64,7 @@ void CpuBackend::grainForcesStatic(uint32_t i, const SimConstants& c) {
             f -= m.bridgePull(strength, r, touch, n);
         }
     });
-    forWalls(m, c, xi, ri, [&](const model::WallContact& s, uint32_t wall) {
+    forWalls(m, c, xi, ri, [&](const model::WallContact& s, uint32_t wall) SW_VISIT {
         contact(SW_WALL_KEY + wall, s.normal, ri - s.distance, s.velocity, model::vec3(0.0f), 0.0f, wi, wi, 0.0f,
                 inertia);
     });

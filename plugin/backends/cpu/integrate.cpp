@@ -16,7 +16,7 @@ void CpuBackend::integrate(const SimConstants& c) {
             model::vec3 x = v3(pos_[i]) + v * dt;
             if (phase_[i] == SW_PHASE_FLUID) {
                 forWalls(m, c, x, c.u.fluidRadius,
-                         [&](const model::WallContact& s, uint32_t) { m.fluidWallResponse(s, x, v); });
+                         [&](const model::WallContact& s, uint32_t) SW_VISIT { m.fluidWallResponse(s, x, v); });
                 radius_[i] = c.u.fluidRadius;
             } else {
                 radius_[i] = m.grainRadius(wet_[i]);

@@ -9,7 +9,7 @@ void CpuBackend::neighbourLists(const SimConstants& c) {
         for (uint32_t i = b; i < e; ++i) {
             uint32_t* list = &neighbours_[size_t(i) * SW_MAX_LISTED];
             uint32_t count = 0;
-            scanCells(i, c, [&](uint32_t j, const model::vec3&, float) {
+            scanCells(i, c, [&](uint32_t j, const model::vec3&, float) SW_VISIT {
                 if (count < SW_MAX_LISTED) list[count] = j;
                 ++count;
             });

@@ -9,6 +9,14 @@
 
 #include <algorithm>
 
+// For the lambdas a pass hands to forNeighbours and forWalls: inlined into the neighbour loop, as
+// the compiler would not always choose for a lambda that calls the model's larger formulas.
+#if defined(__GNUC__)
+#define SW_VISIT __attribute__((always_inline))
+#else
+#define SW_VISIT
+#endif
+
 namespace sw {
 
 inline model::vec3 v3(const F4& a) { return model::vec3(a.x, a.y, a.z); }

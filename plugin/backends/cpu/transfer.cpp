@@ -36,7 +36,7 @@ void CpuBackend::transferWater(const SimConstants& c, bool spreading, IsPair&& i
         for (uint32_t i = b; i < e; ++i) {
             if (role_[i] != SW_ROLE_GIVER) continue;
             uint32_t count = 0, first = 0;
-            forNeighbours(i, c, [&](uint32_t j, const model::vec3&, float r2) {
+            forNeighbours(i, c, [&](uint32_t j, const model::vec3&, float r2) SW_VISIT {
                 if (role_[j] != SW_ROLE_RECEIVER || !isPair(i, j, r2)) return;
                 if (count++ == 0) first = j;
             });
@@ -52,7 +52,7 @@ void CpuBackend::transferWater(const SimConstants& c, bool spreading, IsPair&& i
         for (uint32_t j = b; j < e; ++j) {
             if (role_[j] != SW_ROLE_RECEIVER) continue;
             uint64_t total = 0;
-            forNeighbours(j, c, [&](uint32_t i, const model::vec3&, float r2) {
+            forNeighbours(j, c, [&](uint32_t i, const model::vec3&, float r2) SW_VISIT {
                 if (role_[i] == SW_ROLE_GIVER && recvCount_[i] && isPair(i, j, r2)) total += offer(i, j);
             });
             const uint32_t room = model::waterRoom(water_[j], maxUnits);
@@ -62,7 +62,7 @@ void CpuBackend::transferWater(const SimConstants& c, bool spreading, IsPair&& i
             uint64_t gain = total;
             if (total > room) {
                 gain = 0;
-                forNeighbours(j, c, [&](uint32_t i, const model::vec3&, float r2) {
+                forNeighbours(j, c, [&](uint32_t i, const model::vec3&, float r2) SW_VISIT {
                     if (role_[i] == SW_ROLE_GIVER && recvCount_[i] && isPair(i, j, r2)) gain += taken(offer(i, j), j);
                 });
             }
@@ -73,7 +73,7 @@ void CpuBackend::transferWater(const SimConstants& c, bool spreading, IsPair&& i
         for (uint32_t i = b; i < e; ++i) {
             if (role_[i] != SW_ROLE_GIVER || recvCount_[i] == 0) continue;
             uint64_t lost = 0;
-            forNeighbours(i, c, [&](uint32_t j, const model::vec3&, float r2) {
+            forNeighbours(i, c, [&](uint32_t j, const model::vec3&, float r2) SW_VISIT {
                 if (role_[j] == SW_ROLE_RECEIVER && isPair(i, j, r2)) lost += taken(offer(i, j), j);
             });
             setWater(i, water_[i] - uint32_t(lost));

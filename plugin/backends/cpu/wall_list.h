@@ -10,6 +10,9 @@ namespace sw {
 
 template <class Fn>
 inline void forWalls(model::Physics m, const SimConstants& c, const model::vec3& x, float reach, Fn&& fn) {
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC unroll 6
+#endif
     for (uint32_t w = 0; w < SW_DOMAIN_WALLS; ++w) {
         const model::WallContact s = m.domainWall(w, x);
         if (s.distance < reach) fn(s, w);
