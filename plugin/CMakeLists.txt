@@ -42,6 +42,33 @@ if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   endif()
 endif()
 
+# The library's parts built as object libraries (for the white-box tests as well): position
+# independent, hidden symbols, the library's warnings, and their objects in the sandwater library.
+function(sandwater_object_library target)
+  set_target_properties(${target} PROPERTIES POSITION_INDEPENDENT_CODE ON
+    CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+  if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+    target_compile_options(${target} PRIVATE -Wall -Wextra -O3)
+  endif()
+  target_sources(sandwater PRIVATE $<TARGET_OBJECTS:${target}>)
+endfunction()
+
+# Embeds GLSL shaders as C++ strings in the header OUTPUT (embed_shaders.cmake says how):
+# sandwater_embed_shaders(OUTPUT <header> NAMESPACE <ns> LABEL <folder, for the comment>
+#   SHADERS <files> INCLUDES <files the shaders #include> PREPEND <#define-only headers>)
+function(sandwater_embed_shaders)
+  cmake_parse_arguments(E "" "OUTPUT;NAMESPACE;LABEL" "SHADERS;INCLUDES;PREPEND" ${ARGN})
+  string(REPLACE ";" "|" shaders "${E_SHADERS}")
+  string(REPLACE ";" "|" includes "${E_INCLUDES}")
+  string(REPLACE ";" "|" prepend "${E_PREPEND}")
+  add_custom_command(OUTPUT ${E_OUTPUT}
+    COMMAND ${CMAKE_COMMAND} -DOUTPUT=${E_OUTPUT} -DBINDINGS=${prepend} -DSHADERS=${shaders}
+            -DINCLUDES=${includes} -DNAMESPACE=${E_NAMESPACE} -DSOURCE=${E_LABEL}
+            -P ${PROJECT_SOURCE_DIR}/plugin/embed_shaders.cmake
+    DEPENDS ${E_SHADERS} ${E_INCLUDES} ${E_PREPEND} ${PROJECT_SOURCE_DIR}/plugin/embed_shaders.cmake
+    COMMENT "Embedding the shaders of ${E_LABEL}" VERBATIM)
+endfunction()
+
 # Internal headers for white-box tests (the SPH kernels, the id pool); not installed.
 add_library(sandwater_internal INTERFACE)
 target_include_directories(sandwater_internal INTERFACE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/capi/include)
@@ -79,12 +106,7 @@ if(SANDWATER_HAVE_GL)
   target_include_directories(sandwater_glplatform PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
   target_include_directories(sandwater_glplatform SYSTEM PUBLIC ${SANDWATER_EGL_INCLUDE_DIR})
   target_link_libraries(sandwater_glplatform PUBLIC ${CMAKE_DL_LIBS})
-  set_target_properties(sandwater_glplatform PROPERTIES POSITION_INDEPENDENT_CODE ON
-    CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
-  if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
-    target_compile_options(sandwater_glplatform PRIVATE -Wall -Wextra -O3)
-  endif()
-  target_sources(sandwater PRIVATE $<TARGET_OBJECTS:sandwater_glplatform>)
+  sandwater_object_library(sandwater_glplatform)
   target_link_libraries(sandwater PRIVATE ${CMAKE_DL_LIBS})
   target_compile_definitions(sandwater PRIVATE SANDWATER_HAVE_GL=1)
 endif()
@@ -106,15 +128,8 @@ if(SANDWATER_HAVE_GL)
       ${gl_dir}/shaders/common.glsl ${gl_dir}/shaders/neighbours.glsl ${gl_dir}/shaders/wall_list.glsl)
   set(gl_prepended ${model_dir}/constants.h ${gl_dir}/shaders/bindings.h)
   set(gl_generated ${CMAKE_CURRENT_BINARY_DIR}/generated/sandwater_gl_shaders.h)
-  string(REPLACE ";" "|" gl_shader_arg "${gl_shaders}")
-  string(REPLACE ";" "|" gl_include_arg "${gl_includes}")
-  string(REPLACE ";" "|" gl_prepended_arg "${gl_prepended}")
-  add_custom_command(OUTPUT ${gl_generated}
-    COMMAND ${CMAKE_COMMAND} -DOUTPUT=${gl_generated} -DBINDINGS=${gl_prepended_arg}
-            -DSHADERS=${gl_shader_arg} -DINCLUDES=${gl_include_arg} -DNAMESPACE=sw::gl::shaders
-            -DSOURCE=plugin/backends/gl/shaders -P ${CMAKE_CURRENT_SOURCE_DIR}/embed_shaders.cmake
-    DEPENDS ${gl_shaders} ${gl_includes} ${gl_prepended} ${CMAKE_CURRENT_SOURCE_DIR}/embed_shaders.cmake
-    COMMENT "Embedding the gl backend's compute shaders" VERBATIM)
+  sandwater_embed_shaders(OUTPUT ${gl_generated} NAMESPACE sw::gl::shaders LABEL plugin/backends/gl/shaders
+    SHADERS ${gl_shaders} INCLUDES ${gl_includes} PREPEND ${gl_prepended})
 
   # An object library, for the sandwater library (hidden symbols) and for the white-box tests in
   # tests/gl. A target that links it gets the platform code's usage requirements, not its objects:
@@ -124,15 +139,9 @@ if(SANDWATER_HAVE_GL)
     backends/gl/gl_backend.cpp
     ${gl_generated})
   target_include_directories(sandwater_gl PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)
-  target_link_libraries(sandwater_gl PUBLIC sandwater_glplatform)
-  set_target_properties(sandwater_gl PROPERTIES POSITION_INDEPENDENT_CODE ON
-    CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
-  if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
-    target_compile_options(sandwater_gl PRIVATE -Wall -Wextra -O3)
-  endif()
+  target_link_libraries(sandwater_gl PUBLIC sandwater_glplatform Eigen3::Eigen)
   target_include_directories(sandwater_gl PRIVATE ${PROJECT_SOURCE_DIR}/capi/include)
-  target_link_libraries(sandwater_gl PUBLIC Eigen3::Eigen)
-  target_sources(sandwater PRIVATE $<TARGET_OBJECTS:sandwater_gl>)
+  sandwater_object_library(sandwater_gl)
 endif()
 
 # The renderer (render/): sphere impostors, SSAO and screen-space water in OpenGL 4.3, drawing from
@@ -145,15 +154,8 @@ if(SANDWATER_HAVE_GL)
   list(TRANSFORM render_shader_names PREPEND ${render_dir}/shaders/ OUTPUT_VARIABLE render_shaders)
   set(render_includes ${render_dir}/shaders/common.glsl)
   set(render_generated ${CMAKE_CURRENT_BINARY_DIR}/generated/sandwater_render_shaders.h)
-  string(REPLACE ";" "|" render_shader_arg "${render_shaders}")
-  string(REPLACE ";" "|" render_include_arg "${render_includes}")
-  add_custom_command(OUTPUT ${render_generated}
-    COMMAND ${CMAKE_COMMAND} -DOUTPUT=${render_generated} -DBINDINGS=${render_dir}/shaders/render_bindings.h
-            -DSHADERS=${render_shader_arg} -DINCLUDES=${render_include_arg} -DNAMESPACE=sw::render::shaders
-            -DSOURCE=plugin/render/shaders -P ${CMAKE_CURRENT_SOURCE_DIR}/embed_shaders.cmake
-    DEPENDS ${render_shaders} ${render_includes} ${render_dir}/shaders/render_bindings.h
-            ${CMAKE_CURRENT_SOURCE_DIR}/embed_shaders.cmake
-    COMMENT "Embedding the renderer's shaders" VERBATIM)
+  sandwater_embed_shaders(OUTPUT ${render_generated} NAMESPACE sw::render::shaders LABEL plugin/render/shaders
+    SHADERS ${render_shaders} INCLUDES ${render_includes} PREPEND ${render_dir}/shaders/render_bindings.h)
 
   add_library(sandwater_render OBJECT
     render/renderer.cpp
@@ -162,10 +164,5 @@ if(SANDWATER_HAVE_GL)
   target_include_directories(sandwater_render PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated
                              ${PROJECT_SOURCE_DIR}/capi/include)
   target_link_libraries(sandwater_render PRIVATE sandwater_glplatform Eigen3::Eigen)
-  set_target_properties(sandwater_render PROPERTIES POSITION_INDEPENDENT_CODE ON
-    CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
-  if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
-    target_compile_options(sandwater_render PRIVATE -Wall -Wextra -O3)
-  endif()
-  target_sources(sandwater PRIVATE $<TARGET_OBJECTS:sandwater_render>)
+  sandwater_object_library(sandwater_render)
 endif()

@@ -13,15 +13,8 @@ set(probe_includes ${model_dir}/types.glsl ${model_dir}/grid.glsl ${model_dir}/u
     ${model_dir}/dem.glsl ${model_dir}/static_contact.glsl ${model_dir}/walls.glsl ${model_dir}/integrate.glsl
     ${CMAKE_CURRENT_SOURCE_DIR}/model/probe_types.glsl ${CMAKE_CURRENT_SOURCE_DIR}/model/probe.glsl)
 set(probe_generated ${CMAKE_CURRENT_BINARY_DIR}/generated/sandwater_model_probe.h)
-string(REPLACE ";" "|" probe_include_arg "${probe_includes}")
-add_custom_command(OUTPUT ${probe_generated}
-  COMMAND ${CMAKE_COMMAND} -DOUTPUT=${probe_generated} -DBINDINGS=${model_dir}/constants.h
-          -DSHADERS=${CMAKE_CURRENT_SOURCE_DIR}/model/probe.comp -DINCLUDES=${probe_include_arg}
-          -DNAMESPACE=model_probe::shaders -DSOURCE=tests/gl/model
-          -P ${PROJECT_SOURCE_DIR}/plugin/embed_shaders.cmake
-  DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/model/probe.comp ${probe_includes} ${model_dir}/constants.h
-          ${PROJECT_SOURCE_DIR}/plugin/embed_shaders.cmake
-  COMMENT "Embedding the model agreement test's probe shader" VERBATIM)
+sandwater_embed_shaders(OUTPUT ${probe_generated} NAMESPACE model_probe::shaders LABEL tests/gl/model
+  SHADERS ${CMAKE_CURRENT_SOURCE_DIR}/model/probe.comp INCLUDES ${probe_includes} PREPEND ${model_dir}/constants.h)
 
 add_executable(sandwater_gl_test gl_context_test.cpp gl_prefix_sum_test.cpp model_agreement_test.cpp ${probe_generated})
 target_include_directories(sandwater_gl_test PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated ${CMAKE_CURRENT_SOURCE_DIR})
