@@ -48,15 +48,20 @@ struct SimConstants {
     Vec3 gravity = Vec3::Zero(), domainMin = Vec3::Zero(), domainMax = Vec3::Zero();
     uint32_t gridDims[3] = {1, 1, 1};
     SphKernels kernels{1.0f};
-    const ColliderShape* colliders = nullptr;
     uint32_t colliderCount = 0;
     uint32_t maxContacts = 0;        // contact history slots per grain (static model), else 0
-    /// All of the above as the model reads it (plugin/model/uniforms.h), and the colliders in the
-    /// model's layout: what the cpu passes read and the gl backend uploads. refreshUniforms() fills
-    /// them; the core calls it whenever a field above changes.
+    /// All of the above as the model reads it (plugin/model/uniforms.h): what the backends read
+    /// and the gl backend uploads. refreshUniforms() fills it whenever the world's constants
+    /// change; beginSubstep() updates the two fields a substep changes.
     model::Uniforms u{};
+    /// The live colliders in the model's layout (plugin/model/types.glsl), colliderCount of them.
     const model::Collider* modelColliders = nullptr;
     void refreshUniforms();
+    void beginSubstep(float substepDt, const model::Collider* liveColliders, uint32_t count) {
+        dt = u.dt = substepDt;
+        colliderCount = u.colliderCount = count;
+        modelColliders = liveColliders;
+    }
 };
 
 /// A collider in the model's layout (plugin/model/types.glsl).

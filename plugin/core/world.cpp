@@ -353,15 +353,9 @@ bool World::step(float dt, uint32_t substeps, std::string& message) {
 
 void World::substep(float dt) {
     SimConstants& c = constants_;
-    c.dt = dt;
-    colliderShapes_.clear();
-    colliders_.forEachLive([&](SlotId, const Collider& col) { colliderShapes_.push_back(col.shape); });
-    c.colliders = colliderShapes_.data();
-    c.colliderCount = uint32_t(colliderShapes_.size());
     modelColliders_.clear();
-    for (const ColliderShape& s : colliderShapes_) modelColliders_.push_back(toModelCollider(s));
-    c.modelColliders = modelColliders_.data();
-    c.refreshUniforms();
+    colliders_.forEachLive([&](SlotId, const Collider& col) { modelColliders_.push_back(toModelCollider(col.shape)); });
+    c.beginSubstep(dt, modelColliders_.data(), uint32_t(modelColliders_.size()));
 
     auto t = Clock::now();
     auto lap = [&](swPass pass) {

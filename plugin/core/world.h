@@ -135,8 +135,7 @@ private:
     std::unique_ptr<Backend> backend_;
     IdPool<Faucet> faucets_;
     IdPool<Collider> colliders_;
-    std::vector<ColliderShape> colliderShapes_;  // live colliders, in slot order
-    std::vector<model::Collider> modelColliders_;  // the same in the model's layout
+    std::vector<model::Collider> modelColliders_;  // the live colliders in the model's layout, in slot order
     uint64_t seed_ = 0;
     uint32_t nextId_ = 0;
     uint32_t flags_ = 0;

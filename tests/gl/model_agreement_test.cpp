@@ -32,31 +32,42 @@ namespace {
 using model::ProbeIn;
 using model::ProbeOut;
 
-// The substep's constants of a world of R = 1 cm with the default parameters, as the core fills them.
+// The substep's constants of a default world (R = 1 cm, static model, the 1 m box): the derived
+// values (masses, grain volume, grid) are the library's own, from a cpu world's swWorldInfo, not
+// recomputed here; only the kernel coefficients come from the same SphKernels the core uses.
 model::Uniforms defaultUniforms() {
+    swWorldDef def = swDefaultWorldDef();
+    def.backend = SW_BACKEND_CPU;
+    def.model = SW_MODEL_STATIC;
+    def.maxParticles = 16;
+    swWorldId world{};
+    swWorldInfo info{};
+    info.structSize = sizeof info;
+    if (swCreateWorld(&def, &world) != SW_OK || swWorld_GetInfo(world, &info) != SW_OK) {
+        ADD_FAILURE() << "no cpu world: " << swGetLastError();
+        return model::Uniforms{};
+    }
+    swDestroyWorld(world);
     model::Uniforms u{};
-    const float R = 0.01f;
-    const swModelParams p = swDefaultModelParams(R);
-    model::copyParams(u, p);
-    const SphKernels k(2.0f * R);
-    u.gravity = model::vec4(0.0f, -9.81f, 0.0f, 0.0f);
-    u.domainMin = model::vec4(0.0f, 0.0f, 0.0f, 0.0f);
-    u.domainMax = model::vec4(1.0f, 1.0f, 1.0f, 0.0f);
-    u.R = R;
+    model::copyParams(u, def.params);
+    const SphKernels k(info.h);
+    u.gravity = model::vec4(info.gravity.x, info.gravity.y, info.gravity.z, 0.0f);
+    u.domainMin = model::vec4(info.domainMin.x, info.domainMin.y, info.domainMin.z, 0.0f);
+    u.domainMax = model::vec4(info.domainMax.x, info.domainMax.y, info.domainMax.z, 0.0f);
+    u.gridDims = model::uvec4(info.gridCells[0], info.gridCells[1], info.gridCells[2], 0);
+    u.R = info.particleRadius;
     u.h = k.h;
     u.h2 = k.h2;
     u.dt = 1.25e-4f;
-    u.cellSize = std::max(k.h, 2.0f * R + p.d_rupture);
-    u.gridDims = model::uvec4(uint32_t(std::ceil(1.0f / u.cellSize)), uint32_t(std::ceil(1.0f / u.cellSize)),
-                              uint32_t(std::ceil(1.0f / u.cellSize)), 0);
-    u.grainVolume = float(4.0 / 3.0 * 3.14159265358979323846 * double(R) * R * R);
-    u.grainMass = p.grain_density * u.grainVolume;
-    u.fluidMass = p.rho0 * R * R * R;
-    u.fluidRadius = 0.5f * R;
+    u.cellSize = (info.domainMax.x - info.domainMin.x) / float(info.gridCells[0]);  // near enough for a probe
+    u.grainVolume = info.grainVolume;
+    u.grainMass = info.grainMass;
+    u.fluidMass = info.fluidMass;
+    u.fluidRadius = 0.5f * info.particleRadius;
     u.poly6Coef = k.poly6Coef;
     u.spikyGradCoef = k.spikyGradCoef;
     u.viscLapCoef = k.viscLapCoef;
-    u.model = SW_MODEL_STATIC;
+    u.model = info.model;
     return u;
 }
 

@@ -10,9 +10,8 @@
 
 namespace sw {
 
-struct alignas(16) F4 {
-    float x, y, z, w;
-};
+// A particle's 4-float record (x, y, z, padding), as the gl backend's storage buffers hold it.
+using F4 = model::vec4;
 
 class CpuBackend final : public Backend {
 public:

@@ -6,7 +6,7 @@
 namespace sw {
 
 void CpuBackend::buildGrid(const SimConstants& c) {
-    const uint32_t nx = c.gridDims[0], ny = c.gridDims[1], nz = c.gridDims[2];
+    const uint32_t nx = c.u.gridDims.x, ny = c.u.gridDims.y, nz = c.u.gridDims.z;
     const size_t cells = size_t(nx) * ny * nz;
     if (cellStart_.size() != cells + 1) {
         cellStart_.assign(cells + 1, 0);

@@ -40,7 +40,7 @@ void CpuBackend::forNeighbours(uint32_t i, const SimConstants& c, Fn&& fn) const
 
 template <class Fn>
 void CpuBackend::scanCells(uint32_t i, const SimConstants& c, Fn&& fn) const {
-    const uint32_t nx = c.gridDims[0], ny = c.gridDims[1], nz = c.gridDims[2];
+    const uint32_t nx = c.u.gridDims.x, ny = c.u.gridDims.y, nz = c.u.gridDims.z;
     const uint32_t cell = cell_[i];
     const int cx = int(cell % nx), cy = int((cell / nx) % ny), cz = int(cell / (nx * ny));
     const model::vec3 xi = v3(pos_[i]);
@@ -48,7 +48,7 @@ void CpuBackend::scanCells(uint32_t i, const SimConstants& c, Fn&& fn) const {
     // is symmetric in i and j, and fn gets d and r2 from the same formula as forNeighbours.
     using Vec4Map = Eigen::Map<const Eigen::Vector4f, Eigen::Aligned16>;
     const Eigen::Vector4f xi4 = Vec4Map(&pos_[i].x);
-    const float h2 = c.cellSize * c.cellSize;
+    const float h2 = c.u.cellSize * c.u.cellSize;
     const int x0 = std::max(cx - 1, 0), x1 = std::min(cx + 1, int(nx) - 1);
     for (int z = std::max(cz - 1, 0); z <= std::min(cz + 1, int(nz) - 1); ++z)
         for (int y = std::max(cy - 1, 0); y <= std::min(cy + 1, int(ny) - 1); ++y) {

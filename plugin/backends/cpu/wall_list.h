@@ -17,7 +17,7 @@ inline void forWalls(model::Physics m, const SimConstants& c, const model::vec3&
         const model::WallContact s = m.domainWall(w, x);
         if (s.distance < reach) fn(s, w);
     }
-    for (uint32_t k = 0; k < c.colliderCount; ++k) {
+    for (uint32_t k = 0; k < c.u.colliderCount; ++k) {
         const model::WallContact s = m.colliderWall(c.modelColliders[k], x);
         if (s.distance < reach) fn(s, SW_DOMAIN_WALLS + k);
     }

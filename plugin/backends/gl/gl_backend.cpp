@@ -245,8 +245,8 @@ void GlBackend::uploadConstants(const SimConstants& c) {
 
 // Colliders, every substep (kinematic ones move), in the model's layout as the core made them.
 void GlBackend::uploadColliders(const SimConstants& c) {
-    if (c.colliderCount == 0) return;
-    const size_t bytes = size_t(c.colliderCount) * sizeof(model::Collider);
+    if (c.u.colliderCount == 0) return;
+    const size_t bytes = size_t(c.u.colliderCount) * sizeof(model::Collider);
     if (colliders_.size() < bytes) {
         bytes_ -= colliders_.size();
         allocate(colliders_, bytes, nullptr);
@@ -310,7 +310,7 @@ void GlBackend::append(const NewParticles& in, const SimConstants& c) {
         info[2 * a] = in.phase[a];
         info[2 * a + 1] = in.ids[a];
         fluid_ += fluid ? 1u : 0u;
-        if (!fluid && units > toWaterUnits(c.p.w_threshold)) maybeOverwet_ = true;
+        if (!fluid && units > toWaterUnits(c.u.w_threshold)) maybeOverwet_ = true;
     }
     StateSet& s = state_[cur_];
     s.pos.upload(size_t(n_) * 16, pos.size() * 4, pos.data());
@@ -354,7 +354,7 @@ void GlBackend::buildGrid(const SimConstants& c) {
     uploadConstants(c);
     uploadColliders(c);
     if (n_ == 0) return;
-    const uint32_t cells = c.gridDims[0] * c.gridDims[1] * c.gridDims[2];
+    const uint32_t cells = c.u.gridDims.x * c.u.gridDims.y * c.u.gridDims.z;
     if (cells != cells_ || cellStart_.size() == 0) {
         bytes_ -= cellStart_.size();
         allocate(cellStart_, (size_t(cells) + 1) * 4, nullptr);
@@ -458,7 +458,7 @@ void GlBackend::spread(const SimConstants& c) {
     GlBindScope bound(*ctx_, nullptr);
     stamp(SW_PASS_SPREAD);
     // Only overwet grains give: none can exist unless the last stats saw one or water came in since.
-    if (toWaterUnits(c.p.w_threshold) != overwetUnits_) maybeOverwet_ = true;  // the threshold moved
+    if (toWaterUnits(c.u.w_threshold) != overwetUnits_) maybeOverwet_ = true;  // the threshold moved
     if (n_ == 0 || rate <= 0.0 || fluid_ == n_ || !maybeOverwet_) return;
     transfer(1, 3);
 }
@@ -547,7 +547,7 @@ Reduction GlBackend::reduce(const SimConstants& c) {
     clearFlags();
     fluid_ = r.fluid;
     maybeOverwet_ = givers > 0;
-    overwetUnits_ = toWaterUnits(c.p.w_threshold);
+    overwetUnits_ = toWaterUnits(c.u.w_threshold);
     r.waterTotal = double(total) * kWaterUnit;
     r.waterInSand = double(inSand) * kWaterUnit;
     r.maxSpeed = std::sqrt(maxSpeed2);
