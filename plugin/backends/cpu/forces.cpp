@@ -7,8 +7,11 @@
 namespace sw {
 
 void CpuBackend::forces(const SimConstants& c) {
-    model::Physics m{c.u};
     pool_.parallelFor(n_, [&](uint32_t b, uint32_t e) {
+        // A copy of the constants on this thread's stack: the compiler then knows the stores to the
+        // particle arrays cannot change them, and keeps them in registers across the neighbour loop.
+        const model::Uniforms u = c.u;
+        model::Physics m{u};
         for (uint32_t i = b; i < e; ++i) {
             const model::vec3 xi = v3(pos_[i]), vi = v3(vel_[i]);
             model::vec3 f(0.0f);
