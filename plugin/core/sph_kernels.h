@@ -36,6 +36,10 @@ struct SphKernels {
     float spikyGradScale(float r) const { return model::Physics{u_}.spikyGradScale(r); }
     /// Laplacian of the viscosity kernel at distance r.
     float viscLaplacian(float r) const { return model::Physics{u_}.viscLaplacian(r); }
+    /// The share of the poly6 kernel's integral behind a wall at distance d (the fluid's walls).
+    float wallKernelShare(float d) const { return model::Physics{u_}.wallKernelShare(d); }
+    /// The size of the gradient of the spiky kernel's integral behind a wall at distance d, 1/m.
+    float wallKernelGradient(float d) const { return model::Physics{u_}.wallKernelGradient(d); }
     /// The spiky kernel itself (for the normalisation test): 15 / (pi h^6) (h - r)^3.
     float spiky(float r) const {
         if (r >= h) return 0.0f;

@@ -10,5 +10,6 @@
 #define SW_WALL_KEY 0xFFFF0000u    // + wall index: the key of a contact with a wall
 #define SW_DOMAIN_WALLS 6u         // walls 0-5 are the domain's faces (-x, +x, -y, +y, -z, +z), 6 on the colliders
 #define SW_WATER_UNITS 16777216u   // water is counted in integer units of 1 / SW_WATER_UNITS wetness
+#define SW_WALL_LATTICE_SHARE 0.88993f  // a wall's fluid density, over the half-space integral's (sph.glsl, h = 2R)
 
 #endif

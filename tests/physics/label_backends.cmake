@@ -13,7 +13,7 @@ set(sw_long_on_gl
   "Column.WetColumnStandsDryCollapsesOverwetSpreads"
   "DemCollision.LiquidBridgeActsOnlyOnSeparatingWetPairs"
   "DemCollision.WetGrainsReboundLessByTheWetnessDampingLaw"
-  "SphFluid.HydrostaticTankDensityGrowsWithDepthAsTheStiffnessPredicts")
+  "SphFluid.HydrostaticTankSettlesToTheDensityProfileTheStiffnessPredicts")
 foreach(sw_test IN LISTS sandwater_physics_TESTS)
   foreach(sw_backend cpu gl)
     if(sw_test MATCHES "/${sw_backend}(_[A-Za-z_]+)?( |$)")

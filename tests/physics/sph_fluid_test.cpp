@@ -1,5 +1,5 @@
-// SPH water through the C API: a hydrostatic tank settles to the density profile that the equation
-// of state predicts, and a free blob of water keeps its total momentum.
+// SPH water through the C API, in both models: a hydrostatic tank comes to rest at the density
+// profile that the equation of state predicts, and a free blob of water keeps its total momentum.
 #include <gtest/gtest.h>
 #include <sandwater/sandwater.h>
 
@@ -36,41 +36,61 @@ std::vector<double> fluidDensities(const std::vector<Particle>& fluid, float h, 
 // ---------------------------------------------------------------------------------------------
 // Hydrostatic tank.
 //
-// Derivation of the expected profile. Each fluid particle feels (SPEC 2, the paper's eq. 2 as a
-// force on a particle of mass m_i)
-//     F_i = -sum_j m_i m_j (p_i + p_j) / (2 rho_i rho_j) gradW_ij + m_i g.
-// In the continuum, sum_j (m_j/rho_j) f_j gradW_ij -> grad f and sum_j (m_j/rho_j) gradW_ij -> 0,
-// so the pressure term is -(m_i/rho_i) * (1/2) grad p: the arithmetic mean of Mueller et al.
-// (p_i + p_j)/2 halves the pressure gradient (sum_j ... p_i gradW_ij vanishes in the interior,
-// only p_j's half remains). At rest, (1/2) dp/dy = -rho g, and with p = k (rho - rho0):
-//     d rho / d depth = 2 rho g / k ~ 2 rho0 g / k,
-// twice the rho0 g / k of a continuum fluid with the same equation of state, and at the floor
-//     (rho - rho0) / rho0 ~ 2 g H / k  (H: depth of water).
+// Derivation of the expected profile. Each fluid particle of mass m feels (SPEC 2, eq. 2 as a force)
+//     F_i = -sum_j m^2 P_ij gradW_ij + m g,
+// with P_ij = p_i / rho_i^2 + p_j / rho_j^2 in the static model (the default; Monaghan 1992) and
+// P_ij = (p_i + p_j) / (2 rho_i rho_j) in the paper's (Mueller et al. 2003).
+// In the continuum, sum_j (m/rho_j) f_j gradW_ij -> grad f and sum_j (m/rho_j) gradW_ij -> 0, so
+// - the static model's pressure term is -(m/rho) grad p, and at rest dp/dy = -rho g: with
+//   p = k (rho - rho0), d rho / d depth = rho g / k ~ rho0 g / k and at the floor
+//   (rho - rho0) / rho0 ~ g H / k (H: depth of water);
+// - the paper's is -(m/rho) (1/2) grad p: the arithmetic mean (p_i + p_j)/2 halves the pressure
+//   gradient (sum_j ... p_i gradW_ij vanishes in the interior, only p_j's half remains), so
+//   d rho / d depth = 2 rho0 g / k, twice a continuum fluid's, and the floor excess is 2 g H / k.
 // (A quick check on a cubic lattice at spacing R gives sum_j (m_j/rho_j)(p_i+p_j)/2 gradW = 0.47
 //  grad p for a linear p: half, times the lattice's gradient consistency 0.947.)
 //
 // Tolerance. The particles' discrete gradient consistency G = sum_j V_j (y_j - y_i) d_y W_ij on the
 // settled tank is about 0.92, not 1, which raises the slope by up to 1/G ~ 1.09; the settled density
-// is ~1.5% above rho0. A reference implementation of exactly these equations (O(N^2), this tank,
+// is ~1.5% above rho0. A reference implementation of the paper's equations (O(N^2), this tank,
 // walls that project fluid out and remove the velocity into them, time-averaged like this test)
 // measured slope / (rho0 g / k) = 2.07 - 2.14 and floor excess / (2 g H / k) = 1.045 - 1.073 over
 // k = 100 - 200, mu = 1 - 10, with and without tension. So each is asserted within 12% of the
-// continuum value: the 9% of G plus 3% for the remaining motion. An engine without the 1/2 (a
-// plain sum (p_i + p_j) or p_j alone) gives half the slope; a wrong pressure law, kernel
-// gradient or missing viscosity (no settling) fails too.
+// continuum value: the 9% of G plus 3% for the remaining motion. The static model's water, at the
+// default viscosity, still moves at 0.02-0.03 m/s at 2 s (the box's slowest sloshing mode decays
+// over seconds at 0.5 Pa s, as it should) and its slope measured 1.125 x rho0 g / k at the 1.5%
+// density excess: within 15% (G's 9%, the excess's 1.5%, 4% for the motion). An engine with the other model's
+// pressure term gives half or twice the slope; a wrong pressure law, kernel gradient or missing
+// viscosity (no settling) fails too.
+//
+// The static model runs at the default parameters: the tank must come to rest by itself (RMS speed
+// under 0.03 m/s) with its surface within 3% of the depth it was laid out at. The paper's model
+// raises mu to 3 Pa s: its pressure term does work that no energy accounts for where densities
+// differ, and at the default 0.5 Pa s the water keeps moving at about 0.2 m/s (the static model's
+// test is this one's default-settings twin). Its walls only project the water out (no wall density,
+// sph.glsl), so its tank sinks by about a tenth (H = 0.142 m): only the static model's depth is held.
 //
 // The default stiffness is used, so the SPEC's "density error under about 1-3% with the default
 // stiffness" is checked on this tank as well: with k = 200 m^2/s^2 and H = 0.16 m, 2 g H / k = 1.6%.
-class SphFluid : public BackendTest<> {};
+class SphFluid : public BackendTest<BackendModel> {
+protected:
+    swModel model() const { return std::get<1>(GetParam()); }
+    swWorldDef def() const {
+        swWorldDef d = worldDef(backend());
+        d.model = model();
+        return d;
+    }
+};
 
-TEST_P(SphFluid, HydrostaticTankDensityGrowsWithDepthAsTheStiffnessPredicts) {
+TEST_P(SphFluid, HydrostaticTankSettlesToTheDensityProfileTheStiffnessPredicts) {
     constexpr int kNx = 12, kNy = 16, kNz = 12;  // fluid particles at spacing R
     const float L = kNx * kR;
-    swWorldDef def = worldDef(backend());
+    const bool paper = model() == SW_MODEL_PAPER;
+    swWorldDef def = this->def();
     def.domainMin = vec3(0, 0, 0);
     def.domainMax = vec3(L, 0.3f, L);  // walls touch the tank's sides; headroom above
     def.gravity = vec3(0, -9.81f, 0);
-    def.params.mu = 3.0f;  // more than the default 0.5 Pa s so that the tank settles within 2 s
+    if (paper) def.params.mu = 3.0f;  // see above: the paper's pressure term does not settle at 0.5
     World world(def);
     ASSERT_TRUE(world.valid()) << swGetLastError();
     const swWorldInfo wi = info(world.id());
@@ -123,22 +143,28 @@ TEST_P(SphFluid, HydrostaticTankDensityGrowsWithDepthAsTheStiffnessPredicts) {
         ++samples;
     }
     const double slope = slopeSum / samples, floorExcess = floorExcessSum / samples, H = heightSum / samples;
+    const double gradientShare = paper ? 2.0 : 1.0;  // the slope in units of rho0 g / k, derived above
     const double slopeRatio = -slope / (rho0 * g / k);
-    const double floorRatio = floorExcess / (2.0 * g * H / k);
+    const double floorRatio = floorExcess / (gradientShare * g * H / k);
+    const double laidDepth = kNy * kR;
     const swStats st = stats(world.id());
-    std::printf("hydrostatic tank (%s): k = %g, %llu substeps of %.3g s, depth H = %.4f m, rms speed %.4f m/s\n"
-                "  d rho/d depth = %.2f kg/m^4 = %.3f x rho0 g / k (expected 2, +-12%%)\n"
-                "  floor density excess %.4f = %.3f x 2 g H / k (expected 1, +-12%%)\n",
-                backendName(backend()), k, (unsigned long long)st.substepsTotal, double(st.substepDt), H, speedRms,
-                -slope, slopeRatio, floorExcess, floorRatio);
+    std::printf("hydrostatic tank (%s, %s): k = %g, mu = %g, %llu substeps of %.3g s, depth H = %.4f m (laid out "
+                "%.3f), rms speed %.4f m/s\n"
+                "  d rho/d depth = %.2f kg/m^4 = %.3f x rho0 g / k (expected %g, +-%d%%)\n"
+                "  floor density excess %.4f = %.3f x %g g H / k (expected 1, +-%d%%)\n",
+                backendName(backend()), modelName(model()), k, double(params.mu), (unsigned long long)st.substepsTotal,
+                double(st.substepDt), H, laidDepth, speedRms, -slope, slopeRatio, gradientShare, paper ? 12 : 15, floorExcess,
+                floorRatio, gradientShare, paper ? 12 : 15);
     RecordProperty("slope_over_rho0_g_over_k", std::to_string(slopeRatio));
     RecordProperty("floor_excess", std::to_string(floorExcess));
 
     // Settled: a tank still sloshing at 2 s would make the profile meaningless. The reference run
     // settles to ~0.005 m/s rms; gravity waves of the initial adjustment start at ~0.3 m/s.
     EXPECT_LT(speedRms, 0.03) << "the tank has not settled";
-    EXPECT_NEAR(slopeRatio, 2.0, 2.0 * 0.12);
-    EXPECT_NEAR(floorRatio, 1.0, 0.12);
+    const double tolerance = paper ? 0.12 : 0.15;
+    if (!paper) EXPECT_NEAR(H, laidDepth, 0.03 * laidDepth) << "the water did not keep its depth";
+    EXPECT_NEAR(slopeRatio, gradientShare, gradientShare * tolerance);
+    EXPECT_NEAR(floorRatio, 1.0, tolerance);
     // SPEC 6: with the default stiffness the density error stays under a few percent.
     EXPECT_GT(floorExcess, 0.0);
     EXPECT_LT(floorExcess, 0.03);
@@ -147,7 +173,7 @@ TEST_P(SphFluid, HydrostaticTankDensityGrowsWithDepthAsTheStiffnessPredicts) {
 // ---------------------------------------------------------------------------------------------
 // Free water keeps its total momentum.
 //
-// Without gravity and away from walls only pair forces act: the pressure force (p_i + p_j) gradW_ij
+// Without gravity and away from walls only pair forces act: the pressure force P_ij gradW_ij
 // and the viscosity force (v_j - v_i) lapW_ij are antisymmetric in i, j, so sum m v is constant
 // exactly in real arithmetic. What remains is float rounding: each substep rounds every velocity
 // to ~6e-8 relative (random sign), so after n substeps the total's relative drift is of order
@@ -160,7 +186,7 @@ TEST_P(SphFluid, HydrostaticTankDensityGrowsWithDepthAsTheStiffnessPredicts) {
 // and a 4 x 4 x 4 block against its +x face, off-centre in y and z, moving at (-0.2, 0, 0.1) m/s.
 // (With the mean pressure replaced by 0.55 p_i + 0.45 p_j the drift is 1.4e-3; in a lone cube 2e-7.)
 TEST_P(SphFluid, FreeWaterKeepsItsMomentum) {
-    swWorldDef def = worldDef(backend());
+    swWorldDef def = this->def();
     def.gravity = vec3(0, 0, 0);
     World world(def);
     ASSERT_TRUE(world.valid()) << swGetLastError();
@@ -222,6 +248,6 @@ TEST_P(SphFluid, FreeWaterKeepsItsMomentum) {
     EXPECT_LT(worst, 1e-5);
 }
 
-INSTANTIATE_TEST_SUITE_P(Backends, SphFluid, testBackends(), ParamName());
+INSTANTIATE_TEST_SUITE_P(Backends, SphFluid, testBackendsAndModels(), ParamName());
 
 }  // namespace

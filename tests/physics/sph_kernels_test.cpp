@@ -7,6 +7,7 @@
 // the comment beside it; a wrong coefficient or exponent misses by orders of magnitude more.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 
@@ -181,6 +182,80 @@ TEST_P(SphKernelsTest, ViscosityLaplacianClosedForm) {
 
 // h = 0.02 m is the engine's default scale, where a wrong power of h (h^5 for h^6) is off by 50x;
 // h = 1 checks the numerical constants with every power of h equal to 1.
+// --- the fluid's walls ------------------------------------------------------------------------
+// A wall at distance d stands for fluid filling the half-space behind it (sph.glsl). Its kernel
+// share is the integral of poly6 over that half-space, and its gradient the derivative of the spiky
+// kernel's half-space integral, which is minus the spiky kernel's integral over the disc where the
+// wall's plane cuts the support. Both are checked against quadrature of the kernels themselves:
+// slices z in [d, h], each a disc integral 2 pi int W(sqrt(z^2 + s^2)) s ds. Simpson with 400 x 400
+// intervals on these polynomial-in-s integrands is good to ~1e-9; the closed forms compute in float
+// (~1e-6 relative). A wrong coefficient, a missing factor 2 pi or a slip in the antiderivative
+// misses by far more than 1e-4.
+
+double discIntegral(const std::function<double(double)>& W, double z, double h, int intervals = 400) {
+    const double a = std::sqrt(std::max(0.0, h * h - z * z));
+    if (a == 0.0) return 0.0;
+    const double ds = a / intervals;
+    double sum = 0.0;
+    for (int i = 0; i <= intervals; ++i) {
+        const double s = i * ds;
+        const double weight = (i == 0 || i == intervals) ? 1.0 : (i % 2 ? 4.0 : 2.0);
+        sum += weight * 2.0 * kPiD * s * W(std::sqrt(z * z + s * s));
+    }
+    return sum * ds / 3.0;
+}
+
+TEST_P(SphKernelsTest, WallKernelShareIsThePoly6IntegralBehindTheWall) {
+    const sw::SphKernels k{float(GetParam())};
+    auto W = [&](double r) { return double(k.poly6(float(r * r))); };
+    for (double frac : {0.0, 0.1, 0.25, 0.5, 0.75, 0.95}) {
+        const double d = frac * k.h;
+        const int slices = 400;
+        const double dz = (k.h - d) / slices;
+        double share = 0.0;
+        for (int i = 0; i <= slices; ++i) {
+            const double weight = (i == 0 || i == slices) ? 1.0 : (i % 2 ? 4.0 : 2.0);
+            share += weight * discIntegral(W, d + i * dz, k.h);
+        }
+        share *= dz / 3.0;
+        EXPECT_NEAR(k.wallKernelShare(float(d)), share, 1e-4) << "d = " << frac << " h";
+    }
+    EXPECT_NEAR(k.wallKernelShare(0.0f), 0.5f, 1e-6) << "half the kernel lies behind a wall through the centre";
+    EXPECT_EQ(k.wallKernelShare(k.h), 0.0f);
+    EXPECT_EQ(k.wallKernelShare(2.0f * k.h), 0.0f);
+}
+
+TEST_P(SphKernelsTest, WallKernelGradientIsTheSpikyIntegralOverTheWallsPlane) {
+    const sw::SphKernels k{float(GetParam())};
+    auto W = [&](double r) { return double(k.spiky(float(r))); };
+    for (double frac : {0.0, 0.1, 0.25, 0.5, 0.75, 0.95}) {
+        const double d = frac * k.h;
+        const double expected = discIntegral(W, d, k.h);
+        // relative to the largest value, 1.5 / h at d = 0
+        EXPECT_NEAR(k.wallKernelGradient(float(d)) * k.h, expected * k.h, 1e-4) << "d = " << frac << " h";
+    }
+    EXPECT_NEAR(k.wallKernelGradient(0.0f) * k.h, 1.5f, 1e-5);
+    EXPECT_EQ(k.wallKernelGradient(k.h), 0.0f);
+}
+
+// The wall's density is scaled so that a fluid particle on the rest lattice (spacing R = h/2), in
+// its first layer R/2 from a wall, has the density of one in the bulk: the kernel sum over the
+// lattice sites the wall stands for (the layers at R/2, 3R/2, ... behind it) over the half-space
+// integral at R/2. Recomputed here from the kernel; a constant off by 1e-4 fails.
+TEST_P(SphKernelsTest, WallLatticeShareIsTheGhostLatticeOverTheHalfSpace) {
+    const sw::SphKernels k{float(GetParam())};
+    const double R = 0.5 * k.h;
+    double ghost = 0.0;
+    for (int layer = 0; layer < 3; ++layer)
+        for (int i = -3; i <= 3; ++i)
+            for (int j = -3; j <= 3; ++j) {
+                const double z = (layer + 1) * R, x = i * R, y = j * R;  // from the particle, R/2 off the wall
+                ghost += double(k.poly6(float(x * x + y * y + z * z)));
+            }
+    ghost *= R * R * R;  // times the volume each site stands for: a kernel share
+    EXPECT_NEAR(SW_WALL_LATTICE_SHARE, ghost / double(k.wallKernelShare(float(0.5 * R))), 1e-4);
+}
+
 INSTANTIATE_TEST_SUITE_P(SupportRadius, SphKernelsTest, ::testing::Values(0.02, 1.0),
                          [](const ::testing::TestParamInfo<double>& info) {
                              return info.param == 1.0 ? std::string("h_1") : std::string("h_0_02");

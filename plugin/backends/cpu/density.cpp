@@ -1,5 +1,7 @@
-// Pass density (density.comp): SPH density and pressure of each fluid particle.
+// Pass density (density.comp): SPH density and pressure of each fluid particle, the walls' share
+// included (plugin/model/sph.glsl).
 #include "backends/cpu/neighbours.h"
+#include "backends/cpu/wall_list.h"
 
 namespace sw {
 
@@ -12,7 +14,10 @@ void CpuBackend::density(const SimConstants& c) {
             forNeighbours(i, c, [&](uint32_t j, const model::vec3&, float r2) SW_VISIT {
                 if (phase_[j] == SW_PHASE_FLUID) sum += m.poly6(r2);
             });
-            const float rho = c.u.fluidMass * sum;
+            float rho = c.u.fluidMass * sum;
+            forWalls(m, c, v3(pos_[i]), c.u.h, [&](const model::WallContact& s, uint32_t) SW_VISIT {
+                rho += m.wallDensity(s.distance);
+            });
             density_[i] = rho;
             pressure_[i] = m.fluidPressure(rho);
         }

@@ -26,6 +26,9 @@ void CpuBackend::forces(const SimConstants& c) {
                     else
                         f += m.couplingOnFluid(d, r, vi, vj, pI, volI);
                 });
+                forWalls(m, c, xi, c.u.h, [&](const model::WallContact& s, uint32_t) SW_VISIT {
+                    f += m.wallPressureForce(s.distance, s.normal, rhoI, pI);
+                });
                 store(acc_[i], m.fluidAcceleration(f));
             } else if (c.model == SW_MODEL_STATIC) {
                 grainForcesStatic(i, c);

@@ -399,6 +399,7 @@ void GlBackend::density(const SimConstants&) {
     ssbo(SW_BIND_DENSITY, densityPressure_);
     ssbo(SW_BIND_NBR, nbr_);
     ssbo(SW_BIND_CELL_START, cellStart_);
+    ssbo(SW_BIND_COLLIDERS, colliders_);
     use(density_);
     dispatch(density_, n_);
 }

@@ -36,6 +36,9 @@ ProbeOut probe(ProbeIn p) {
   o.o[11] = vec4(v, clamped ? 1.0f : 0.0f);
   o.o[12] = vec4(clampToDomain(xx * 1.5f - vec3(0.25f)), fromWaterUnits(p.u.z));
   o.o[13] = vec4(grainAcceleration(force), float(spreadRate()));
+  float wallGap = 2.5f * p.v[3].x;  // 0 to 1.25 h: inside the wall's reach and beyond it
+  o.o[14] = vec4(wallPressureForce(wallGap, n, p.v[4].x, p.v[4].y), wallDensity(wallGap));
+  o.o[15] = vec4(wallKernelShare(wallGap), wallKernelGradient(wallGap), 0.0f, 0.0f);
   uint th = toWaterUnits(C.w_threshold);
   // Half the cases fit in the room (taken whole), half overflow it (a 64-bit total, divided).
   u64v total = p.u.y % 2u == 0u ? u64(p.u.w >> 1u) : add64(mul32(p.u.z, p.u.w >> 8u), u64(p.u.w));

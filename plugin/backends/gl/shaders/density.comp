@@ -1,6 +1,9 @@
-// Pass density: SPH density and pressure of each fluid particle (the cpu backend's density.cpp).
+// Pass density: SPH density and pressure of each fluid particle, the walls' share included (the cpu
+// backend's density.cpp).
+#include "types.glsl"
 #include "sph.glsl"
 #include "grid.glsl"
+#include "walls.glsl"
 #include "common.glsl"
 
 layout(std430, binding = SW_BIND_POS) readonly buffer Pos { vec4 pos[]; };
@@ -8,6 +11,7 @@ layout(std430, binding = SW_BIND_INFO) readonly buffer Info { uvec2 info[]; };
 layout(std430, binding = SW_BIND_DENSITY) writeonly buffer Density { vec2 densityPressure[]; };
 
 #include "neighbours.glsl"
+#include "wall_list.glsl"
 
 float gSum;
 
@@ -21,5 +25,10 @@ void main() {
   gSum = poly6(0.0f);
   forNeighbours(i, pos[i].xyz);
   float rho = C.fluidMass * gSum;
+  uint walls = wallCount();
+  for (uint w = 0u; w < walls; ++w) {
+    WallContact s = wallAt(w, pos[i].xyz);
+    if (s.distance < C.h) rho += wallDensity(s.distance);
+  }
   densityPressure[i] = vec2(rho, fluidPressure(rho));
 }

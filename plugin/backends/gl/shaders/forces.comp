@@ -63,6 +63,11 @@ void main() {
     gP = dp.y;
     gVol = C.fluidMass / gRho;
     forNeighbours(i, xi.xyz);
+    uint walls = wallCount();
+    for (uint w = 0u; w < walls; ++w) {
+      WallContact s = wallAt(w, xi.xyz);
+      if (s.distance < C.h) gF += wallPressureForce(s.distance, s.normal, gRho, gP);
+    }
     acc[i] = vec4(fluidAcceleration(gF), 0.0f);
     return;
   }
