@@ -125,7 +125,8 @@ if(SANDWATER_HAVE_GL)
   set(gl_includes ${model_dir}/types.glsl ${model_dir}/grid.glsl ${model_dir}/units.glsl
       ${model_dir}/sph.glsl ${model_dir}/dem.glsl ${model_dir}/static_contact.glsl ${model_dir}/walls.glsl
       ${model_dir}/integrate.glsl
-      ${gl_dir}/shaders/common.glsl ${gl_dir}/shaders/neighbours.glsl ${gl_dir}/shaders/wall_list.glsl)
+      ${gl_dir}/shaders/common.glsl ${gl_dir}/shaders/neighbours.glsl ${gl_dir}/shaders/wall_list.glsl
+      ${gl_dir}/shaders/collider_load.glsl)
   set(gl_prepended ${model_dir}/constants.h ${gl_dir}/shaders/bindings.h)
   set(gl_generated ${CMAKE_CURRENT_BINARY_DIR}/generated/sandwater_gl_shaders.h)
   sandwater_embed_shaders(OUTPUT ${gl_generated} NAMESPACE sw::gl::shaders LABEL plugin/backends/gl/shaders

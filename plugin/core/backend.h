@@ -82,6 +82,10 @@ struct Reduction {
     double waterTotal = 0, waterInSand = 0;
     float maxSpeed = 0;
     uint32_t flags = 0;  // swFlags raised by passes (speed clamp)
+    /// What the particles put on each collider since the last reduction, summed over the substeps:
+    /// SW_LOAD_WORDS per collider in the substeps' order (force x, y, z, torque x, y, z about the
+    /// collider's position), in units of 1 / SW_LOAD_UNITS N (N m). The accumulators are cleared.
+    std::vector<int64_t> colliderLoads;
 };
 
 /// What a backend is created with.

@@ -127,6 +127,22 @@ float World::stableSubstep() const {
     // Fluid-grain viscous coupling on a fluid particle with about 8 grain neighbours.
     const float coupling = 8.0f * p.mu * (c.R * c.R * c.R) * c.grainVolume * 0.5f * c.kernels.viscLaplacian(0.0f);
     if (coupling > 0.0f) dt = std::min(dt, 0.5f * c.fluidMass / coupling);
+    // Colliders: in one substep a solid's surface moves, relative to a particle (at most max_speed),
+    // by no more than its thinnest half-size (at least R / 2), so a particle that passed the surface
+    // is still on the side it came in by and integrate's projection puts it back out there. A
+    // plane's half-space has no other side. A static collider at the defaults never decides it.
+    colliders_.forEachLive([&](SlotId, const Collider& col) {
+        const ColliderShape& s = col.shape;
+        float thin = 0, extent = 0;
+        switch (s.shape) {
+            case SW_SHAPE_BOX: thin = s.halfExtents.minCoeff(); extent = s.halfExtents.norm(); break;
+            case SW_SHAPE_SPHERE: thin = s.radius; extent = s.radius; break;
+            case SW_SHAPE_CAPSULE: thin = s.radius; extent = s.radius + s.halfHeight; break;
+            default: return;
+        }
+        const float speed = s.linearVelocity.norm() + s.angularVelocity.norm() * extent + p.max_speed;
+        dt = std::min(dt, std::max(thin, 0.5f * c.R) / speed);
+    });
     return dt;
 }
 
@@ -343,6 +359,21 @@ bool World::step(float dt, uint32_t substeps, std::string& message) {
     time_ += double(dt);
     lastSubsteps_ = n;
     refreshReduction();
+    // The colliders' loads: the sums over the substeps, over their count, is the mean force.
+    {
+        const double scale = 1.0 / (double(SW_LOAD_UNITS) * double(n));
+        uint32_t k = 0;
+        colliders_.forEachLive([&](SlotId, Collider& col) {
+            double v[SW_LOAD_WORDS] = {};
+            for (uint32_t a = 0; a < SW_LOAD_WORDS; ++a) {
+                const size_t word = size_t(k) * SW_LOAD_WORDS + a;
+                if (word < reduction_.colliderLoads.size()) v[a] = double(reduction_.colliderLoads[word]) * scale;
+            }
+            col.force = Vec3(float(v[0]), float(v[1]), float(v[2]));
+            col.torque = Vec3(float(v[3]), float(v[4]), float(v[5]));
+            ++k;
+        });
+    }
     float gpuMs[SW_PASS_COUNT];
     if (backend_->passTimes(gpuMs))  // the GPU's own clock; emit stays the host's (it is host work)
         for (uint32_t p = SW_PASS_BUILD_GRID; p < SW_PASS_COUNT; ++p) passMs_[p] = gpuMs[p];
@@ -351,11 +382,15 @@ bool World::step(float dt, uint32_t substeps, std::string& message) {
     return true;
 }
 
-void World::substep(float dt) {
-    SimConstants& c = constants_;
+void World::gatherColliders(float dt) {
     modelColliders_.clear();
     colliders_.forEachLive([&](SlotId, const Collider& col) { modelColliders_.push_back(toModelCollider(col.shape)); });
-    c.beginSubstep(dt, modelColliders_.data(), uint32_t(modelColliders_.size()));
+    constants_.beginSubstep(dt, modelColliders_.data(), uint32_t(modelColliders_.size()));
+}
+
+void World::substep(float dt) {
+    SimConstants& c = constants_;
+    gatherColliders(dt);
 
     auto t = Clock::now();
     auto lap = [&](swPass pass) {
@@ -369,10 +404,16 @@ void World::substep(float dt) {
     backend_->forces(c);      lap(SW_PASS_FORCES);
     backend_->absorb(c);      lap(SW_PASS_ABSORB);
     backend_->spread(c);      lap(SW_PASS_SPREAD);
+    // Kinematic colliders move to where they stand at the substep's end before integrate, which
+    // projects particles out of them there: the next substep's forces see no centre inside.
+    moveKinematicColliders(dt);
+    gatherColliders(dt);
     backend_->integrate(c);   lap(SW_PASS_INTEGRATE);
     backend_->compact(c);     lap(SW_PASS_COMPACT);
+    ++substepsTotal_;
+}
 
-    // Kinematic colliders move with their velocities.
+void World::moveKinematicColliders(float dt) {
     colliders_.forEachLive([&](SlotId, Collider& col) {
         if (!col.def.kinematic) return;
         ColliderShape& s = col.shape;
@@ -385,7 +426,6 @@ void World::substep(float dt) {
         col.def.position = {s.position.x(), s.position.y(), s.position.z()};
         col.def.rotation = {s.rotation.x(), s.rotation.y(), s.rotation.z(), s.rotation.w()};
     });
-    ++substepsTotal_;
 }
 
 void World::refreshReduction() {

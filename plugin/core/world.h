@@ -61,6 +61,9 @@ struct Collider {
 
     swColliderDef def{};
     ColliderShape shape;
+    // What the particles put on it, averaged over the last step (zero before its first step): the
+    // force in N and the torque about its position in N m.
+    Vec3 force = Vec3::Zero(), torque = Vec3::Zero();
 };
 
 class World {
@@ -90,7 +93,7 @@ public:
     Collider* collider(uint32_t slot, uint32_t generation) { return colliders_.find(slot, generation); }
     void destroyCollider(uint32_t slot) { colliders_.release(slot); }
 
-    /// Substep length from the CFL, viscosity and contact-duration rules.
+    /// Substep length from the CFL, viscosity and contact-duration rules, and the colliders' speeds.
     float stableSubstep() const;
     /// False with `message` when the backend cannot run here (gl: its context cannot be bound).
     bool step(float dt, uint32_t substeps, std::string& message);
@@ -125,6 +128,8 @@ public:
 private:
     World() = default;
     void substep(float dt);
+    void moveKinematicColliders(float dt);
+    void gatherColliders(float dt);  // modelColliders_ from the live colliders; the substep's constants
     void configureFaucet(Faucet& f);  // lays out the nozzle lattice and its shuffled order
     void emit(float dt);
     void refreshReduction();

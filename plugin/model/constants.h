@@ -10,5 +10,7 @@
 #define SW_WALL_KEY 0xFFFF0000u    // + wall index: the key of a contact with a wall
 #define SW_DOMAIN_WALLS 6u         // walls 0-5 are the domain's faces (-x, +x, -y, +y, -z, +z), 6 on the colliders
 #define SW_WATER_UNITS 16777216u   // water is counted in integer units of 1 / SW_WATER_UNITS wetness
+#define SW_LOAD_UNITS 16777216.0   // collider loads are summed in integer units of 1 / SW_LOAD_UNITS N (N m)
+#define SW_LOAD_WORDS 6u           // per collider: force x, y, z, torque x, y, z (64-bit each)
 
 #endif

@@ -59,6 +59,23 @@ uint div64(uvec2 n, uvec2 d) {
 }
 #endif
 
+// ---- collider loads: what the particles put on each collider (force and torque), summed over a
+// step in signed 64-bit fixed point, SW_LOAD_UNITS to the newton (newton metre), so that the sum is
+// the same whatever the order of the adds (the gpu's atomics, the cpu's threads). A value becomes
+// floor(value * SW_LOAD_UNITS), its size clamped to 1e11, as a two's complement u64v.
+double loadScaled(float value) {
+  return floor(double(clamp(value, -1.0e11f, 1.0e11f)) * double(SW_LOAD_UNITS));
+}
+#ifdef __cplusplus
+inline u64v loadUnits(float value) { return u64v(int64_t(loadScaled(value))); }
+#else
+uvec2 loadUnits(float value) {
+  double s = loadScaled(value);
+  double hi = floor(s / 4294967296.0lf);
+  return uvec2(uint(s - hi * 4294967296.0lf), uint(int(hi)));
+}
+#endif
+
 // ---- the transfer's shares (paper section 5), the same integers on every backend
 
 // Roles: a receiver is a grain below the threshold; a giver is, when absorbing, fluid that still

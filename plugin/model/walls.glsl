@@ -63,3 +63,12 @@ WallContact colliderWall(Collider s, vec3 x) {
   c.velocity = xyz(s.linearVelocity) + cross(xyz(s.angularVelocity), d);
   return c;
 }
+
+// What a contact puts on collider s, given what it puts on the particle at x (force f, torque t
+// about x): the opposite force, and the opposite torque about the collider's position,
+// -(t + (x - position) x f). (The contact's force acts at its contact point p; the particle's
+// torque about its centre is t = (p - x) x f plus any rolling moment, so this is the whole reaction.)
+void colliderLoad(Collider s, vec3 x, vec3 f, vec3 t, SW_OUT(vec3) force, SW_OUT(vec3) torque) {
+  force = -f;
+  torque = -(t + cross(x - xyz(s.position), f));
+}

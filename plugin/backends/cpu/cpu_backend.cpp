@@ -57,6 +57,26 @@ void CpuBackend::append(const NewParticles& in, const SimConstants& c) {
     n_ += k;
 }
 
+void CpuBackend::reserveLoads(uint32_t colliders) {
+    const size_t words = size_t(colliders) * SW_LOAD_WORDS;
+    if (words <= loadWords_) return;
+    auto grown = std::make_unique<std::atomic<uint64_t>[]>(words);
+    for (size_t k = 0; k < words; ++k) grown[k].store(k < loadWords_ ? load_[k].load() : 0u);
+    load_ = std::move(grown);
+    loadWords_ = words;
+}
+
+void CpuBackend::addLoad(model::Physics m, const SimConstants& c, uint32_t k, const model::vec3& x,
+                         const model::vec3& f, const model::vec3& t) {
+    model::vec3 force, torque;
+    m.colliderLoad(c.modelColliders[k], x, f, t, force, torque);
+    std::atomic<uint64_t>* w = &load_[size_t(k) * SW_LOAD_WORDS];
+    for (int a = 0; a < 3; ++a) {
+        w[a].fetch_add(model::loadUnits(force[a]), std::memory_order_relaxed);
+        w[3 + a].fetch_add(model::loadUnits(torque[a]), std::memory_order_relaxed);
+    }
+}
+
 swBufferView CpuBackend::map(swBufferType type) {
     swBufferView v{nullptr, n_, 0};
     switch (type) {

@@ -7,6 +7,7 @@
 #include "core/thread_pool.h"
 
 #include <atomic>
+#include <memory>
 
 namespace sw {
 
@@ -85,6 +86,14 @@ private:
     std::vector<uint8_t> scratchB_;
     std::vector<uint32_t> scratchU_;
     std::atomic<uint32_t> flags_{0};
+    // Collider loads since the last reduce: SW_LOAD_WORDS 64-bit fixed-point sums per collider
+    // (plugin/model/units.glsl), added by any thread in any order with the same result.
+    std::unique_ptr<std::atomic<uint64_t>[]> load_;
+    size_t loadWords_ = 0;
+    void reserveLoads(uint32_t colliders);
+    // Adds what a contact at x puts on the particle (force f, torque t about x) to collider k's load.
+    void addLoad(model::Physics m, const SimConstants& c, uint32_t k, const model::vec3& x, const model::vec3& f,
+                 const model::vec3& t);
 };
 
 }  // namespace sw

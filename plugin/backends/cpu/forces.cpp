@@ -7,6 +7,7 @@
 namespace sw {
 
 void CpuBackend::forces(const SimConstants& c) {
+    reserveLoads(c.u.colliderCount);
     pool_.parallelFor(n_, [&](uint32_t b, uint32_t e) {
         // A copy of the constants on this thread's stack: the compiler then knows the stores to the
         // particle arrays cannot change them, and keeps them in registers across the neighbour loop.
@@ -43,8 +44,10 @@ void CpuBackend::forces(const SimConstants& c) {
                         f -= m.couplingOnFluid(-d, r, vj, vi, pressure_[j], c.u.fluidMass / density_[j]);
                     }
                 });
-                forWalls(m, c, xi, ri, [&](const model::WallContact& s, uint32_t) SW_VISIT {
-                    f += m.grainWallForce(s.distance, s.normal, vi - s.velocity, ri, wi);
+                forWalls(m, c, xi, ri, [&](const model::WallContact& s, uint32_t wall) SW_VISIT {
+                    const model::vec3 fw = m.grainWallForce(s.distance, s.normal, vi - s.velocity, ri, wi);
+                    f += fw;
+                    if (wall >= SW_DOMAIN_WALLS) addLoad(m, c, wall - SW_DOMAIN_WALLS, xi, fw, model::vec3(0.0f));
                 });
                 store(acc_[i], m.grainAcceleration(f));
             }

@@ -30,7 +30,7 @@ void CpuBackend::grainForcesStatic(uint32_t i, const SimConstants& c) {
     // One contact: the springs it had, the law, and the springs it keeps.
     auto contact = [&](uint32_t key, const model::vec3& n, float overlap, const model::vec3& vj,
                        const model::vec3& wj, float rj, float wetSum, float meanWet, float cohesion,
-                       float reducedInertia) {
+                       float reducedInertia, model::vec3& f, model::vec3& torque) {
         model::vec3 spring(0.0f), roll(0.0f);
         for (uint32_t k = 0; k < oldCount; ++k)
             if (oldKeys[k] == key) { spring = oldSprings[k]; roll = oldRolls[k]; break; }
@@ -59,14 +59,25 @@ void CpuBackend::grainForcesStatic(uint32_t i, const SimConstants& c) {
         const model::vec3 n = m.contactNormal(d, r, id_[i] < id_[j]);
         const float strength = m.cohesionStrength(wi, wj);
         if (r < touch) {
-            contact(id_[j], n, touch - r, vj, v3(omega_[j]), rj, wi + wj, 0.5f * (wi + wj), strength, 0.5f * inertia);
+            contact(id_[j], n, touch - r, vj, v3(omega_[j]), rj, wi + wj, 0.5f * (wi + wj), strength, 0.5f * inertia, f,
+                    torque);
         } else if (strength > 0.0f && c.u.d_rupture > 0.0f) {  // a liquid bridge across the gap
             f -= m.bridgePull(strength, r, touch, n);
         }
     });
     forWalls(m, c, xi, ri, [&](const model::WallContact& s, uint32_t wall) SW_VISIT {
+        if (wall < SW_DOMAIN_WALLS) {
+            contact(SW_WALL_KEY + wall, s.normal, ri - s.distance, s.velocity, model::vec3(0.0f), 0.0f, wi, wi, 0.0f,
+                    inertia, f, torque);
+            return;
+        }
+        // A collider: its force and torque apart first, for the collider's load.
+        model::vec3 fw(0.0f), tw(0.0f);
         contact(SW_WALL_KEY + wall, s.normal, ri - s.distance, s.velocity, model::vec3(0.0f), 0.0f, wi, wi, 0.0f,
-                inertia);
+                inertia, fw, tw);
+        f += fw;
+        torque += tw;
+        addLoad(m, c, wall - SW_DOMAIN_WALLS, xi, fw, tw);
     });
     for (uint32_t k = kept; k < K; ++k) keys[k] = SW_NO_CONTACT;
     if (overflow) flags_.fetch_or(SW_FLAG_CONTACT_CAPACITY, std::memory_order_relaxed);

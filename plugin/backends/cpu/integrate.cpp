@@ -7,6 +7,7 @@
 namespace sw {
 
 void CpuBackend::integrate(const SimConstants& c) {
+    reserveLoads(c.u.colliderCount);
     model::Physics m{c.u};
     const float dt = c.u.dt;
     pool_.parallelFor(n_, [&](uint32_t b, uint32_t e) {
@@ -15,12 +16,24 @@ void CpuBackend::integrate(const SimConstants& c) {
             model::vec3 v = m.stepVelocity(v3(vel_[i]), v3(acc_[i]), clamped);
             model::vec3 x = v3(pos_[i]) + v * dt;
             if (phase_[i] == SW_PHASE_FLUID) {
-                forWalls(m, c, x, c.u.fluidRadius,
-                         [&](const model::WallContact& s, uint32_t) SW_VISIT { m.fluidWallResponse(s, x, v); });
+                forWalls(m, c, x, c.u.fluidRadius, [&](const model::WallContact& s, uint32_t wall) SW_VISIT {
+                    const model::vec3 dv = m.projectOutOfWall(s, c.u.fluidRadius, x, v);
+                    if (wall >= SW_DOMAIN_WALLS)
+                        addLoad(m, c, wall - SW_DOMAIN_WALLS, x, m.impulseForce(dv, c.u.fluidMass), model::vec3(0.0f));
+                });
                 radius_[i] = c.u.fluidRadius;
             } else {
                 radius_[i] = m.grainRadius(wet_[i]);
                 if (c.model == SW_MODEL_STATIC) store(omega_[i], v3(omega_[i]) + v3(spinAcc_[i]) * dt);
+                // No grain centre ends the substep within grainClearance of a collider (as it
+                // stands at the substep's end).
+                const float clearance = m.grainClearance(radius_[i]);
+                for (uint32_t k = 0; k < c.u.colliderCount; ++k) {
+                    const model::WallContact s = m.colliderWall(c.modelColliders[k], x);
+                    if (!(s.distance < clearance)) continue;
+                    const model::vec3 dv = m.projectOutOfWall(s, clearance, x, v);
+                    addLoad(m, c, k, x, m.impulseForce(dv, c.u.grainMass), model::vec3(0.0f));
+                }
             }
             store(pos_[i], m.clampToDomain(x));
             store(vel_[i], v);

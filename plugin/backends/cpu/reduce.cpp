@@ -29,6 +29,9 @@ Reduction CpuBackend::reduce(const SimConstants& c) {
     r.waterInSand = double(inSand) * kWaterUnit;
     r.maxSpeed = std::sqrt(maxSpeed2);
     r.flags = flags_.exchange(0);
+    r.colliderLoads.resize(std::min<size_t>(loadWords_, size_t(c.u.colliderCount) * SW_LOAD_WORDS));
+    for (size_t k = 0; k < r.colliderLoads.size(); ++k) r.colliderLoads[k] = int64_t(load_[k].exchange(0));
+    for (size_t k = r.colliderLoads.size(); k < loadWords_; ++k) load_[k].store(0);
     return r;
 }
 

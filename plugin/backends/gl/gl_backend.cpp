@@ -243,7 +243,9 @@ void GlBackend::uploadConstants(const SimConstants& c) {
     gl_.BindBufferBase(GL_UNIFORM_BUFFER, SW_UBO_CONSTANTS, ubo_.id());
 }
 
-// Colliders, every substep (kinematic ones move), in the model's layout as the core made them.
+// Colliders, twice a substep (kinematic ones move: forces sees them where they start, integrate
+// where they end), in the model's layout as the core made them. The flags buffer holds their loads
+// after the flags; it grows with them, which happens only between steps, after a reduce cleared it.
 void GlBackend::uploadColliders(const SimConstants& c) {
     if (c.u.colliderCount == 0) return;
     const size_t bytes = size_t(c.u.colliderCount) * sizeof(model::Collider);
@@ -252,6 +254,15 @@ void GlBackend::uploadColliders(const SimConstants& c) {
         allocate(colliders_, bytes, nullptr);
     }
     colliders_.upload(0, bytes, c.modelColliders);
+    const size_t flagBytes = (SW_FLAGS_LOAD_BASE + size_t(c.u.colliderCount) * 2 * SW_LOAD_WORDS) * 4;
+    if (flags_.size() < flagBytes) {
+        std::vector<uint32_t> kept(flags_.size() / 4);
+        flags_.download(0, kept.size() * 4, kept.data());
+        kept.resize(flagBytes / 4, 0u);
+        bytes_ -= flags_.size();
+        allocate(flags_, flagBytes, nullptr);
+        flags_.upload(0, flagBytes, kept.data());
+    }
 }
 
 GlBackend::~GlBackend() {
@@ -465,10 +476,11 @@ void GlBackend::spread(const SimConstants& c) {
 
 // ------------------------------------------------------------------ pass: integrate
 
-void GlBackend::integrate(const SimConstants&) {
+void GlBackend::integrate(const SimConstants& c) {
     GlBindScope bound(*ctx_, nullptr);
     stamp(SW_PASS_INTEGRATE);
     if (n_ == 0) return;
+    uploadColliders(c);  // where they stand at the substep's end
     bindState(state_[cur_]);
     ssbo(SW_BIND_ACC, acc_);
     ssbo(SW_BIND_SPIN_ACC, spinAcc_);
@@ -509,6 +521,17 @@ Reduction GlBackend::reduce(const SimConstants& c) {
     GlBindScope bound(*ctx_, nullptr);
     if (!bound.bound()) return r;
     uploadConstants(c);  // w_threshold as of now (the colliders are not read here)
+    // The colliders' loads since the last reduce (64-bit lo, hi words), cleared with the flags below.
+    const size_t loadWords = std::min<size_t>(size_t(c.u.colliderCount) * SW_LOAD_WORDS,
+                                              (flags_.size() / 4 - SW_FLAGS_LOAD_BASE) / 2);
+    if (loadWords > 0) {
+        gl_.MemoryBarrier(kReadBarrier);
+        std::vector<uint32_t> words(2 * loadWords);
+        flags_.download(SW_FLAGS_LOAD_BASE * 4, words.size() * 4, words.data());
+        r.colliderLoads.resize(loadWords);
+        for (size_t k = 0; k < loadWords; ++k)
+            r.colliderLoads[k] = int64_t(uint64_t(words[2 * k]) | (uint64_t(words[2 * k + 1]) << 32));
+    }
     if (n_ == 0) {  // nothing ran, but flags from earlier steps may wait
         uint32_t flags[4] = {0, 0, 0, 0};
         flags_.download(0, sizeof flags, flags);

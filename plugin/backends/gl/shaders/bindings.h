@@ -33,7 +33,8 @@
 #define SW_BIND_NBR 8       // uint[n * SW_NBR_STRIDE]: neighbour count, then up to 64 indices
 #define SW_BIND_CELL_START 9  // uint[cells + 1]: first particle of each cell, in sorted order
 #define SW_BIND_COLLIDERS 10  // Collider[colliderCount] (plugin/model/types.glsl)
-#define SW_BIND_FLAGS 11      // uint[4]: swFlags raised by the passes (atomicOr), spare
+#define SW_BIND_FLAGS 11      // uint[4]: swFlags raised by the passes (atomicOr), spare; then the colliders' loads
+#define SW_FLAGS_LOAD_BASE 4u // collider k's loads: 2 * SW_LOAD_WORDS uints from here + 2 * SW_LOAD_WORDS * k (64-bit lo, hi)
 // Static model contact slots, maxContacts per grain: history (sorted copy from the last substep)
 // and current (written by the forces pass). uvec4: xyz the spring's float bits, w the partner key.
 #define SW_BIND_HIST_XI 12

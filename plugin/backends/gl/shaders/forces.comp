@@ -3,6 +3,7 @@
 // The cpu backend's forces.cpp; the formulas are the model's.
 #include "types.glsl"
 #include "grid.glsl"
+#include "units.glsl"
 #include "sph.glsl"
 #include "dem.glsl"
 #include "walls.glsl"
@@ -14,9 +15,11 @@ layout(std430, binding = SW_BIND_VEL) readonly buffer Vel { vec4 vel[]; };
 layout(std430, binding = SW_BIND_INFO) readonly buffer Info { uvec2 info[]; };
 layout(std430, binding = SW_BIND_ACC) writeonly buffer Acc { vec4 acc[]; };
 layout(std430, binding = SW_BIND_DENSITY) readonly buffer Density { vec2 densityPressure[]; };
+layout(std430, binding = SW_BIND_FLAGS) buffer Flags { uint flags[]; };
 
 #include "neighbours.glsl"
 #include "wall_list.glsl"
+#include "collider_load.glsl"
 
 // Per-invocation state for visit().
 bool gFluid;
@@ -72,7 +75,11 @@ void main() {
   uint walls = wallCount();
   for (uint w = 0u; w < walls; ++w) {
     WallContact s = wallAt(w, xi.xyz);
-    if (s.distance < gR) gF += grainWallForce(s.distance, s.normal, gV - s.velocity, gR, gW);
+    if (s.distance < gR) {
+      vec3 fw = grainWallForce(s.distance, s.normal, gV - s.velocity, gR, gW);
+      gF += fw;
+      if (w >= SW_DOMAIN_WALLS) addLoad(w - SW_DOMAIN_WALLS, xi.xyz, fw, vec3(0.0f));
+    }
   }
   acc[i] = vec4(grainAcceleration(gF), 0.0f);
 }

@@ -5,6 +5,7 @@
 // it meets its contacts.
 #include "types.glsl"
 #include "grid.glsl"
+#include "units.glsl"
 #include "sph.glsl"
 #include "dem.glsl"
 #include "static_contact.glsl"
@@ -27,6 +28,7 @@ layout(std430, binding = SW_BIND_CUR_ROLL) writeonly buffer CurRoll { vec4 curRo
 
 #include "neighbours.glsl"
 #include "wall_list.glsl"
+#include "collider_load.glsl"
 
 // This grain.
 uint gI, gSlots, gOldCount, gKept;
@@ -37,7 +39,7 @@ float gWet, gR, gInertia;
 // One contact: the springs it had (the history slots; slots hold the spring's float bits in xyz
 // and the partner key in w), the law, and the springs it keeps (the current slots).
 void contact(uint key, vec3 n, float overlap, vec3 vj, vec3 wj, float rj, float wetSum, float meanWet, float cohesion,
-             float reducedInertia) {
+             float reducedInertia, inout vec3 f, inout vec3 torque) {
   vec3 spring = vec3(0.0f), roll = vec3(0.0f);
   for (uint k = 0u; k < gOldCount; ++k) {
     uvec4 s = histXi[gSlots + k];
@@ -47,8 +49,8 @@ void contact(uint key, vec3 n, float overlap, vec3 vj, vec3 wj, float rj, float 
       break;
     }
   }
-  staticContact(n, overlap, gV, gW3, gR, vj, wj, rj, wetSum, meanWet, cohesion, reducedInertia, spring, roll, gF,
-                gTorque);
+  staticContact(n, overlap, gV, gW3, gR, vj, wj, rj, wetSum, meanWet, cohesion, reducedInertia, spring, roll, f,
+                torque);
   if (gKept == C.maxContacts) {
     gOverflow = true;
     return;
@@ -77,7 +79,8 @@ void visit(uint j, vec3 d, float r2) {
   vec3 n = contactNormal(d, r, info[gI].y < infoJ.y);
   float strength = cohesionStrength(gWet, wj);
   if (r < touch) {
-    contact(infoJ.y, n, touch - r, vj.xyz, omega[j].xyz, rj, gWet + wj, 0.5f * (gWet + wj), strength, 0.5f * gInertia);
+    contact(infoJ.y, n, touch - r, vj.xyz, omega[j].xyz, rj, gWet + wj, 0.5f * (gWet + wj), strength, 0.5f * gInertia,
+            gF, gTorque);
   } else if (strength > 0.0f && C.d_rupture > 0.0f) {  // a liquid bridge across the gap
     gF -= bridgePull(strength, r, touch, n);
   }
@@ -106,8 +109,19 @@ void main() {
   uint walls = wallCount();
   for (uint w = 0u; w < walls; ++w) {
     WallContact s = wallAt(w, gX);
-    if (s.distance < gR)
-      contact(SW_WALL_KEY + w, s.normal, gR - s.distance, s.velocity, vec3(0.0f), 0.0f, gWet, gWet, 0.0f, gInertia);
+    if (!(s.distance < gR)) continue;
+    if (w < SW_DOMAIN_WALLS) {
+      contact(SW_WALL_KEY + w, s.normal, gR - s.distance, s.velocity, vec3(0.0f), 0.0f, gWet, gWet, 0.0f, gInertia, gF,
+              gTorque);
+      continue;
+    }
+    // A collider: its force and torque apart first, for the collider's load.
+    vec3 fw = vec3(0.0f), tw = vec3(0.0f);
+    contact(SW_WALL_KEY + w, s.normal, gR - s.distance, s.velocity, vec3(0.0f), 0.0f, gWet, gWet, 0.0f, gInertia, fw,
+            tw);
+    gF += fw;
+    gTorque += tw;
+    addLoad(w - SW_DOMAIN_WALLS, gX, fw, tw);
   }
   for (uint k = gKept; k < C.maxContacts; ++k) curXi[gSlots + k] = uvec4(0u, 0u, 0u, SW_NO_CONTACT);
   if (gOverflow) atomicOr(flags[0], SW_FLAG_CONTACT_CAPACITY);

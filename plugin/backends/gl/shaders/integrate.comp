@@ -3,6 +3,7 @@
 // cpu backend's integrate.cpp, the formulas the model's (model/integrate.glsl).
 #include "types.glsl"
 #include "grid.glsl"
+#include "units.glsl"
 #include "dem.glsl"
 #include "walls.glsl"
 #include "integrate.glsl"
@@ -17,6 +18,7 @@ layout(std430, binding = SW_BIND_SPIN_ACC) readonly buffer SpinAcc { vec4 spinAc
 layout(std430, binding = SW_BIND_FLAGS) buffer Flags { uint flags[]; };
 
 #include "wall_list.glsl"
+#include "collider_load.glsl"
 
 void main() {
   uint i = globalIndex();
@@ -31,12 +33,23 @@ void main() {
     uint walls = wallCount();
     for (uint w = 0u; w < walls; ++w) {
       WallContact s = wallAt(w, x);
-      if (s.distance < C.fluidRadius) fluidWallResponse(s, x, v);
+      if (!(s.distance < C.fluidRadius)) continue;
+      vec3 dv = projectOutOfWall(s, C.fluidRadius, x, v);
+      if (w >= SW_DOMAIN_WALLS) addLoad(w - SW_DOMAIN_WALLS, x, impulseForce(dv, C.fluidMass), vec3(0.0f));
     }
     radius = C.fluidRadius;
   } else {
     radius = grainRadius(vi.w);
     if (C.model == SW_MODEL_STATIC) omega[i] = vec4(omega[i].xyz + spinAcc[i].xyz * C.dt, 0.0f);
+    // No grain centre ends the substep within grainClearance of a collider (as it stands at the
+    // substep's end).
+    float clearance = grainClearance(radius);
+    for (uint k = 0u; k < C.colliderCount; ++k) {
+      WallContact s = colliderWall(colliders[k], x);
+      if (!(s.distance < clearance)) continue;
+      vec3 dv = projectOutOfWall(s, clearance, x, v);
+      addLoad(k, x, impulseForce(dv, C.grainMass), vec3(0.0f));
+    }
   }
   pos[i] = vec4(clampToDomain(x), radius);
   vel[i] = vec4(v, vi.w);
