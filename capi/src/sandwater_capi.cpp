@@ -729,6 +729,17 @@ swResult swCollider_GetDef(swColliderId collider, swColliderDef* outDef) {
     return SW_OK;
 }
 
+swResult swCollider_GetForce(swColliderId collider, swVec3* outForce, swVec3* outTorque) {
+    const char* fn = "swCollider_GetForce";
+    ColliderRef ref{};
+    SW_CHECK(findCollider(collider, fn, ref));
+    SW_REQUIRE(outForce, fn);
+    const sw::Collider& c = *ref.collider;
+    *outForce = swVec3{c.force.x(), c.force.y(), c.force.z()};
+    if (outTorque) *outTorque = swVec3{c.torque.x(), c.torque.y(), c.torque.z()};
+    return SW_OK;
+}
+
 // ------------------------------------------------------------------ stepping and reading
 
 swResult swWorld_Step(swWorldId world, float dt, uint32_t substeps) {

@@ -181,6 +181,7 @@ typedef struct Snapshot {
     swFaucetDef faucet[4];
     uint64_t emitted[4];
     swColliderDef collider[8];
+    swVec3 colliderForce[8], colliderTorque[8];
 } Snapshot;
 
 static void snapshot_take(const Scene* scene, Snapshot* s)
@@ -208,6 +209,7 @@ static void snapshot_take(const Scene* scene, Snapshot* s)
     for (i = 0; i < scene->colliderCount; ++i) {
         s->collider[i].structSize = sizeof s->collider[i];
         CHECK_OK(swCollider_GetDef(scene->colliders[i], &s->collider[i]));
+        CHECK_OK(swCollider_GetForce(scene->colliders[i], &s->colliderForce[i], &s->colliderTorque[i]));
     }
 }
 
@@ -270,7 +272,10 @@ static void expect_unchanged_(const Scene* scene, const Snapshot* before, const 
             now.emitted[i] != before->emitted[i])
             NOTE_DIFF(" emitter%d", i);
     for (i = 0; i < scene->colliderCount; ++i)
-        if (!same_bits(&now.collider[i], &before->collider[i], sizeof now.collider[i])) NOTE_DIFF(" collider%d", i);
+        if (!same_bits(&now.collider[i], &before->collider[i], sizeof now.collider[i]) ||
+            !same_bits(&now.colliderForce[i], &before->colliderForce[i], sizeof now.colliderForce[i]) ||
+            !same_bits(&now.colliderTorque[i], &before->colliderTorque[i], sizeof now.colliderTorque[i]))
+            NOTE_DIFF(" collider%d", i);
 #undef SAME_FIELD
 #undef NOTE_DIFF
     snprintf(what, sizeof what, "world unchanged after failed %s", call);
@@ -1145,6 +1150,14 @@ static void test_collider_errors(const Scene* s)
     EXPECT_REFUSED(s, SW_ERROR_NOT_FINITE, swCollider_SetVelocity(live, vec3(nan_value(), 0, 0), vec3(0, 0, 0)));
     EXPECT_REFUSED(s, SW_ERROR_NOT_FINITE, swCollider_SetVelocity(live, vec3(0, 0, 0), vec3(0, 0, -inf_value())));
     EXPECT_REFUSED(s, SW_ERROR_NULL_POINTER, swCollider_GetDef(live, NULL));
+    {
+        swVec3 torque = vec3(7, 7, 7);
+        EXPECT_REFUSED(s, SW_ERROR_NULL_POINTER, swCollider_GetForce(live, NULL, &torque));
+        CHECK(torque.x == 7 && torque.y == 7 && torque.z == 7); /* a failed call writes nothing */
+        swVec3 force = vec3(7, 7, 7);
+        CHECK_OK(swCollider_GetForce(live, &force, NULL)); /* the torque is optional */
+        CHECK(isfinite(force.x) && isfinite(force.y) && isfinite(force.z));
+    }
     /* a static collider cannot be given a velocity */
     EXPECT_REFUSED(s, SW_ERROR_INVALID_ARGUMENT,
                    swCollider_SetVelocity(s->colliders[2], vec3(0.1f, 0, 0), vec3(0, 0, 0)));
@@ -1385,6 +1398,11 @@ static void test_stale_ids(void)
     EXPECT_REFUSED(&s, SW_ERROR_STALE_ID, swCollider_SetTransform(deadCollider, vec3(0, 0, 0), quat(0, 0, 0, 1)));
     EXPECT_REFUSED(&s, SW_ERROR_STALE_ID, swCollider_SetVelocity(deadCollider, vec3(0, 0, 0), vec3(0, 0, 0)));
     EXPECT_REFUSED(&s, SW_ERROR_STALE_ID, swCollider_GetDef(deadCollider, &cout_));
+    {
+        swVec3 force = vec3(7, 7, 7), torque = vec3(7, 7, 7);
+        EXPECT_REFUSED(&s, SW_ERROR_STALE_ID, swCollider_GetForce(deadCollider, &force, &torque));
+        CHECK(force.x == 7 && torque.x == 7);
+    }
     /* a new emitter may reuse the slot, but the old id stays stale */
     CHECK_OK(swWorld_CreateFaucet(s.world, &f, &e));
     s.emitters[0] = e;
@@ -1423,6 +1441,10 @@ static void test_stale_ids(void)
     EXPECT_ERR(SW_ERROR_STALE_ID, swDestroyEmitter(e));
     EXPECT_ERR(SW_ERROR_STALE_ID, swCollider_SetTransform(cid, vec3(0, 0, 0), quat(0, 0, 0, 1)));
     EXPECT_ERR(SW_ERROR_STALE_ID, swCollider_GetDef(cid, &cout_));
+    {
+        swVec3 force;
+        EXPECT_ERR(SW_ERROR_STALE_ID, swCollider_GetForce(cid, &force, NULL));
+    }
     EXPECT_ERR(SW_ERROR_STALE_ID, swDestroyCollider(cid));
     EXPECT_ERR(SW_ERROR_STALE_ID, swDestroyCollider(s.colliders[1]));
 

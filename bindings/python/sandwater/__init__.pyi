@@ -115,6 +115,15 @@ class Collider:
     def velocity(self) -> Tuple[float, float, float]: ...
     @property
     def angular_velocity(self) -> Tuple[float, float, float]: ...
+    @property
+    def force(self) -> Tuple[float, float, float]:
+        """The force ON the collider BY the particles, N, averaged over the last step (resting sand
+        gives its weight); zero before the first step."""
+    @property
+    def torque(self) -> Tuple[float, float, float]:
+        """The particles' torque on the collider about its position, N m, averaged over the last step."""
+    def force_and_torque(self) -> Tuple[Tuple[float, float, float], Tuple[float, float, float]]:
+        """(force, torque), as the two properties give them."""
     def set_transform(
         self, position: _Vec3, rotation: Optional[_Quat] = None, normal: Optional[_Vec3] = None
     ) -> None:

@@ -959,6 +959,32 @@ PYBIND11_MODULE(_core, m) {
                                    WorldLock lock(*c.world, false);
                                    return vec3_tuple(collider_state(c).angularVelocity);
                                })
+        .def_property_readonly("force",
+                               [](Collider& c) {
+                                   WorldLock lock(*c.world, false);
+                                   swVec3 f{};
+                                   check(swCollider_GetForce(c.id, &f, nullptr));
+                                   return vec3_tuple(f);
+                               },
+                               "The force on the collider by the particles, N, averaged over the last step.")
+        .def_property_readonly("torque",
+                               [](Collider& c) {
+                                   WorldLock lock(*c.world, false);
+                                   swVec3 f{}, t{};
+                                   check(swCollider_GetForce(c.id, &f, &t));
+                                   return vec3_tuple(t);
+                               },
+                               "The torque on the collider by the particles about its position, N m, averaged "
+                               "over the last step.")
+        .def(
+            "force_and_torque",
+            [](Collider& c) {
+                WorldLock lock(*c.world, false);
+                swVec3 f{}, t{};
+                check(swCollider_GetForce(c.id, &f, &t));
+                return py::make_tuple(vec3_tuple(f), vec3_tuple(t));
+            },
+            "(force, torque): both of the last step, read together.")
         .def(
             "set_transform",
             [](Collider& c, py::handle position, py::handle rotation, py::handle normal) {

@@ -280,6 +280,7 @@ namespace SandWater
         [DllImport(Library, CallingConvention = C)] public static extern Result swCollider_SetTransform(ColliderId collider, Vec3 position, Quat rotation);
         [DllImport(Library, CallingConvention = C)] public static extern Result swCollider_SetVelocity(ColliderId collider, Vec3 linearVelocity, Vec3 angularVelocity);
         [DllImport(Library, CallingConvention = C)] public static extern Result swCollider_GetDef(ColliderId collider, out ColliderDef outDef);
+        [DllImport(Library, CallingConvention = C)] public static extern Result swCollider_GetForce(ColliderId collider, out Vec3 outForce, out Vec3 outTorque);
 
         [DllImport(Library, CallingConvention = C)] public static extern Result swWorld_Step(WorldId world, float dt, uint substeps);
         [DllImport(Library, CallingConvention = C)] public static extern Result swWorld_MapBuffer(WorldId world, BufferType type, out BufferView outView);

@@ -337,6 +337,14 @@ namespace SandWater
             SandWaterException.Check(Native.swCollider_GetDef(Id, out def));
             return def;
         }
+        /// <summary>The force ON the collider BY the particles (N) and their torque about its
+        /// position (N m), averaged over the last step; zero before the first.</summary>
+        public void GetForce(out Vec3 force, out Vec3 torque)
+        {
+            SandWaterException.Check(Native.swCollider_GetForce(Id, out force, out torque));
+        }
+        public Vec3 Force { get { Vec3 f, t; GetForce(out f, out t); return f; } }
+        public Vec3 Torque { get { Vec3 f, t; GetForce(out f, out t); return t; } }
         public void Destroy() { SandWaterException.Check(Native.swDestroyCollider(Id)); }
     }
 }

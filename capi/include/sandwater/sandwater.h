@@ -348,6 +348,12 @@ SW_API swResult swCollider_SetTransform(swColliderId collider, swVec3 position, 
 SW_API swResult swCollider_SetVelocity(swColliderId collider, swVec3 linearVelocity, swVec3 angularVelocity);
 /** Current state (position and rotation move for kinematic colliders). */
 SW_API swResult swCollider_GetDef(swColliderId collider, swColliderDef* outDef);
+/** What the particles put on the collider, averaged over the last swWorld_Step (its impulse over
+ *  the step divided by dt): the force ON the collider BY the particles in N (sand resting on a box
+ *  gives its weight, pointing down), and the torque about the collider's position in N m. Contact
+ *  forces and the impulses of pushing particles out of it both count. Zero until the collider's
+ *  first step. outForce is required; outTorque may be NULL. A failed call writes nothing. */
+SW_API swResult swCollider_GetForce(swColliderId collider, swVec3* outForce, swVec3* outTorque);
 
 /* ---------------------------------------------------------------- stepping */
 

@@ -221,12 +221,36 @@ static class SandWaterTests
         }
     }
 
+    // Collider.Force and Torque: zero before the first step; sand resting on a box (its only floor)
+    // pushes it down with the sand's weight; a destroyed collider is stale.
+    static void ColliderForce()
+    {
+        using (var world = new World(SmallWorld()))
+        {
+            Collider shelf = world.AddCollider(Shape.Box, new Vec3(0.2f, 0.1f, 0.2f), null, new Vec3(0.12f, 0.02f, 0.12f));
+            Vec3 f0 = shelf.Force;
+            Check(f0.x == 0f && f0.y == 0f && f0.z == 0f, "no force before the first step");
+            int sand = world.AddSandBox(new Vec3(0.14f, 0.125f, 0.14f), new Vec3(0.26f, 0.165f, 0.26f));
+            for (int frame = 0; frame < 45; ++frame) world.Step(1f / 60f);
+            Vec3 force, torque;
+            shelf.GetForce(out force, out torque);
+            double weight = sand * world.Info.grainMass * 9.81;
+            Near(force.y, -weight, 0.05 * weight, "the shelf carries the sand's weight (" + sand + " grains)");
+            Near(force.x, 0, 0.05 * weight, "no sideways force");
+            Check(!float.IsNaN(torque.x) && !float.IsNaN(torque.y) && !float.IsNaN(torque.z), "torque is a number");
+            Near(shelf.Torque.y, torque.y, 1e-9, "Torque reads the last step's torque");
+            shelf.Destroy();
+            Throws(Result.StaleId, "collider", () => shelf.GetForce(out force, out torque), "destroyed collider");
+        }
+    }
+
     static int Main()
     {
         try
         {
             StructLayouts();
             WorldRoundTrip();
+            ColliderForce();
             UnityParts();
         }
         catch (Exception e)
