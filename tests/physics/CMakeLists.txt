@@ -16,7 +16,8 @@ add_executable(sandwater_physics
   wetness_test.cpp
   determinism_test.cpp
   static_model_test.cpp
-  backend_agreement_test.cpp)
+  backend_agreement_test.cpp
+  collider_test.cpp)
 target_link_libraries(sandwater_physics PRIVATE sandwater sandwater_internal GTest::gtest_main)
 
 foreach(target sandwater_physics_kernels sandwater_physics)

@@ -13,7 +13,11 @@ set(sw_long_on_gl
   "Column.WetColumnStandsDryCollapsesOverwetSpreads"
   "DemCollision.LiquidBridgeActsOnlyOnSeparatingWetPairs"
   "DemCollision.WetGrainsReboundLessByTheWetnessDampingLaw"
-  "SphFluid.HydrostaticTankDensityGrowsWithDepthAsTheStiffnessPredicts")
+  "SphFluid.HydrostaticTankDensityGrowsWithDepthAsTheStiffnessPredicts"
+  # Eight and four scenes each (about a minute each on llvmpipe); the single box sweeps at 5 and
+  # 20 m/s and the resting-weight test keep gl in `make test`.
+  "Colliders.SandAndWaterThrownAt20MetresPerSecondStayOutOfStaticColliders"
+  "Colliders.EveryShapeSweptAt20MetresPerSecondLeavesNoSandOrWaterInside")
 foreach(sw_test IN LISTS sandwater_physics_TESTS)
   foreach(sw_backend cpu gl)
     if(sw_test MATCHES "/${sw_backend}(_[A-Za-z_]+)?( |$)")

@@ -227,3 +227,41 @@ def test_a_collider_keeps_its_world_alive_and_goes_stale_with_it(backend):
     assert not c.valid
     with raises_sw("SW_ERROR_STALE_ID"):
         c.position
+
+
+def test_a_box_carrying_sand_reports_its_weight_and_torque(backend):
+    # The box is the sand's only floor (the domain floor is 25 cm below); the block stands 3 cm off
+    # the box's centre along x, so the weight's torque about the centre is (0, 0, -0.03 W).
+    with sw.World(backend=backend, max_particles=1000, threads=1) as w:
+        shelf = w.add_collider("box", (0.5, 0.25, 0.5), half_extents=(0.12, 0.02, 0.12))
+        assert shelf.force == (0, 0, 0) and shelf.torque == (0, 0, 0)  # before any step
+        n = w.add_sand_box((0.45, 0.275, 0.45), (0.61, 0.315, 0.55))
+        for _ in range(24):
+            w.step(1 / 60)
+        x = w.positions.astype(float)
+        assert (x[:, 1] > 0.27).all()  # all on the shelf
+        weight = n * w.params["grain_mass"] * 9.81
+        force, torque = shelf.force_and_torque()
+        assert force == shelf.force and torque == shelf.torque
+        assert force[1] == pytest.approx(-weight, rel=0.05)  # ON the box BY the sand: down
+        assert abs(force[0]) < 0.05 * weight and abs(force[2]) < 0.05 * weight
+        expected_tz = -((x[:, 0] - 0.5).sum()) * w.params["grain_mass"] * 9.81
+        assert torque[2] == pytest.approx(expected_tz, abs=0.1 * abs(expected_tz))
+        assert abs(torque[0]) < 0.1 * abs(expected_tz) and abs(torque[1]) < 0.1 * abs(expected_tz)
+        shelf.destroy()
+        with raises_sw("SW_ERROR_STALE_ID"):
+            shelf.force
+        with raises_sw("SW_ERROR_STALE_ID"):
+            shelf.force_and_torque()
+
+
+def test_a_box_swept_at_20_m_s_through_sand_leaves_no_grain_inside(backend):
+    with sw.World(backend=backend, max_particles=2000, threads=1) as w:
+        w.add_sand_box((0.2, 0.0, 0.4), (0.5, 0.06, 0.6))
+        box = w.add_collider("box", (0.1, 0.08, 0.5), half_extents=(0.03, 0.06, 0.15), kinematic=True,
+                             velocity=(20, 0, 0))
+        for _ in range(12):  # 0.5 m
+            w.step(1 / 480)
+            local = np.abs(w.positions.astype(float) - np.asarray(box.position))
+            assert not (local < [0.03, 0.06, 0.15]).all(axis=1).any()
+        assert box.force[0] < 0  # the sand resists the sweep
