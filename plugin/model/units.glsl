@@ -15,6 +15,7 @@ inline u64v add64(u64v a, u64v b) { return a + b; }
 inline bool le64(u64v a, u64v b) { return a <= b; }
 inline u64v mul32(uint a, uint b) { return u64v(a) * b; }
 inline uint low32(u64v a) { return uint(a); }
+inline uint high32(u64v a) { return uint(a >> 32); }
 // floor(n / d) for d > 0 where the quotient is known to fit in 32 bits.
 inline uint div64(u64v n, u64v d) { return uint(n / d); }
 #else
@@ -37,6 +38,7 @@ uvec2 mul32(uint a, uint b) {
   return r;
 }
 uint low32(uvec2 a) { return a.x; }
+uint high32(uvec2 a) { return a.y; }
 // floor(n / d) for d > 0 where the quotient is known to fit in 32 bits (restoring division).
 uint div64(uvec2 n, uvec2 d) {
   uint q = 0u;

@@ -136,7 +136,7 @@ TEST_F(ModelAgreementTest, EveryFormulaGivesTheSameOnTheCpuAndInTheShader) {
     // can leave a small result carrying the rounding of large terms), and at most 1% of cases more
     // than 1e-5 apart relative to their own size, where a branch near a threshold may go the
     // other way. Integers: exactly.
-    constexpr int kFloats = 14 * 4;
+    constexpr int kFloats = 17 * 4;
     std::vector<float> scale(kFloats, 0.0f);
     for (const ProbeOut& o : cpu)
         for (int k = 0; k < kFloats; ++k) scale[k] = std::max(scale[k], std::fabs((&o.o[0].x)[k]));
@@ -152,7 +152,7 @@ TEST_F(ModelAgreementTest, EveryFormulaGivesTheSameOnTheCpuAndInTheShader) {
                     ADD_FAILURE() << "case " << i << ", float output " << k << ": cpu " << a << ", gl " << b;
             }
         }
-        for (int k = 0; k < 12; ++k) {
+        for (int k = 0; k < 20; ++k) {
             const uint32_t a = (&cpu[i].u[0].x)[k], b = (&gpu[i].u[0].x)[k];
             if (a != b && ++intMismatches <= 10)
                 ADD_FAILURE() << "case " << i << ", integer output " << k << ": cpu " << a << ", gl " << b;
@@ -162,11 +162,16 @@ TEST_F(ModelAgreementTest, EveryFormulaGivesTheSameOnTheCpuAndInTheShader) {
     EXPECT_EQ(intMismatches, 0);
     EXPECT_LE(loose, int(n * kFloats / 100)) << "outputs more than 1e-5 apart, relative";
     // The cases reach the branches: overflowing receivers, sliding contacts, every shape.
-    int divided = 0, capped = 0;
+    int divided = 0, capped = 0, pushedOut = 0, negativeLoads = 0;
     for (uint32_t i = 0; i < n; ++i) {
         divided += cpu[i].u[0].w != cases[i].u.z;
         capped += cpu[i].o[11].w != 0.0f;
+        pushedOut += cpu[i].o[15].w != 0.0f;          // the projection took velocity into the wall
+        negativeLoads += cpu[i].u[4].y >= 0x80000000u;  // a negative load, two's complement
     }
+    EXPECT_GT(pushedOut, int(n / 10)) << "the projection's velocity branch was hardly exercised";
+    EXPECT_LT(pushedOut, int(9 * n / 10)) << "the projection's velocity branch acted almost always";
+    EXPECT_GT(negativeLoads, int(n / 10)) << "negative loads were hardly exercised";
     EXPECT_GT(divided, int(n / 4)) << "takenShare's division was hardly exercised";
     EXPECT_LT(divided, int(3 * n / 4)) << "takenShare's whole branch was hardly exercised";
     EXPECT_GT(capped, int(n / 10)) << "the speed cap was hardly exercised";

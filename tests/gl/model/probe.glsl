@@ -46,5 +46,17 @@ ProbeOut probe(ProbeIn p) {
                  offerTo(p.u.z, p.u.w, p.u.x, p.u.y % 2u));
   o.u[2] = uvec4(axisCell(x.x, C.domainMin.x, C.cellSize, C.gridDims.x),
                  cellIndex(p.u.x % 7u, p.u.y % 5u, p.u.z % 3u, 7u, 5u), grainState(wi), low32(total));
+  // Colliders at speed: the projection out of a wall (either way along the normal), its impulse,
+  // and what a contact puts on the collider; loads in 64-bit fixed point, negative and clamped too.
+  vec3 px = x, pv = va;
+  vec3 dv = projectOutOfWall(s, grainClearance(grainRadius(wi)), px, pv);
+  o.o[14] = vec4(px, grainClearance(grainRadius(wj)));
+  o.o[15] = vec4(pv, impulseForce(dv, C.grainMass).x);
+  vec3 loadForce, loadTorque;
+  colliderLoad(p.col, x, force, torque, loadForce, loadTorque);
+  o.o[16] = vec4(loadTorque, loadForce.y);
+  u64v a = loadUnits(p.v[4].y), b = loadUnits(-p.v[4].w), c = loadUnits(p.v[5].x), e = loadUnits(1.0e13f * p.v[0].x);
+  o.u[3] = uvec4(low32(a), high32(a), low32(b), high32(b));
+  o.u[4] = uvec4(low32(c), high32(c), low32(e), high32(e));
   return o;
 }

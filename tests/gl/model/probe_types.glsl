@@ -6,6 +6,6 @@ struct ProbeIn {
   Collider col;
 };
 struct ProbeOut {
-  vec4 o[14];
-  uvec4 u[3];
+  vec4 o[17];
+  uvec4 u[5];
 };
