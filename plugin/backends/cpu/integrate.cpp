@@ -1,6 +1,7 @@
 // Pass integrate (integrate.comp): symplectic Euler with the speed cap, the fluid's wall boundary
-// (project out, remove the velocity into the wall), radius from wetness, spin (static model), and
-// the domain clamp, all the model's (plugin/model/integrate.glsl).
+// (project out, remove the velocity into the wall), radius from wetness, spin (static model), grains
+// pushed out to their clearance of the colliders (where those stand at the substep's end) with the
+// impulse added to the colliders' loads, and the domain clamp, all the model's (plugin/model/integrate.glsl).
 #include "backends/cpu/neighbours.h"
 #include "backends/cpu/wall_list.h"
 

@@ -1,5 +1,7 @@
 // Pass integrate: symplectic Euler with the speed cap, the fluid's wall boundary (project out,
-// remove the velocity into the wall), radius from wetness, spin (static model), domain clamp; the
+// remove the velocity into the wall), radius from wetness, spin (static model), grains pushed out to
+// their clearance of the colliders (at the substep's end) with the impulse added to their loads,
+// domain clamp; the
 // cpu backend's integrate.cpp, the formulas the model's (model/integrate.glsl).
 #include "types.glsl"
 #include "grid.glsl"
