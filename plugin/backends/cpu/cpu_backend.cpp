@@ -66,15 +66,20 @@ void CpuBackend::reserveLoads(uint32_t colliders) {
     loadWords_ = words;
 }
 
-void CpuBackend::addLoad(model::Physics m, const SimConstants& c, uint32_t k, const model::vec3& x,
+void CpuBackend::addLoad(model::Physics m, const SimConstants& c, uint64_t* sums, uint32_t k, const model::vec3& x,
                          const model::vec3& f, const model::vec3& t) {
     model::vec3 force, torque;
     m.colliderLoad(c.modelColliders[k], x, f, t, force, torque);
-    std::atomic<uint64_t>* w = &load_[size_t(k) * SW_LOAD_WORDS];
+    uint64_t* w = &sums[size_t(k) * SW_LOAD_WORDS];
     for (int a = 0; a < 3; ++a) {
-        w[a].fetch_add(model::loadUnits(force[a]), std::memory_order_relaxed);
-        w[3 + a].fetch_add(model::loadUnits(torque[a]), std::memory_order_relaxed);
+        w[a] += model::loadUnits(force[a]);
+        w[3 + a] += model::loadUnits(torque[a]);
     }
+}
+
+void CpuBackend::flushLoads(const std::vector<uint64_t>& sums) {
+    for (size_t k = 0; k < sums.size(); ++k)
+        if (sums[k] != 0) load_[k].fetch_add(sums[k], std::memory_order_relaxed);
 }
 
 swBufferView CpuBackend::map(swBufferType type) {

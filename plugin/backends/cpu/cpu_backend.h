@@ -50,7 +50,7 @@ private:
     void permute(std::vector<T>& data, std::vector<T>& scratch);
     void permuteContacts();
     void neighbourLists(const SimConstants& c);
-    void grainForcesStatic(uint32_t i, const SimConstants& c);
+    void grainForcesStatic(uint32_t i, const SimConstants& c, uint64_t* loadSums);
     template <class IsPair, class GiveUnits>
     void transferWater(const SimConstants& c, bool spreading, IsPair&& isPair, GiveUnits&& giveUnits);
 
@@ -91,9 +91,12 @@ private:
     std::unique_ptr<std::atomic<uint64_t>[]> load_;
     size_t loadWords_ = 0;
     void reserveLoads(uint32_t colliders);
-    // Adds what a contact at x puts on the particle (force f, torque t about x) to collider k's load.
-    void addLoad(model::Physics m, const SimConstants& c, uint32_t k, const model::vec3& x, const model::vec3& f,
-                 const model::vec3& t);
+    // Adds what a contact at x puts on the particle (force f, torque t about x) to collider k's
+    // load in `sums`, a thread's own SW_LOAD_WORDS words per collider; flushLoads adds a thread's
+    // sums to the world's (one atomic add per word, not per contact: the threads do not contend).
+    static void addLoad(model::Physics m, const SimConstants& c, uint64_t* sums, uint32_t k, const model::vec3& x,
+                        const model::vec3& f, const model::vec3& t);
+    void flushLoads(const std::vector<uint64_t>& sums);
 };
 
 }  // namespace sw

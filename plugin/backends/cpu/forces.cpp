@@ -13,6 +13,7 @@ void CpuBackend::forces(const SimConstants& c) {
         // particle arrays cannot change them, and keeps them in registers across the neighbour loop.
         const model::Uniforms u = c.u;
         model::Physics m{u};
+        std::vector<uint64_t> loads(size_t(u.colliderCount) * SW_LOAD_WORDS, 0u);  // this thread's
         for (uint32_t i = b; i < e; ++i) {
             const model::vec3 xi = v3(pos_[i]), vi = v3(vel_[i]);
             model::vec3 f(0.0f);
@@ -29,7 +30,7 @@ void CpuBackend::forces(const SimConstants& c) {
                 });
                 store(acc_[i], m.fluidAcceleration(f));
             } else if (c.model == SW_MODEL_STATIC) {
-                grainForcesStatic(i, c);
+                grainForcesStatic(i, c, loads.data());
             } else {
                 const float wi = wet_[i], ri = radius_[i];
                 const uint32_t idI = id_[i];
@@ -47,11 +48,13 @@ void CpuBackend::forces(const SimConstants& c) {
                 forWalls(m, c, xi, ri, [&](const model::WallContact& s, uint32_t wall) SW_VISIT {
                     const model::vec3 fw = m.grainWallForce(s.distance, s.normal, vi - s.velocity, ri, wi);
                     f += fw;
-                    if (wall >= SW_DOMAIN_WALLS) addLoad(m, c, wall - SW_DOMAIN_WALLS, xi, fw, model::vec3(0.0f));
+                    if (wall >= SW_DOMAIN_WALLS)
+                        addLoad(m, c, loads.data(), wall - SW_DOMAIN_WALLS, xi, fw, model::vec3(0.0f));
                 });
                 store(acc_[i], m.grainAcceleration(f));
             }
         }
+        flushLoads(loads);
     });
 }
 

@@ -7,7 +7,7 @@
 
 namespace sw {
 
-void CpuBackend::grainForcesStatic(uint32_t i, const SimConstants& c) {
+void CpuBackend::grainForcesStatic(uint32_t i, const SimConstants& c, uint64_t* loadSums) {
     model::Physics m{c.u};
     const uint32_t K = maxContacts_;
     const model::vec3 xi = v3(pos_[i]), vi = v3(vel_[i]), wi3 = v3(omega_[i]);
@@ -77,7 +77,7 @@ void CpuBackend::grainForcesStatic(uint32_t i, const SimConstants& c) {
                 inertia, fw, tw);
         f += fw;
         torque += tw;
-        addLoad(m, c, wall - SW_DOMAIN_WALLS, xi, fw, tw);
+        addLoad(m, c, loadSums, wall - SW_DOMAIN_WALLS, xi, fw, tw);
     });
     for (uint32_t k = kept; k < K; ++k) keys[k] = SW_NO_CONTACT;
     if (overflow) flags_.fetch_or(SW_FLAG_CONTACT_CAPACITY, std::memory_order_relaxed);
