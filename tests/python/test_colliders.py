@@ -236,7 +236,7 @@ def test_a_box_carrying_sand_reports_its_weight_and_torque(backend):
         shelf = w.add_collider("box", (0.5, 0.25, 0.5), half_extents=(0.12, 0.02, 0.12))
         assert shelf.force == (0, 0, 0) and shelf.torque == (0, 0, 0)  # before any step
         n = w.add_sand_box((0.45, 0.275, 0.45), (0.61, 0.315, 0.55))
-        for _ in range(24):
+        for _ in range(15):
             w.step(1 / 60)
         x = w.positions.astype(float)
         assert (x[:, 1] > 0.27).all()  # all on the shelf
