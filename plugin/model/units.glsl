@@ -15,6 +15,7 @@ inline u64v add64(u64v a, u64v b) { return a + b; }
 inline bool le64(u64v a, u64v b) { return a <= b; }
 inline u64v mul32(uint a, uint b) { return u64v(a) * b; }
 inline uint low32(u64v a) { return uint(a); }
+inline uint high32(u64v a) { return uint(a >> 32); }
 // floor(n / d) for d > 0 where the quotient is known to fit in 32 bits.
 inline uint div64(u64v n, u64v d) { return uint(n / d); }
 #else
@@ -37,6 +38,7 @@ uvec2 mul32(uint a, uint b) {
   return r;
 }
 uint low32(uvec2 a) { return a.x; }
+uint high32(uvec2 a) { return a.y; }
 // floor(n / d) for d > 0 where the quotient is known to fit in 32 bits (restoring division).
 uint div64(uvec2 n, uvec2 d) {
   uint q = 0u;
@@ -56,6 +58,23 @@ uint div64(uvec2 n, uvec2 d) {
     }
   }
   return q;
+}
+#endif
+
+// ---- collider loads: what the particles put on each collider (force and torque), summed over a
+// step in signed 64-bit fixed point, SW_LOAD_UNITS to the newton (newton metre), so that the sum is
+// the same whatever the order of the adds (the gpu's atomics, the cpu's threads). A value becomes
+// floor(value * SW_LOAD_UNITS), its size clamped to 1e11, as a two's complement u64v.
+double loadScaled(float value) {
+  return floor(double(clamp(value, -1.0e11f, 1.0e11f)) * double(SW_LOAD_UNITS));
+}
+#ifdef __cplusplus
+inline u64v loadUnits(float value) { return u64v(int64_t(loadScaled(value))); }
+#else
+uvec2 loadUnits(float value) {
+  double s = loadScaled(value);
+  double hi = floor(s / 4294967296.0lf);
+  return uvec2(uint(s - hi * 4294967296.0lf), uint(int(hi)));
 }
 #endif
 

@@ -7,6 +7,7 @@
 #include "core/thread_pool.h"
 
 #include <atomic>
+#include <memory>
 
 namespace sw {
 
@@ -49,7 +50,7 @@ private:
     void permute(std::vector<T>& data, std::vector<T>& scratch);
     void permuteContacts();
     void neighbourLists(const SimConstants& c);
-    void grainForcesStatic(uint32_t i, const SimConstants& c);
+    void grainForcesStatic(uint32_t i, const SimConstants& c, uint64_t* loadSums);
     template <class IsPair, class GiveUnits>
     void transferWater(const SimConstants& c, bool spreading, IsPair&& isPair, GiveUnits&& giveUnits);
 
@@ -85,6 +86,17 @@ private:
     std::vector<uint8_t> scratchB_;
     std::vector<uint32_t> scratchU_;
     std::atomic<uint32_t> flags_{0};
+    // Collider loads since the last reduce: SW_LOAD_WORDS 64-bit fixed-point sums per collider
+    // (plugin/model/units.glsl), added by any thread in any order with the same result.
+    std::unique_ptr<std::atomic<uint64_t>[]> load_;
+    size_t loadWords_ = 0;
+    void reserveLoads(uint32_t colliders);
+    // Adds what a contact at x puts on the particle (force f, torque t about x) to collider k's
+    // load in `sums`, a thread's own SW_LOAD_WORDS words per collider; flushLoads adds a thread's
+    // sums to the world's (one atomic add per word, not per contact: the threads do not contend).
+    static void addLoad(model::Physics m, const SimConstants& c, uint64_t* sums, uint32_t k, const model::vec3& x,
+                        const model::vec3& f, const model::vec3& t);
+    void flushLoads(const std::vector<uint64_t>& sums);
 };
 
 }  // namespace sw

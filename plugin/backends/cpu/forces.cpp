@@ -7,11 +7,13 @@
 namespace sw {
 
 void CpuBackend::forces(const SimConstants& c) {
+    reserveLoads(c.u.colliderCount);
     pool_.parallelFor(n_, [&](uint32_t b, uint32_t e) {
         // A copy of the constants on this thread's stack: the compiler then knows the stores to the
         // particle arrays cannot change them, and keeps them in registers across the neighbour loop.
         const model::Uniforms u = c.u;
         model::Physics m{u};
+        std::vector<uint64_t> loads(size_t(u.colliderCount) * SW_LOAD_WORDS, 0u);  // this thread's
         for (uint32_t i = b; i < e; ++i) {
             const model::vec3 xi = v3(pos_[i]), vi = v3(vel_[i]);
             model::vec3 f(0.0f);
@@ -31,7 +33,7 @@ void CpuBackend::forces(const SimConstants& c) {
                 });
                 store(acc_[i], m.fluidAcceleration(f));
             } else if (c.model == SW_MODEL_STATIC) {
-                grainForcesStatic(i, c);
+                grainForcesStatic(i, c, loads.data());
             } else {
                 const float wi = wet_[i], ri = radius_[i];
                 const uint32_t idI = id_[i];
@@ -46,12 +48,16 @@ void CpuBackend::forces(const SimConstants& c) {
                         f -= m.couplingOnFluid(-d, r, vj, vi, pressure_[j], c.u.fluidMass / density_[j]);
                     }
                 });
-                forWalls(m, c, xi, ri, [&](const model::WallContact& s, uint32_t) SW_VISIT {
-                    f += m.grainWallForce(s.distance, s.normal, vi - s.velocity, ri, wi);
+                forWalls(m, c, xi, ri, [&](const model::WallContact& s, uint32_t wall) SW_VISIT {
+                    const model::vec3 fw = m.grainWallForce(s.distance, s.normal, vi - s.velocity, ri, wi);
+                    f += fw;
+                    if (wall >= SW_DOMAIN_WALLS)
+                        addLoad(m, c, loads.data(), wall - SW_DOMAIN_WALLS, xi, fw, model::vec3(0.0f));
                 });
                 store(acc_[i], m.grainAcceleration(f));
             }
         }
+        flushLoads(loads);
     });
 }
 

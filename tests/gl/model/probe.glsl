@@ -37,8 +37,8 @@ ProbeOut probe(ProbeIn p) {
   o.o[12] = vec4(clampToDomain(xx * 1.5f - vec3(0.25f)), fromWaterUnits(p.u.z));
   o.o[13] = vec4(grainAcceleration(force), float(spreadRate()));
   float wallGap = 2.5f * p.v[3].x;  // 0 to 1.25 h: inside the wall's reach and beyond it
-  o.o[14] = vec4(wallPressureForce(wallGap, n, p.v[4].x, p.v[4].y), wallDensity(wallGap));
-  o.o[15] = vec4(wallKernelShare(wallGap), wallKernelGradient(wallGap), 0.0f, 0.0f);
+  o.o[17] = vec4(wallPressureForce(wallGap, n, p.v[4].x, p.v[4].y), wallDensity(wallGap));
+  o.o[18] = vec4(wallKernelShare(wallGap), wallKernelGradient(wallGap), 0.0f, 0.0f);
   uint th = toWaterUnits(C.w_threshold);
   // Half the cases fit in the room (taken whole), half overflow it (a 64-bit total, divided).
   u64v total = p.u.y % 2u == 0u ? u64(p.u.w >> 1u) : add64(mul32(p.u.z, p.u.w >> 8u), u64(p.u.w));
@@ -49,5 +49,17 @@ ProbeOut probe(ProbeIn p) {
                  offerTo(p.u.z, p.u.w, p.u.x, p.u.y % 2u));
   o.u[2] = uvec4(axisCell(x.x, C.domainMin.x, C.cellSize, C.gridDims.x),
                  cellIndex(p.u.x % 7u, p.u.y % 5u, p.u.z % 3u, 7u, 5u), grainState(wi), low32(total));
+  // Colliders at speed: the projection out of a wall (either way along the normal), its impulse,
+  // and what a contact puts on the collider; loads in 64-bit fixed point, negative and clamped too.
+  vec3 px = x, pv = va;
+  vec3 dv = projectOutOfWall(s, grainClearance(grainRadius(wi)), px, pv);
+  o.o[14] = vec4(px, grainClearance(grainRadius(wj)));
+  o.o[15] = vec4(pv, impulseForce(dv, C.grainMass).x);
+  vec3 loadForce, loadTorque;
+  colliderLoad(p.col, x, force, torque, loadForce, loadTorque);
+  o.o[16] = vec4(loadTorque, loadForce.y);
+  u64v a = loadUnits(p.v[4].y), b = loadUnits(-p.v[4].w), c = loadUnits(p.v[5].x), e = loadUnits(1.0e13f * p.v[0].x);
+  o.u[3] = uvec4(low32(a), high32(a), low32(b), high32(b));
+  o.u[4] = uvec4(low32(c), high32(c), low32(e), high32(e));
   return o;
 }

@@ -1,8 +1,11 @@
 // Pass integrate: symplectic Euler with the speed cap, the fluid's wall boundary (project out,
-// remove the velocity into the wall), radius from wetness, spin (static model), domain clamp; the
+// remove the velocity into the wall), radius from wetness, spin (static model), grains pushed out to
+// their clearance of the colliders (at the substep's end) with the impulse added to their loads,
+// domain clamp; the
 // cpu backend's integrate.cpp, the formulas the model's (model/integrate.glsl).
 #include "types.glsl"
 #include "grid.glsl"
+#include "units.glsl"
 #include "dem.glsl"
 #include "walls.glsl"
 #include "integrate.glsl"
@@ -17,6 +20,7 @@ layout(std430, binding = SW_BIND_SPIN_ACC) readonly buffer SpinAcc { vec4 spinAc
 layout(std430, binding = SW_BIND_FLAGS) buffer Flags { uint flags[]; };
 
 #include "wall_list.glsl"
+#include "collider_load.glsl"
 
 void main() {
   uint i = globalIndex();
@@ -31,12 +35,23 @@ void main() {
     uint walls = wallCount();
     for (uint w = 0u; w < walls; ++w) {
       WallContact s = wallAt(w, x);
-      if (s.distance < C.fluidRadius) fluidWallResponse(s, x, v);
+      if (!(s.distance < C.fluidRadius)) continue;
+      vec3 dv = projectOutOfWall(s, C.fluidRadius, x, v);
+      if (w >= SW_DOMAIN_WALLS) addLoad(w - SW_DOMAIN_WALLS, x, impulseForce(dv, C.fluidMass), vec3(0.0f));
     }
     radius = C.fluidRadius;
   } else {
     radius = grainRadius(vi.w);
     if (C.model == SW_MODEL_STATIC) omega[i] = vec4(omega[i].xyz + spinAcc[i].xyz * C.dt, 0.0f);
+    // No grain centre ends the substep within grainClearance of a collider (as it stands at the
+    // substep's end).
+    float clearance = grainClearance(radius);
+    for (uint k = 0u; k < C.colliderCount; ++k) {
+      WallContact s = colliderWall(colliders[k], x);
+      if (!(s.distance < clearance)) continue;
+      vec3 dv = projectOutOfWall(s, clearance, x, v);
+      addLoad(k, x, impulseForce(dv, C.grainMass), vec3(0.0f));
+    }
   }
   pos[i] = vec4(clampToDomain(x), radius);
   vel[i] = vec4(v, vi.w);
