@@ -222,9 +222,21 @@ SlotId World::createFaucet(const swFaucetDef& def) {
     return id;
 }
 
+// A faucet pours in continuous time, independent of how a step is cut into substeps. Particle k of
+// a faucet leaves the nozzle when the accumulated count rate * t reaches k + 1 (kept in double, so
+// a second at 2000/s is 2000 particles whether it is one substep or three thousand). emit(dt) runs at
+// the end of a substep of length dt, and puts each particle emitted during it (emission time t_e in
+// (0, dt]) where it would be after flying the rest of the substep, tau = dt - t_e, from the nozzle
+// under gravity alone: x = x0 + v0 tau + g tau^2 / 2, v = v0 + g tau. Particle k takes lattice site
+// order[k % sites] (the nozzle disc's sites in a seeded shuffled order), so one site is reused every
+// `sites` particles, that is every sites / rate seconds, speed * sites / rate apart along the stream:
+// at most sites * speed / R particles per second keep that spacing at R or more. A faucet asked for
+// more pours at that bound and raises SW_FLAG_EMITTER_SATURATED.
 void World::emit(float dt) {
     const float R = constants_.R;
     const uint32_t cap = info_.maxParticles;
+    const Vec3 g = constants_.gravity;
+    const float maxSpeed = constants_.p.max_speed;
     faucets_.forEachLive([&](SlotId, Faucet& f) {
         if (!f.def.enabled || f.siteU.empty()) return;
         Vec3 dir = toVec(f.def.direction).normalized();
@@ -232,42 +244,52 @@ void World::emit(float dt) {
         const Vec3 u = dir.cross(helper).normalized();
         const Vec3 v = dir.cross(u);
         const Vec3 origin = toVec(f.def.position);
-        f.travel += f.def.speed * dt;
-        f.pending += f.def.rate * dt;
-        while (f.travel >= R) {
-            f.travel -= R;
-            const uint32_t sites = uint32_t(f.siteU.size());
-            uint32_t n = uint32_t(std::min<float>(std::floor(f.pending), float(sites)));
-            f.pending -= float(n);
-            if (f.pending >= 1.0f) {  // asked for more than one lattice layer holds
-                flags_ |= SW_FLAG_EMITTER_SATURATED;
-                f.pending = std::fmod(f.pending, 1.0f);
+        const uint32_t sites = uint32_t(f.siteU.size());
+        const double bound = double(sites) * double(f.def.speed) / double(R);
+        double rate = double(f.def.rate);
+        if (rate > bound * (1.0 + 1e-6)) {  // more than the lattice carries at this speed
+            flags_ |= SW_FLAG_EMITTER_SATURATED;
+            rate = bound;
+        }
+        if (!(rate > 0.0)) return;
+        const double before = f.pending;  // in [0, 1): the share of the next particle already owed
+        f.pending += rate * double(dt);
+        const double whole = std::floor(f.pending);
+        f.pending -= whole;
+        uint64_t n = uint64_t(whole);
+        const uint32_t room = cap - std::min(cap, backend_->count() + emitBatch_.size());
+        if (n > room) {
+            n = room;
+            flags_ |= SW_FLAG_PARTICLE_CAPACITY;
+        }
+        const Vec3 v0 = dir * f.def.speed;
+        for (uint64_t k = 0; k < n; ++k) {
+            // Emitted at t_e = (k + 1 - before) / rate into the substep; flown tau = dt - t_e.
+            const double te = std::min(double(dt), (double(k) + 1.0 - before) / rate);
+            const float tau = float(std::max(0.0, double(dt) - te));
+            const uint32_t site = f.order[f.cursor];
+            f.cursor = (f.cursor + 1) % sites;
+            const float ju = (f.rng.uniform() - 0.5f) * 0.1f * R;
+            const float jv = (f.rng.uniform() - 0.5f) * 0.1f * R;
+            Vec3 x = origin + u * (f.siteU[site] + ju) + v * (f.siteV[site] + jv) + v0 * tau + g * (0.5f * tau * tau);
+            for (int a = 0; a < 3; ++a)
+                x[a] = std::clamp(x[a], constants_.domainMin[a] + constants_.fluidRadius,
+                                  constants_.domainMax[a] - constants_.fluidRadius);
+            Vec3 vel = v0 + g * tau;
+            const float speed = vel.norm();
+            if (speed > maxSpeed) {  // as integrate would: the cap holds for every particle
+                vel *= maxSpeed / speed;
+                flags_ |= SW_FLAG_SPEED_CLAMPED;
             }
-            const uint32_t room = cap - std::min(cap, backend_->count() + emitBatch_.size());
-            if (n > room) {
-                n = room;
-                flags_ |= SW_FLAG_PARTICLE_CAPACITY;
+            for (int a = 0; a < 3; ++a) {
+                emitBatch_.positions.push_back(x[a]);
+                emitBatch_.velocities.push_back(vel[a]);
             }
-            for (uint32_t k = 0; k < n; ++k) {
-                const uint32_t site = f.order[f.cursor];
-                f.cursor = (f.cursor + 1) % sites;
-                const float ju = (f.rng.uniform() - 0.5f) * 0.1f * R;
-                const float jv = (f.rng.uniform() - 0.5f) * 0.1f * R;
-                Vec3 x = origin + dir * f.travel + u * (f.siteU[site] + ju) + v * (f.siteV[site] + jv);
-                for (int a = 0; a < 3; ++a)
-                    x[a] = std::clamp(x[a], constants_.domainMin[a] + constants_.fluidRadius,
-                                      constants_.domainMax[a] - constants_.fluidRadius);
-                const Vec3 vel = dir * f.def.speed;
-                for (int a = 0; a < 3; ++a) {
-                    emitBatch_.positions.push_back(x[a]);
-                    emitBatch_.velocities.push_back(vel[a]);
-                }
-                emitBatch_.wetness.push_back(constants_.p.w_fluid);
-                emitBatch_.phase.push_back(uint8_t(SW_PHASE_FLUID));
-                emitBatch_.ids.push_back(nextId_++);
-                waterEmitted_ += toWaterUnits(constants_.p.w_fluid) * kWaterUnit;
-                ++f.emitted;
-            }
+            emitBatch_.wetness.push_back(constants_.p.w_fluid);
+            emitBatch_.phase.push_back(uint8_t(SW_PHASE_FLUID));
+            emitBatch_.ids.push_back(nextId_++);
+            waterEmitted_ += toWaterUnits(constants_.p.w_fluid) * kWaterUnit;
+            ++f.emitted;
         }
     });
     appendParticles(emitBatch_);
@@ -363,7 +385,6 @@ void World::substep(float dt) {
         passMs_[pass] += std::chrono::duration<float, std::milli>(now - t).count();
         t = now;
     };
-    emit(dt);                 lap(SW_PASS_EMIT);
     backend_->buildGrid(c);   lap(SW_PASS_BUILD_GRID);
     backend_->density(c);     lap(SW_PASS_DENSITY);
     backend_->forces(c);      lap(SW_PASS_FORCES);
@@ -371,6 +392,8 @@ void World::substep(float dt) {
     backend_->spread(c);      lap(SW_PASS_SPREAD);
     backend_->integrate(c);   lap(SW_PASS_INTEGRATE);
     backend_->compact(c);     lap(SW_PASS_COMPACT);
+    // Emitters last: what they pour during this substep is placed where it is at its end.
+    emit(dt);                 lap(SW_PASS_EMIT);
 
     // Kinematic colliders move with their velocities.
     colliders_.forEachLive([&](SlotId, Collider& col) {

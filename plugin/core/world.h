@@ -44,8 +44,7 @@ struct Faucet {
     }
 
     swFaucetDef def{};
-    float travel = 0;    // distance the stream advanced since the last layer, m
-    float pending = 0;   // particles owed to the next layers
+    double pending = 0;  // in [0, 1): the share of the next particle owed (World::emit)
     uint64_t emitted = 0;
     uint32_t cursor = 0;  // next site in `order`
     std::vector<uint32_t> order;  // shuffled lattice sites over the nozzle disc

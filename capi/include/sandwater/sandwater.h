@@ -290,8 +290,11 @@ SW_API swResult swWorld_AddParticles(swWorldId world, const swParticlesDef* def,
 /* ---------------------------------------------------------------- emitters */
 
 /** A faucet: a disc of radius `radius` at `position`, facing `direction`, pouring water at `speed`.
- *  Particles are placed on a lattice over the disc, so the rate a faucet can reach is bounded by
- *  pi radius^2 * speed / R^3; beyond that it pours at that bound and sets SW_FLAG_EMITTER_SATURATED. */
+ *  Particles leave the nozzle one by one at `rate` in continuous time, each put where it has flown
+ *  by the end of the substep it was emitted in, so a second of pouring gives the same particles
+ *  however swWorld_Step cuts it into substeps. They take the sites of a lattice of spacing R over the
+ *  disc in turn, so the rate a faucet can reach is bounded by sites * speed / R (about
+ *  pi radius^2 * speed / R^3); beyond that it pours at that bound and sets SW_FLAG_EMITTER_SATURATED. */
 typedef struct swFaucetDef {
     uint32_t structSize;
     swVec3 position;     /**< m, inside the domain */
