@@ -5,6 +5,7 @@
 #define SW_MODEL_CONSTANTS_H
 
 #define SW_MAX_LISTED 64           // neighbour list slots per particle; more neighbours: scan the cells
+#define SW_MAX_PER_CELL 64u        // a neighbour search sees the first this many particles of a cell, in grid order; more: SW_FLAG_CROWDED_CELL
 #define SW_MAX_CONTACTS_PER_GRAIN 64u  // the most contact history slots swWorldDef.maxContactsPerGrain may ask for
 #define SW_NO_CONTACT 0xFFFFFFFFu  // static model contact slot key: end of the grain's list
 #define SW_WALL_KEY 0xFFFF0000u    // + wall index: the key of a contact with a wall

@@ -13,11 +13,10 @@ uint grainState(float w) { return w <= 0.0f ? SW_GRAIN_DRY : (w <= C.w_threshold
 // The share of its excess water an overwet grain passes on in one substep, k_p dt (eq. 14), at most all.
 double spreadRate() { return min(double(1), double(C.k_p) * double(C.dt)); }
 
-// The unit normal from grain j to grain i, d = x_i - x_j at distance r. Two grains at one point
-// have no direction between them: the one with the lower id (iFirst) is pushed up, the other down,
-// so that they part and the pair's forces stay equal and opposite.
-vec3 contactNormal(vec3 d, float r, bool iFirst) {
-  return r > 1e-9f * C.h ? d / r : (iFirst ? vec3(0.0f, 1.0f, 0.0f) : vec3(0.0f, -1.0f, 0.0f));
+// The unit normal from grain j to grain i (ids idI, idJ), d = x_i - x_j at distance r. Two grains
+// at one point have no direction between them: they part along coincidentDirection.
+vec3 contactNormal(vec3 d, float r, uint idI, uint idJ) {
+  return r > 1e-9f * C.h ? d / r : coincidentDirection(idI, idJ);
 }
 
 // Friction of eq. 12, -F v_t / |v_t|, regularised: below the speed vReg it is linear in v_t, and
@@ -30,9 +29,9 @@ vec3 friction(float magnitude, vec3 vt, float reducedMass) {
 }
 
 // Force on grain i from grain j (eqs. 5, 11, 12, 13). d = x_i - x_j, vrel = v_i - v_j, contact =
-// r_i + r_j. Written so that swapping i and j gives exactly the negated force.
-vec3 grainPairForce(vec3 d, float r, vec3 vrel, float wi, float wj, float contact, bool iFirst) {
-  vec3 n = contactNormal(d, r, iFirst);
+// r_i + r_j, ids idI, idJ. Written so that swapping i and j gives exactly the negated force.
+vec3 grainPairForce(vec3 d, float r, vec3 vrel, float wi, float wj, float contact, uint idI, uint idJ) {
+  vec3 n = contactNormal(d, r, idI, idJ);
   float wetFactor = 1.0f + (wi + wj);
   float vnm = dot(vrel, n);
   vec3 vn = vnm * n;

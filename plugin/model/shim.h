@@ -66,6 +66,7 @@ inline float min(float a, float b) { return std::min(a, b); }
 inline float max(float a, float b) { return std::max(a, b); }
 inline double min(double a, double b) { return std::min(a, b); }
 inline uint min(uint a, uint b) { return std::min(a, b); }
+inline uint max(uint a, uint b) { return std::max(a, b); }
 inline float clamp(float v, float lo, float hi) { return std::clamp(v, lo, hi); }
 
 // Out and in-out parameters: references in C++, GLSL's copy-in/copy-out qualifiers in the shaders.

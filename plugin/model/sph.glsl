@@ -39,6 +39,18 @@ void addFluidPairForce(SW_INOUT(vec3) f, vec3 d, float r, float rhoI, float pI, 
   f += (C.mu * m2 / rr * viscLaplacian(r)) * (vj - vi);
 }
 
+// The pressure force on fluid particle i (id idI) from fluid particle j (idJ) at the same point
+// (r = 0), which addFluidPairForce leaves out: the spiky gradient has no direction there. It takes
+// the gradient's limit as r -> 0, spikyGradCoef h^2, along the pair's coincidentDirection
+// (grid.glsl), so fluid particles added at one point push apart as the pressure says. The caller
+// adds it where r = 0 only, so every other pair's force keeps its form (and bits).
+vec3 coincidentPressureForce(float rhoI, float pI, float rhoJ, float pJ, uint idI, uint idJ) {
+  float m2 = C.fluidMass * C.fluidMass;
+  float rr = rhoI * rhoJ;
+  float pressureCoef = -m2 * (pI + pJ) / (2.0f * rr);
+  return (pressureCoef * (C.spikyGradCoef * C.h2)) * coincidentDirection(idI, idJ);
+}
+
 // Force on a fluid particle from a grain (eqs. 9 and 10); the grain receives the negative.
 // x_fg = x_fluid - x_grain at distance r; the fluid's velocity, pressure and volume m / rho.
 vec3 couplingOnFluid(vec3 x_fg, float r, vec3 v_f, vec3 v_g, float p_f, float V_f) {

@@ -101,6 +101,7 @@ std::vector<ProbeIn> randomCases(uint32_t count) {
                                     0.02f + 0.05f * pos(rng));
         k.linearVelocity = v4(1.0f, 0.05f * pos(rng));
         k.angularVelocity = v4(10.0f, 0.0f);
+        if (i % 32 == 31) c.v[0] = model::vec4(0.0f, 0.0f, 0.0f, c.v[0].w);  // two particles at one point
     }
     return cases;
 }
@@ -136,7 +137,7 @@ TEST_F(ModelAgreementTest, EveryFormulaGivesTheSameOnTheCpuAndInTheShader) {
     // can leave a small result carrying the rounding of large terms), and at most 1% of cases more
     // than 1e-5 apart relative to their own size, where a branch near a threshold may go the
     // other way. Integers: exactly.
-    constexpr int kFloats = 14 * 4;
+    constexpr int kFloats = 16 * 4;
     std::vector<float> scale(kFloats, 0.0f);
     for (const ProbeOut& o : cpu)
         for (int k = 0; k < kFloats; ++k) scale[k] = std::max(scale[k], std::fabs((&o.o[0].x)[k]));
@@ -170,6 +171,18 @@ TEST_F(ModelAgreementTest, EveryFormulaGivesTheSameOnTheCpuAndInTheShader) {
     EXPECT_GT(divided, int(n / 4)) << "takenShare's division was hardly exercised";
     EXPECT_LT(divided, int(3 * n / 4)) << "takenShare's whole branch was hardly exercised";
     EXPECT_GT(capped, int(n / 10)) << "the speed cap was hardly exercised";
+    // Two particles at one point part along a unit direction of their own, opposite for the other.
+    for (uint32_t i = 0; i < n; ++i) {
+        const model::vec3 a = model::coincidentDirection(cases[i].u.y, cases[i].u.z);
+        const model::vec3 b = model::coincidentDirection(cases[i].u.z, cases[i].u.y);
+        ASSERT_NEAR(model::length(a), 1.0f, 1e-6f) << "case " << i;
+        if (cases[i].u.y != cases[i].u.z) {
+            ASSERT_TRUE(a.x == -b.x && a.y == -b.y && a.z == -b.z) << "case " << i;
+        }
+        if (cases[i].v[0].x == 0.0f && cases[i].v[0].y == 0.0f && cases[i].v[0].z == 0.0f) {
+            ASSERT_GT(model::length(xyz(cpu[i].o[0])), 0.0f) << "case " << i << ": coincident grains feel no force";
+        }
+    }
     EXPECT_LT(capped, int(9 * n / 10)) << "the speed cap acted almost always";
     std::printf("[ model    ] %u cases, %d outputs more than 1e-5 apart (relative), %d divided shares, %d speed caps\n",
                 n, loose, divided, capped);

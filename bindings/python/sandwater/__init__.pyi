@@ -9,6 +9,7 @@ import numpy.typing as npt
 
 __all__ = [
     "FLAG_CONTACT_CAPACITY",
+    "FLAG_CROWDED_CELL",
     "FLAG_EMITTER_SATURATED",
     "FLAG_PARTICLE_CAPACITY",
     "FLAG_SPEED_CLAMPED",
@@ -38,6 +39,7 @@ FLAG_PARTICLE_CAPACITY: int
 FLAG_EMITTER_SATURATED: int
 FLAG_SPEED_CLAMPED: int
 FLAG_CONTACT_CAPACITY: int
+FLAG_CROWDED_CELL: int
 PASSES: Tuple[str, ...]
 
 _Vec3 = Union[Sequence[float], npt.NDArray[np.floating[Any]]]

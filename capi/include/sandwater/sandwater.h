@@ -411,6 +411,10 @@ typedef enum swFlags {
     SW_FLAG_EMITTER_SATURATED = 1u << 1,  /**< an emitter was asked for more than its nozzle can pour */
     SW_FLAG_SPEED_CLAMPED = 1u << 2,      /**< a particle hit max_speed and was slowed */
     SW_FLAG_CONTACT_CAPACITY = 1u << 3,   /**< a grain had more contacts than maxContactsPerGrain */
+    /** a grid cell (cell size about h) held more than 64 particles (SW_MAX_PER_CELL): a neighbour
+     *  search sees only the first 64 of a cell, in grid order, so the work per particle stays bounded
+     *  (particles added at one point, or squeezed far past rest density); the rest still see them */
+    SW_FLAG_CROWDED_CELL = 1u << 4,
     SW_FLAGS_FORCE_U32 = 0x7FFFFFFF
 } swFlags;
 

@@ -18,12 +18,14 @@ void CpuBackend::forces(const SimConstants& c) {
             if (phase_[i] == SW_PHASE_FLUID) {
                 const float rhoI = density_[i], pI = pressure_[i];
                 const float volI = c.u.fluidMass / rhoI;
+                const uint32_t idI = id_[i];
                 forNeighbours(i, c, [&](uint32_t j, const model::vec3& d, float r2) SW_VISIT {
                     const float r = std::sqrt(r2);
                     const model::vec3 vj = v3(vel_[j]);
-                    if (phase_[j] == SW_PHASE_FLUID)
+                    if (phase_[j] == SW_PHASE_FLUID) {
                         m.addFluidPairForce(f, d, r, rhoI, pI, vi, density_[j], pressure_[j], vj);
-                    else
+                        if (r <= 0.0f) f += m.coincidentPressureForce(rhoI, pI, density_[j], pressure_[j], idI, id_[j]);
+                    } else
                         f += m.couplingOnFluid(d, r, vi, vj, pI, volI);
                 });
                 store(acc_[i], m.fluidAcceleration(f));
@@ -37,7 +39,7 @@ void CpuBackend::forces(const SimConstants& c) {
                     if (phase_[j] == SW_PHASE_SAND) {
                         const float contact = ri + radius_[j];
                         if (r2 < contact * contact)
-                            f += m.grainPairForce(d, std::sqrt(r2), vi - vj, wi, wet_[j], contact, idI < id_[j]);
+                            f += m.grainPairForce(d, std::sqrt(r2), vi - vj, wi, wet_[j], contact, idI, id_[j]);
                     } else {
                         const float r = std::sqrt(r2);
                         f -= m.couplingOnFluid(-d, r, vj, vi, pressure_[j], c.u.fluidMass / density_[j]);

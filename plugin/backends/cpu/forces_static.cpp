@@ -56,7 +56,7 @@ void CpuBackend::grainForcesStatic(uint32_t i, const SimConstants& c) {
         const float reach = touch + c.u.d_rupture;
         if (!(r2 < reach * reach)) return;
         const float r = std::sqrt(r2);
-        const model::vec3 n = m.contactNormal(d, r, id_[i] < id_[j]);
+        const model::vec3 n = m.contactNormal(d, r, id_[i], id_[j]);
         const float strength = m.cohesionStrength(wi, wj);
         if (r < touch) {
             contact(id_[j], n, touch - r, vj, v3(omega_[j]), rj, wi + wj, 0.5f * (wi + wj), strength, 0.5f * inertia);

@@ -24,7 +24,9 @@ void CpuBackend::buildGrid(const SimConstants& c) {
     });
     // Counting sort, stable: count per cell, exclusive prefix sum, scatter in particle order.
     std::fill(cellStart_.begin(), cellStart_.end(), 0u);
-    for (uint32_t i = 0; i < n_; ++i) ++cellStart_[cell_[i] + 1];
+    bool crowded = false;
+    for (uint32_t i = 0; i < n_; ++i) crowded |= ++cellStart_[cell_[i] + 1] > SW_MAX_PER_CELL;
+    if (crowded) flags_.fetch_or(SW_FLAG_CROWDED_CELL, std::memory_order_relaxed);
     for (size_t k = 0; k < cells; ++k) cellStart_[k + 1] += cellStart_[k];
     std::copy(cellStart_.begin(), cellStart_.end() - 1, cellCursor_.begin());
     for (uint32_t i = 0; i < n_; ++i) perm_[cellCursor_[cell_[i]]++] = i;

@@ -1,6 +1,9 @@
 // Every particle within the cell size of particle i, in grid order (neighbours.glsl in the gl
 // backend): from its neighbour list, or by scanning the 27 cells when the list overflowed; the
-// same particles in the same order either way. Included by the passes that visit neighbours.
+// same particles in the same order either way. Of a cell holding more than SW_MAX_PER_CELL
+// particles only the first SW_MAX_PER_CELL (in grid order) are seen, so a visit costs at most
+// 27 SW_MAX_PER_CELL tests however crowded the cells (buildGrid raises SW_FLAG_CROWDED_CELL).
+// Included by the passes that visit neighbours.
 #pragma once
 
 #include "backends/cpu/cpu_backend.h"
@@ -53,11 +56,21 @@ void CpuBackend::scanCells(uint32_t i, const SimConstants& c, Fn&& fn) const {
     for (int z = std::max(cz - 1, 0); z <= std::min(cz + 1, int(nz) - 1); ++z)
         for (int y = std::max(cy - 1, 0); y <= std::min(cy + 1, int(ny) - 1); ++y) {
             const uint32_t row = nx * (uint32_t(y) + ny * uint32_t(z));
+            auto scan = [&](uint32_t b, uint32_t e) SW_VISIT {
+                for (uint32_t j = b; j < e; ++j) {
+                    if ((xi4 - Vec4Map(&pos_[j].x)).squaredNorm() >= h2 || j == i) continue;
+                    const model::vec3 d = xi - v3(pos_[j]);
+                    fn(j, d, dot(d, d));
+                }
+            };
             const uint32_t b = cellStart_[row + uint32_t(x0)], e = cellStart_[row + uint32_t(x1) + 1];
-            for (uint32_t j = b; j < e; ++j) {
-                if ((xi4 - Vec4Map(&pos_[j].x)).squaredNorm() >= h2 || j == i) continue;
-                const model::vec3 d = xi - v3(pos_[j]);
-                fn(j, d, dot(d, d));
+            if (e - b <= SW_MAX_PER_CELL) {  // no cell of the row is crowded: the row at once
+                scan(b, e);
+                continue;
+            }
+            for (int x = x0; x <= x1; ++x) {  // each cell up to its first SW_MAX_PER_CELL
+                const uint32_t cb = cellStart_[row + uint32_t(x)];
+                scan(cb, std::min(cellStart_[row + uint32_t(x) + 1], cb + SW_MAX_PER_CELL));
             }
         }
 }

@@ -385,6 +385,7 @@ void GlBackend::buildGrid(const SimConstants& c) {
     ssbo(SW_BIND_POS, state_[cur_].pos);
     ssbo(SW_BIND_NBR, nbr_);
     ssbo(SW_BIND_CELL_START, cellStart_);
+    ssbo(SW_BIND_FLAGS, flags_);
     use(lists_);
     dispatch(lists_, n_);
 }

@@ -7,8 +7,8 @@ ProbeOut probe(ProbeIn p) {
   float r = length(d);
   vec3 va = xyz(p.v[1]), vb = xyz(p.v[2]);
   float wi = p.v[0].w, wj = p.v[1].w, touch = p.v[2].w;
-  vec3 n = contactNormal(d, r, p.u.x != 0u);
-  o.o[0] = vec4(grainPairForce(d, r, va - vb, wi, wj, touch, p.u.x != 0u), poly6(r * r));
+  vec3 n = contactNormal(d, r, p.u.y, p.u.z);
+  o.o[0] = vec4(grainPairForce(d, r, va - vb, wi, wj, touch, p.u.y, p.u.z), poly6(r * r));
   o.o[1] = vec4(grainWallForce(p.v[3].x, n, va - vb, p.v[3].y, wi), spikyGradScale(r));
   o.o[2] = vec4(couplingOnFluid(d, r, va, vb, p.v[3].z, p.v[3].w), viscLaplacian(r));
   vec3 f = xyz(p.v[5]);
@@ -46,5 +46,7 @@ ProbeOut probe(ProbeIn p) {
                  offerTo(p.u.z, p.u.w, p.u.x, p.u.y % 2u));
   o.u[2] = uvec4(axisCell(x.x, C.domainMin.x, C.cellSize, C.gridDims.x),
                  cellIndex(p.u.x % 7u, p.u.y % 5u, p.u.z % 3u, 7u, 5u), grainState(wi), low32(total));
+  o.o[14] = vec4(coincidentDirection(p.u.y, p.u.z), 0.0f);
+  o.o[15] = vec4(coincidentPressureForce(p.v[4].x, p.v[4].y, p.v[4].z, p.v[4].w, p.u.y, p.u.z), 0.0f);
   return o;
 }

@@ -6,6 +6,6 @@ struct ProbeIn {
   Collider col;
 };
 struct ProbeOut {
-  vec4 o[14];
+  vec4 o[16];
   uvec4 u[3];
 };

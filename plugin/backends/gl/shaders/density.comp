@@ -1,6 +1,6 @@
 // Pass density: SPH density and pressure of each fluid particle (the cpu backend's density.cpp).
-#include "sph.glsl"
 #include "grid.glsl"
+#include "sph.glsl"
 #include "common.glsl"
 
 layout(std430, binding = SW_BIND_POS) readonly buffer Pos { vec4 pos[]; };

@@ -32,13 +32,14 @@ void visit(uint j, vec3 d, float r2) {
     if (phaseJ == SW_PHASE_FLUID) {
       vec2 dp = densityPressure[j];
       addFluidPairForce(gF, d, r, gRho, gP, gV, dp.x, dp.y, vj);
+      if (r <= 0.0f) gF += coincidentPressureForce(gRho, gP, dp.x, dp.y, gId, info[j].y);
     } else {
       gF += couplingOnFluid(d, r, gV, vj, gP, gVol);
     }
   } else if (phaseJ == SW_PHASE_SAND) {
     float contact = gR + pos[j].w;
     if (r2 < contact * contact)
-      gF += grainPairForce(d, sqrt(r2), gV - vj, gW, vel[j].w, contact, gId < info[j].y);
+      gF += grainPairForce(d, sqrt(r2), gV - vj, gW, vel[j].w, contact, gId, info[j].y);
   } else {
     float r = sqrt(r2);
     vec2 dp = densityPressure[j];

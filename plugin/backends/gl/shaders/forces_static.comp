@@ -74,7 +74,7 @@ void visit(uint j, vec3 d, float r2) {
   float reach = touch + C.d_rupture;
   if (!(r2 < reach * reach)) return;
   float r = sqrt(r2);
-  vec3 n = contactNormal(d, r, info[gI].y < infoJ.y);
+  vec3 n = contactNormal(d, r, info[gI].y, infoJ.y);
   float strength = cohesionStrength(gWet, wj);
   if (r < touch) {
     contact(infoJ.y, n, touch - r, vj.xyz, omega[j].xyz, rj, gWet + wj, 0.5f * (gWet + wj), strength, 0.5f * gInertia);

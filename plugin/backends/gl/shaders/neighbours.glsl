@@ -1,6 +1,7 @@
 // Every particle within the cell size of particle i, in grid order: from its neighbour list, or by
 // scanning the 27 cells when the list overflowed; the same particles in the same order either way
-// (forNeighbours / scanCells in the cpu backend's neighbours.h). Calls visit(j, d = x_i - x_j, |d|^2), which the
+// (forNeighbours / scanCells in the cpu backend's neighbours.h). Of a crowded cell only its first
+// SW_MAX_PER_CELL particles are seen, as on the cpu. Calls visit(j, d = x_i - x_j, |d|^2), which the
 // including shader defines. Needs positions at SW_BIND_POS, lists at SW_BIND_NBR and the cell
 // starts at SW_BIND_CELL_START.
 layout(std430, binding = SW_BIND_NBR) readonly buffer Neighbours { uint nbr[]; };
@@ -25,12 +26,14 @@ void forNeighbours(uint i, vec3 xi) {
   for (int z = max(int(c.z) - 1, 0); z <= min(int(c.z) + 1, int(C.gridDims.z) - 1); ++z)
     for (int y = max(int(c.y) - 1, 0); y <= min(int(c.y) + 1, int(C.gridDims.y) - 1); ++y) {
       uint row = C.gridDims.x * (uint(y) + C.gridDims.y * uint(z));
-      uint b = cellStart[row + uint(x0)], e = cellStart[row + uint(x1) + 1u];
-      for (uint j = b; j < e; ++j) {
-        vec3 d = xi - pos[j].xyz;
-        float r2 = dot(d, d);
-        if (r2 >= reach2 || j == i) continue;
-        visit(j, d, r2);
+      for (int x = x0; x <= x1; ++x) {
+        uint b = cellStart[row + uint(x)], e = min(cellStart[row + uint(x) + 1u], b + SW_MAX_PER_CELL);
+        for (uint j = b; j < e; ++j) {
+          vec3 d = xi - pos[j].xyz;
+          float r2 = dot(d, d);
+          if (r2 >= reach2 || j == i) continue;
+          visit(j, d, r2);
+        }
       }
     }
 }
