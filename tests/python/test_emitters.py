@@ -230,3 +230,58 @@ def test_water_is_conserved_while_a_faucet_pours_on_sand(backend):
         assert s["water_in_sand"] > 0 and s["wet"] + s["overwet"] > 0  # the sand soaked some up
         assert s["fluid"] < e.emitted  # absorbed fluid particles are gone
         assert s["water_emitted"] == pytest.approx(e.emitted * w.params["w_fluid"], rel=1e-6)
+
+
+# One second of the default faucet (2000 particles/s) in a tall box under weak gravity, so the whole
+# stream is still in the air at the end: x = x0 + v0 tau + g tau^2 / 2 for tau uniform in (0, 1] s
+# gives a mean height of 1.9 - 0.5 - 1/6 m.
+TALL = dict(domain_max=(1.0, 2.0, 1.0), gravity=(0.0, -1.0, 0.0), max_particles=4000)
+STREAM_MEAN_Y = 1.9 - 0.5 - 1.0 / 6.0
+
+
+# Automatic substeps are about 3000 in that second: on llvmpipe that is minutes, and the emission
+# is the core's, the same code for both backends, so gl runs the fixed cuts only.
+@pytest.mark.parametrize("substeps", [None, 1, 10, 100])
+def test_a_second_of_pouring_is_the_same_however_it_is_stepped(backend, substeps):
+    if backend == "gl" and substeps is None:
+        pytest.skip("about 3000 substeps: too slow on llvmpipe; the cpu run covers the core's emission")
+    with sw.World(backend=backend, **TALL) as w:
+        e = w.add_faucet((0.5, 1.9, 0.5), (0, -1, 0), speed=1.0, radius=0.03, rate=2000.0)
+        w.step(1.0, substeps=substeps)
+        s = w.stats()
+        assert abs(e.emitted - 2000) <= 20, e.emitted  # the rate within 1%, whatever the cut
+        assert s["fluid"] == w.particle_count == e.emitted
+        assert not s["flags"] & sw.FLAG_EMITTER_SATURATED  # 2000/s is below the nozzle's 2900/s
+        x = w.positions
+        # The stream looks the same: its mean height within a few cm of the ballistic one (the rest
+        # is symplectic Euler's own error at 0.1 s substeps), and as wide as the nozzle.
+        assert float(x[:, 1].mean()) == pytest.approx(STREAM_MEAN_Y, abs=0.03)
+        assert x[:, 1].max() < 1.9 + R
+        if substeps in (None, 100):  # at 0.1 s substeps the stream's pressure kicks some far out
+            assert x[:, 1].min() > 1.9 - 1.5 - 3 * R
+        assert np.hypot(x[:, 0] - 0.5, x[:, 2] - 0.5).max() < 0.03 + 2 * R
+
+
+def test_the_same_cut_gives_the_same_stream_bit_for_bit():
+    # cpu only: a statement about the core's seeded emission, not about a backend
+    def pour(seed):
+        with sw.World(backend="cpu", seed=seed, threads=1, **TALL) as w:
+            w.add_faucet((0.5, 1.9, 0.5), (0, -1, 0), speed=1.0, radius=0.03, rate=2000.0)
+            w.step(0.1, substeps=7)
+            order = np.argsort(w.ids)
+            return w.positions[order].copy()
+    a, b, c = pour(1), pour(1), pour(2)
+    assert np.array_equal(a, b)
+    assert a.shape == c.shape and not np.array_equal(a, c)  # the jitter follows the seed
+
+
+def test_the_nozzle_bound_is_sites_times_speed_over_r(world):
+    # radius R: 5 lattice sites, so at 1 m/s the nozzle pours at most 5 / R = 500 particles/s
+    e = faucet(world, radius=0.01, rate=400.0)
+    world.step(0.1, substeps=3)
+    assert e.emitted == pytest.approx(40, abs=1)
+    assert not world.stats()["flags"] & sw.FLAG_EMITTER_SATURATED
+    e.set_rate(1.0, 1e5)
+    world.step(0.1, substeps=3)
+    assert e.emitted - 40 == pytest.approx(50, abs=1)  # the bound, not the rate asked for
+    assert world.stats()["flags"] & sw.FLAG_EMITTER_SATURATED

@@ -43,8 +43,9 @@ private:
     // the 27 cells when the list overflowed (the same particles in the same order either way).
     template <class Fn>
     void forNeighbours(uint32_t i, const SimConstants& c, Fn&& fn) const;
+    // True where a cell held more than SW_MAX_PER_CELL (only its first ones were visited).
     template <class Fn>
-    void scanCells(uint32_t i, const SimConstants& c, Fn&& fn) const;
+    bool scanCells(uint32_t i, const SimConstants& c, Fn&& fn) const;
     template <class T>
     void permute(std::vector<T>& data, std::vector<T>& scratch);
     void permuteContacts();

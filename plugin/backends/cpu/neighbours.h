@@ -2,7 +2,9 @@
 // backend): from its neighbour list, or by scanning the 27 cells when the list overflowed; the
 // same particles in the same order either way. Of a cell holding more than SW_MAX_PER_CELL
 // particles only the first SW_MAX_PER_CELL (in grid order) are seen, so a visit costs at most
-// 27 SW_MAX_PER_CELL tests however crowded the cells (buildGrid raises SW_FLAG_CROWDED_CELL).
+// 27 SW_MAX_PER_CELL tests however crowded the cells (buildGrid raises SW_FLAG_CROWDED_CELL), and
+// a particle whose scan met such a cell keeps only the first SW_MAX_LISTED neighbours of its list
+// (neighbourLists), so the passes after the lists visit at most SW_MAX_LISTED each.
 // Included by the passes that visit neighbours.
 #pragma once
 
@@ -42,7 +44,8 @@ void CpuBackend::forNeighbours(uint32_t i, const SimConstants& c, Fn&& fn) const
 }
 
 template <class Fn>
-void CpuBackend::scanCells(uint32_t i, const SimConstants& c, Fn&& fn) const {
+bool CpuBackend::scanCells(uint32_t i, const SimConstants& c, Fn&& fn) const {
+    bool crowded = false;
     const uint32_t nx = c.u.gridDims.x, ny = c.u.gridDims.y, nz = c.u.gridDims.z;
     const uint32_t cell = cell_[i];
     const int cx = int(cell % nx), cy = int((cell / nx) % ny), cz = int(cell / (nx * ny));
@@ -69,10 +72,12 @@ void CpuBackend::scanCells(uint32_t i, const SimConstants& c, Fn&& fn) const {
                 continue;
             }
             for (int x = x0; x <= x1; ++x) {  // each cell up to its first SW_MAX_PER_CELL
-                const uint32_t cb = cellStart_[row + uint32_t(x)];
-                scan(cb, std::min(cellStart_[row + uint32_t(x) + 1], cb + SW_MAX_PER_CELL));
+                const uint32_t cb = cellStart_[row + uint32_t(x)], ce = cellStart_[row + uint32_t(x) + 1];
+                crowded |= ce - cb > SW_MAX_PER_CELL;
+                scan(cb, std::min(ce, cb + SW_MAX_PER_CELL));
             }
         }
+    return crowded;
 }
 
 }  // namespace sw

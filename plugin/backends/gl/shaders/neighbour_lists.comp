@@ -2,7 +2,8 @@
 // particle lists every other particle within the cell size in the 27 cells around it, in grid
 // order (rows of x-adjacent cells are contiguous in the sorted order), as the cpu backend's neighbour_lists.cpp does.
 // Of a cell holding more than SW_MAX_PER_CELL particles only the first SW_MAX_PER_CELL are seen,
-// and SW_FLAG_CROWDED_CELL is raised.
+// and SW_FLAG_CROWDED_CELL is raised; a particle whose scan met such a cell keeps the first
+// SW_MAX_LISTED of its neighbours (the cpu's neighbour_lists.cpp does the same).
 #include "grid.glsl"
 #include "common.glsl"
 
@@ -36,6 +37,7 @@ void main() {
         }
       }
     }
-  nbr[base] = count;
+  // Next to a crowded cell: the first SW_MAX_LISTED only, never the scan again.
+  nbr[base] = crowded ? min(count, uint(SW_MAX_LISTED)) : count;
   if (crowded) atomicOr(flags[0], SW_FLAG_CROWDED_CELL);
 }
