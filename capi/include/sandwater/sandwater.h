@@ -290,8 +290,11 @@ SW_API swResult swWorld_AddParticles(swWorldId world, const swParticlesDef* def,
 /* ---------------------------------------------------------------- emitters */
 
 /** A faucet: a disc of radius `radius` at `position`, facing `direction`, pouring water at `speed`.
- *  Particles are placed on a lattice over the disc, so the rate a faucet can reach is bounded by
- *  pi radius^2 * speed / R^3; beyond that it pours at that bound and sets SW_FLAG_EMITTER_SATURATED. */
+ *  Particles leave the nozzle one by one at `rate` in continuous time, each put where it has flown
+ *  by the end of the substep it was emitted in, so a second of pouring gives the same particles
+ *  however swWorld_Step cuts it into substeps. They take the sites of a lattice of spacing R over the
+ *  disc in turn, so the rate a faucet can reach is bounded by sites * speed / R (about
+ *  pi radius^2 * speed / R^3); beyond that it pours at that bound and sets SW_FLAG_EMITTER_SATURATED. */
 typedef struct swFaucetDef {
     uint32_t structSize;
     swVec3 position;     /**< m, inside the domain */
@@ -414,6 +417,10 @@ typedef enum swFlags {
     SW_FLAG_EMITTER_SATURATED = 1u << 1,  /**< an emitter was asked for more than its nozzle can pour */
     SW_FLAG_SPEED_CLAMPED = 1u << 2,      /**< a particle hit max_speed and was slowed */
     SW_FLAG_CONTACT_CAPACITY = 1u << 3,   /**< a grain had more contacts than maxContactsPerGrain */
+    /** a grid cell (cell size about h) held more than 64 particles (SW_MAX_PER_CELL): a neighbour
+     *  search sees only the first 64 of a cell, in grid order, so the work per particle stays bounded
+     *  (particles added at one point, or squeezed far past rest density); the rest still see them */
+    SW_FLAG_CROWDED_CELL = 1u << 4,
     SW_FLAGS_FORCE_U32 = 0x7FFFFFFF
 } swFlags;
 

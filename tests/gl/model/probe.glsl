@@ -7,8 +7,8 @@ ProbeOut probe(ProbeIn p) {
   float r = length(d);
   vec3 va = xyz(p.v[1]), vb = xyz(p.v[2]);
   float wi = p.v[0].w, wj = p.v[1].w, touch = p.v[2].w;
-  vec3 n = contactNormal(d, r, p.u.x != 0u);
-  o.o[0] = vec4(grainPairForce(d, r, va - vb, wi, wj, touch, p.u.x != 0u), poly6(r * r));
+  vec3 n = contactNormal(d, r, p.u.y, p.u.z);
+  o.o[0] = vec4(grainPairForce(d, r, va - vb, wi, wj, touch, p.u.y, p.u.z), poly6(r * r));
   o.o[1] = vec4(grainWallForce(p.v[3].x, n, va - vb, p.v[3].y, wi), spikyGradScale(r));
   o.o[2] = vec4(couplingOnFluid(d, r, va, vb, p.v[3].z, p.v[3].w), viscLaplacian(r));
   vec3 f = xyz(p.v[5]);
@@ -61,5 +61,7 @@ ProbeOut probe(ProbeIn p) {
   u64v a = loadUnits(p.v[4].y), b = loadUnits(-p.v[4].w), c = loadUnits(p.v[5].x), e = loadUnits(1.0e13f * p.v[0].x);
   o.u[3] = uvec4(low32(a), high32(a), low32(b), high32(b));
   o.u[4] = uvec4(low32(c), high32(c), low32(e), high32(e));
+  o.o[19] = vec4(coincidentDirection(p.u.y, p.u.z), 0.0f);
+  o.o[20] = vec4(coincidentPressureForce(p.v[4].x, p.v[4].y, p.v[4].z, p.v[4].w, p.u.y, p.u.z), 0.0f);
   return o;
 }

@@ -6,6 +6,6 @@ struct ProbeIn {
   Collider col;
 };
 struct ProbeOut {
-  vec4 o[19];
+  vec4 o[21];
   uvec4 u[5];
 };

@@ -1,8 +1,8 @@
 // Pass density: SPH density and pressure of each fluid particle, the walls' share included (the cpu
 // backend's density.cpp).
 #include "types.glsl"
-#include "sph.glsl"
 #include "grid.glsl"
+#include "sph.glsl"
 #include "walls.glsl"
 #include "common.glsl"
 
