@@ -1,5 +1,6 @@
 # The simulator library: core (world, passes' sequence, params), backends, and the C ABI layer.
 add_library(sandwater SHARED
+  core/packing.cpp
   core/params.cpp
   core/world.cpp
   core/thread_pool.cpp

@@ -147,6 +147,9 @@ swResult checkBox(World& w, const swBoxDef* def, const char* fn) {
     SW_CHECK(checkVec(def->hi, fn, "hi"));
     SW_CHECK(checkVec(def->velocity, fn, "velocity"));
     if (!finite(def->wetness)) return fail(SW_ERROR_NOT_FINITE, "%s: wetness is not finite", fn);
+    if (def->packing != SW_PACKING_RANDOM && def->packing != SW_PACKING_LATTICE)
+        return fail(SW_ERROR_INVALID_ARGUMENT, "%s: packing %d is not SW_PACKING_RANDOM or SW_PACKING_LATTICE", fn,
+                    int(def->packing));
     const float lo[3] = {def->lo.x, def->lo.y, def->lo.z}, hi[3] = {def->hi.x, def->hi.y, def->hi.z};
     for (int a = 0; a < 3; ++a)
         if (!(lo[a] < hi[a]))

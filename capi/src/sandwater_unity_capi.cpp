@@ -82,6 +82,9 @@ swResult addBox(swUnityWorldId world, const swBoxDef* def, Command::Kind kind, c
         SWU_CHECK(lookup(world, h, fn));
         SWU_REQUIRE(def, fn);
         SWU_STRUCT_SIZE(def, swBoxDef, fn);
+        if (def->packing != SW_PACKING_RANDOM && def->packing != SW_PACKING_LATTICE)
+            return fail(SW_ERROR_INVALID_ARGUMENT, "%s: packing %d is not SW_PACKING_RANDOM or SW_PACKING_LATTICE", fn,
+                        int(def->packing));
         Command c;
         c.kind = kind;
         c.box = *def;

@@ -60,7 +60,8 @@ constexpr Field kWorldInfo[] = {
     SW_FIELD(swWorldInfo, threadCount), SW_FIELD(swWorldInfo, gridCells), SW_FIELD(swWorldInfo, bytesAllocated),
     SW_FIELD(swWorldInfo, bytesPerParticle), SW_FIELD(swWorldInfo, backendName), SW_FIELD(swWorldInfo, renderer)};
 constexpr Field kBoxDef[] = {SW_FIELD(swBoxDef, structSize), SW_FIELD(swBoxDef, lo), SW_FIELD(swBoxDef, hi),
-                             SW_FIELD(swBoxDef, velocity), SW_FIELD(swBoxDef, wetness)};
+                             SW_FIELD(swBoxDef, velocity), SW_FIELD(swBoxDef, wetness),
+                             SW_FIELD(swBoxDef, packing)};
 constexpr Field kParticlesDef[] = {SW_FIELD(swParticlesDef, structSize), SW_FIELD(swParticlesDef, phase),
                                    SW_FIELD(swParticlesDef, count), SW_FIELD(swParticlesDef, positions),
                                    SW_FIELD(swParticlesDef, velocities), SW_FIELD(swParticlesDef, wetness)};

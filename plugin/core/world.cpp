@@ -1,5 +1,7 @@
 #include "core/world.h"
 
+#include "core/packing.h"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -170,12 +172,22 @@ uint32_t World::addBox(swPhase phase, const swBoxDef& def) {
     const float water = phase == SW_PHASE_SAND ? def.wetness : constants_.p.w_fluid;
     NewParticles batch;
     batch.positions.reserve(3 * size_t(n));
+    const bool random = phase == SW_PHASE_SAND && def.packing == SW_PACKING_RANDOM;
+    if (random) {
+        // Each box its own stream of the world's seed, in the order the boxes were added.
+        Pcg32 rng;
+        rng.seed(seed_, 0x6a09e667f3bcc909ULL + sandBoxes_++);
+        const float from[3] = {lo.x(), lo.y(), lo.z()};
+        randomPacking(from, dims, constants_.R, rng, batch.positions);
+    }
     for (uint32_t k = 0; k < dims[2]; ++k)
         for (uint32_t j = 0; j < dims[1]; ++j)
             for (uint32_t i = 0; i < dims[0]; ++i) {
-                batch.positions.push_back(lo.x() + (float(i) + 0.5f) * spacing);
-                batch.positions.push_back(lo.y() + (float(j) + 0.5f) * spacing);
-                batch.positions.push_back(lo.z() + (float(k) + 0.5f) * spacing);
+                if (!random) {
+                    batch.positions.push_back(lo.x() + (float(i) + 0.5f) * spacing);
+                    batch.positions.push_back(lo.y() + (float(j) + 0.5f) * spacing);
+                    batch.positions.push_back(lo.z() + (float(k) + 0.5f) * spacing);
+                }
                 batch.velocities.push_back(def.velocity.x);
                 batch.velocities.push_back(def.velocity.y);
                 batch.velocities.push_back(def.velocity.z);

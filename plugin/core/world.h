@@ -142,6 +142,7 @@ private:
     std::vector<model::Collider> modelColliders_;  // the live colliders in the model's layout, in slot order
     uint64_t seed_ = 0;
     uint32_t nextId_ = 0;
+    uint32_t sandBoxes_ = 0;  // random packings made so far: each box's stream of the world's seed
     uint32_t flags_ = 0;
     uint32_t mappedMask_ = 0;  // bit per swBufferType mapped now
     Reduction reduction_{};

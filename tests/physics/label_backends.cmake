@@ -17,7 +17,9 @@ set(sw_long_on_gl
   # Eight and four scenes each (about a minute each on llvmpipe); the single box sweeps at 5 and
   # 20 m/s and the resting-weight test keep gl in `make test`.
   "Colliders.SandAndWaterThrownAt20MetresPerSecondStayOutOfStaticColliders"
-  "Colliders.EveryShapeSweptAt20MetresPerSecondLeavesNoSandOrWaterInside")
+  "Colliders.EveryShapeSweptAt20MetresPerSecondLeavesNoSandOrWaterInside"
+  # 1250 grains for 3 s (about three minutes on llvmpipe); its cpu runs stay in `make test`.
+  "Blocks.DryBlocksSlumpAndDampOnesStandAtTheDefaults")
 foreach(sw_test IN LISTS sandwater_physics_TESTS)
   foreach(sw_backend cpu gl)
     if(sw_test MATCHES "/${sw_backend}(_[A-Za-z_]+)?( |$)")

@@ -257,12 +257,19 @@ inline swWorldInfo info(swWorldId world) {
     return i;
 }
 
-inline swBoxDef boxDef(swVec3 lo, swVec3 hi, float wetness = 0.0f, swVec3 velocity = swVec3{0, 0, 0}) {
+// A box on the lattice option (SW_PACKING_LATTICE), not the default random packing: the suites
+// that use this helper were written against the lattice's known positions (a grain's layer, its
+// six touching neighbours, a bed's flat top). What users get by default, the random packing and how
+// it behaves, is tested in packing_test.cpp, which sets `packing` itself. Moving the older suites
+// to the default packing is issue 11's part 7.
+inline swBoxDef boxDef(swVec3 lo, swVec3 hi, float wetness = 0.0f, swVec3 velocity = swVec3{0, 0, 0},
+                       swPacking packing = SW_PACKING_LATTICE) {
     swBoxDef b = swDefaultBoxDef();
     b.lo = lo;
     b.hi = hi;
     b.wetness = wetness;
     b.velocity = velocity;
+    b.packing = packing;
     return b;
 }
 

@@ -13,7 +13,7 @@ BOX = ((0.1, 0.1, 0.1), (0.2, 0.2, 0.2))
 
 
 def test_sand_box_fills_the_documented_lattice(world):
-    n = world.add_sand_box(*BOX)
+    n = world.add_sand_box(*BOX, packing="lattice")
     assert n == lattice_count(*BOX, 2 * R) == 125
     assert world.particle_count == 125
     x = world.positions
@@ -24,6 +24,32 @@ def test_sand_box_fills_the_documented_lattice(world):
     assert (world.phase == sw.SAND).all()
     assert (world.wetness == 0).all()
     assert world.radius == pytest.approx(R)
+
+
+def test_sand_box_is_a_seeded_random_packing_by_default(backend):
+    box = ((0.1, 0.1, 0.1), (0.22, 0.22, 0.22))  # 6 grains across (a box 5 or fewer across has no
+    # room for disorder at the lattice's count, and keeps the lattice: see swPacking)
+
+    def packed(seed):
+        w = sw.World(backend=backend, seed=seed, max_particles=1000)
+        n = w.add_sand_box(*box)
+        return n, by_id(w, w.positions)
+
+    n, x = packed(1)
+    assert n == lattice_count(*box, 2 * R) == 216  # the lattice's count
+    assert (x >= 0.1 + R - 1e-6).all() and (x <= 0.1 + 11 * R + 1e-6).all()  # inside, R from the faces
+    d = np.sqrt(((x[:, None, :] - x[None, :, :]) ** 2).sum(-1))
+    np.fill_diagonal(d, 1.0)
+    assert d.min() >= 2 * R * (1 - 2e-3)  # no overlaps
+    assert len(np.unique(np.round(x[:, 0], 4))) > 100  # no rows: the lattice has 6 distinct x
+    assert np.array_equal(packed(1)[1], x)  # the world's seed decides it, bit for bit
+    assert not np.array_equal(packed(2)[1], x)
+
+
+def test_sand_box_refuses_an_unknown_packing(world):
+    with pytest.raises(ValueError, match="packing"):
+        world.add_sand_box(*BOX, packing="hexagonal")
+    assert world.particle_count == 0
 
 
 def test_water_box_fills_a_lattice_at_spacing_r(world):

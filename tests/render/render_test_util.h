@@ -191,11 +191,14 @@ struct World {
   World& operator=(const World&) = delete;
   bool ok() const { return id.index1 != 0; }
 
+  // Sand on the lattice option, not the default random packing: these tests are about drawing, and
+  // their checks and references want a bed with a flat top layer (grains within R of the highest).
   uint32_t sand(swVec3 lo, swVec3 hi, float wetness = 0.0f) {
     swBoxDef box = swDefaultBoxDef();
     box.lo = lo;
     box.hi = hi;
     box.wetness = wetness;
+    box.packing = SW_PACKING_LATTICE;
     uint32_t added = 0;
     EXPECT_EQ(swWorld_AddSandBox(id, &box, &added), SW_OK) << swGetLastError();
     return added;

@@ -194,10 +194,16 @@ class World:
     @property
     def particle_count(self) -> int: ...
     def add_sand_box(
-        self, lo: _Vec3, hi: _Vec3, wetness: float = 0.0, velocity: _Vec3 = (0.0, 0.0, 0.0)
+        self,
+        lo: _Vec3,
+        hi: _Vec3,
+        wetness: float = 0.0,
+        velocity: _Vec3 = (0.0, 0.0, 0.0),
+        packing: str = "random",
     ) -> int:
-        """Grains on a lattice of spacing 2R filling [lo, hi]; returns how many. Refused whole if
-        they do not fit."""
+        """Grains filling [lo, hi], as many as a lattice of spacing 2R holds; returns how many.
+        packing "random" (default): a seeded random packing, no rows or columns; "lattice": the
+        simple cubic lattice itself. Refused whole if they do not fit."""
     def add_water_box(self, lo: _Vec3, hi: _Vec3, velocity: _Vec3 = (0.0, 0.0, 0.0)) -> int:
         """Fluid particles on a lattice of spacing R filling [lo, hi]; returns how many."""
     def add_particles(

@@ -347,12 +347,15 @@ void set_params(World& world, const py::kwargs& values) {
 }
 
 uint32_t add_box(World& world, swPhase phase, py::handle lo, py::handle hi, py::handle velocity,
-                 py::handle wetness) {
+                 py::handle wetness, const std::string& packing = "random") {
     swBoxDef def = swDefaultBoxDef();
     def.lo = to_vec3(lo, "lo");
     def.hi = to_vec3(hi, "hi");
     def.velocity = to_vec3(velocity, "velocity");
     def.wetness = to_float(wetness, "wetness");
+    if (packing == "random") def.packing = SW_PACKING_RANDOM;
+    else if (packing == "lattice") def.packing = SW_PACKING_LATTICE;
+    else throw py::value_error("add_sand_box(): packing must be \"random\" or \"lattice\", not \"" + packing + "\"");
     WorldLock lock(world);
     uint32_t added = 0;
     check(phase == SW_PHASE_SAND ? swWorld_AddSandBox(world.id, &def, &added)
@@ -795,10 +798,9 @@ PYBIND11_MODULE(_core, m) {
         .def_property_readonly("particle_count", &particle_count)
         .def(
             "add_sand_box",
-            [](World& w, py::handle lo, py::handle hi, py::handle wetness, py::handle velocity) {
-                return add_box(w, SW_PHASE_SAND, lo, hi, velocity, wetness);
-            },
-            "lo"_a, "hi"_a, "wetness"_a = 0.0, "velocity"_a = py::make_tuple(0.0, 0.0, 0.0))
+            [](World& w, py::handle lo, py::handle hi, py::handle wetness, py::handle velocity,
+               const std::string& packing) { return add_box(w, SW_PHASE_SAND, lo, hi, velocity, wetness, packing); },
+            "lo"_a, "hi"_a, "wetness"_a = 0.0, "velocity"_a = py::make_tuple(0.0, 0.0, 0.0), "packing"_a = "random")
         .def(
             "add_water_box",
             [](World& w, py::handle lo, py::handle hi, py::handle velocity) {

@@ -55,10 +55,11 @@ namespace SandWater
         uint reportedFailures;
 
         // Queued commands: their form is checked now, the rest on the render thread (see Status).
-        public void AddSandBox(Vec3 lo, Vec3 hi, float wetness = 0f, Vec3 velocity = default(Vec3))
+        public void AddSandBox(Vec3 lo, Vec3 hi, float wetness = 0f, Vec3 velocity = default(Vec3),
+                               Packing packing = Packing.Random)
         {
             BoxDef box = BoxDef.Default();
-            box.lo = lo; box.hi = hi; box.velocity = velocity; box.wetness = wetness;
+            box.lo = lo; box.hi = hi; box.velocity = velocity; box.wetness = wetness; box.packing = packing;
             SandWaterException.Check(NativeUnity.swUnity_AddSandBox(id, ref box));
         }
 

@@ -39,6 +39,7 @@ namespace SandWater
     public enum Backend : int { Auto = 0, Cpu = 1, Gl = 2 }
     public enum Model : int { Default = 0, Paper = 1, Static = 2 }
     public enum Phase : int { Fluid = 1, Sand = 2 }
+    public enum Packing : int { Random = 0, Lattice = 1 }
     public enum GLContextMode : int { Own = 0, Current = 1 }
     public enum Shape : int { Plane = 1, Box = 2, Sphere = 3, Capsule = 4 }
 
@@ -155,6 +156,7 @@ namespace SandWater
         public uint structSize;
         public Vec3 lo, hi, velocity;
         public float wetness;
+        public Packing packing;
         public static BoxDef Default() { return Native.swDefaultBoxDef(); }
     }
 

@@ -115,14 +115,17 @@ namespace SandWater
             SetParams(p);
         }
 
-        /// <summary>Grains on a lattice filling [lo, hi]; returns how many were added.</summary>
-        public int AddSandBox(Vec3 lo, Vec3 hi, float wetness = 0f, Vec3 velocity = default(Vec3))
+        /// <summary>Grains filling [lo, hi], in a seeded random packing (or the lattice, by
+        /// <paramref name="packing"/>); returns how many were added.</summary>
+        public int AddSandBox(Vec3 lo, Vec3 hi, float wetness = 0f, Vec3 velocity = default(Vec3),
+                              Packing packing = Packing.Random)
         {
             BoxDef box = BoxDef.Default();
             box.lo = lo;
             box.hi = hi;
             box.velocity = velocity;
             box.wetness = wetness;
+            box.packing = packing;
             uint added;
             SandWaterException.Check(Native.swWorld_AddSandBox(id, ref box, out added));
             return (int)added;

@@ -257,13 +257,30 @@ SW_API swResult swWorld_SetParams(swWorldId world, const swModelParams* params);
 
 /* ---------------------------------------------------------------- adding particles */
 
-/** A box filled on a lattice: grains at spacing 2R (sand), fluid at spacing R (water). Lattice sites
- *  start half a spacing inside lo; a site is used if the particle's centre lies inside [lo, hi]. */
+/** How a sand box is filled. */
+typedef enum swPacking {
+    /** The default: a seeded random packing (the world's seed and the box's order), as many grains as
+     *  the lattice holds, none overlapping, no rows or columns: a dry block slumps to its angle of
+     *  repose as sand does. A box 5 or fewer grains across on some axis has little room for
+     *  disorder at that count: there the displacement shrinks until the grains settle, down to the
+     *  lattice itself. */
+    SW_PACKING_RANDOM = 0,
+    /** The simple cubic lattice of spacing 2R: columns of grains exactly on top of each other, which
+     *  nothing in the model disturbs (a dry block of it stands like a brick). For tests that need
+     *  known positions. */
+    SW_PACKING_LATTICE = 1
+} swPacking;
+
+/** A box filled with particles: grains at spacing 2R (sand), fluid at spacing R (water). The count
+ *  is the lattice's: sites start half a spacing inside lo, and a site is used if the particle's
+ *  centre lies inside [lo, hi]. Water always sits on that lattice; sand by `packing`, in the
+ *  lattice's extent (each centre at least R inside it). */
 typedef struct swBoxDef {
     uint32_t structSize;
     swVec3 lo, hi;       /**< m; lo < hi on every axis, inside the domain */
     swVec3 velocity;     /**< initial velocity, m/s */
     float wetness;       /**< sand only: initial wetness in [0, w_max]; ignored for water */
+    swPacking packing;   /**< sand only: SW_PACKING_RANDOM (default) or SW_PACKING_LATTICE; ignored for water */
 } swBoxDef;
 
 SW_API swBoxDef swDefaultBoxDef(void);
