@@ -137,7 +137,7 @@ TEST_F(ModelAgreementTest, EveryFormulaGivesTheSameOnTheCpuAndInTheShader) {
     // can leave a small result carrying the rounding of large terms), and at most 1% of cases more
     // than 1e-5 apart relative to their own size, where a branch near a threshold may go the
     // other way. Integers: exactly.
-    constexpr int kFloats = int(sizeof(ProbeOut::o) / sizeof(float));
+    constexpr int kFloats = int(sizeof(ProbeOut::o) / sizeof(model::vec4)) * 4;
     std::vector<float> scale(kFloats, 0.0f);
     for (const ProbeOut& o : cpu)
         for (int k = 0; k < kFloats; ++k) scale[k] = std::max(scale[k], std::fabs((&o.o[0].x)[k]));
