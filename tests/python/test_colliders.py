@@ -90,8 +90,8 @@ def test_sand_comes_to_rest_on_a_plane(backend):
     with sw.World(backend=backend, max_particles=1000, threads=1) as w:
         w.add_collider("plane", position=(0, 0.3, 0), normal=(0, 1, 0))
         n = w.add_sand_box((0.4, 0.4, 0.4), (0.5, 0.44, 0.5))
-        w.step(1.25)  # falls 0.1 m, bounces, settles (the random packing's grains roll into place: at
-        # 1 s one still moved at 0.024 m/s, at 1.25 s every one is below 1e-4 m/s)
+        w.step(1.0)  # falls 0.1 m, bounces, settles; the random packing's grains roll into place: at
+        w.step(0.25)  # 1 s one still moved at 0.024 m/s, at 1.25 s every one is below 1e-4 m/s
         y = w.positions[:, 1]
         assert len(y) == n
         assert y.min() > 0.3 + 0.5 * R  # held by the plane, far above the floor at 0
