@@ -227,7 +227,8 @@ TEST_P(Colliders, SandAndWaterThrownAt20MetresPerSecondStayOutOfStaticColliders)
 
 // 300 grains resting on a static box, the only floor under them (the domain floor is 30 cm
 // below): the box reports their weight, pointing down, and the torque of that weight about its
-// centre. The block stands off the centre along x so the torque is not zero.
+// centre. The block stands off the centre along x so the torque is not zero. The block is dry sand
+// in the default packing, so it slumps a little: the box reaches 7 cm past its edges.
 TEST_P(Colliders, SandRestingOnABoxReportsItsWeightAndTorque) {
     World w(defaultWorld(backend()));
     ASSERT_TRUE(w.valid()) << swGetLastError();
@@ -235,7 +236,7 @@ TEST_P(Colliders, SandRestingOnABoxReportsItsWeightAndTorque) {
     c.shape = SW_SHAPE_BOX;
     c.rotation = identity();
     c.position = vec3(0.5f, 0.3f, 0.5f);
-    c.halfExtents = vec3(0.15f, 0.02f, 0.15f);
+    c.halfExtents = vec3(0.2f, 0.02f, 0.2f);
     swColliderId id{};
     SW_ASSERT_OK(swWorld_CreateCollider(w.id(), &c, &id));
     swVec3 f{1, 1, 1}, t{1, 1, 1};

@@ -54,11 +54,16 @@ struct CollisionResult {
     bool separated = false;  // contact ended and the grains fly apart
 };
 
-// Parameters of every collision: the library's defaults (k_s = 5000 N/m, k_d set for a dry
-// restitution of 0.6, k_bridge = 4 k_d, w_f = 0.6, w_threshold = 0.5; friction is left on, head-on
-// it does nothing: v_t = 0) and the radius shrink off so that d = 2R whatever the wetness.
+// Parameters of the closed-form collisions: the library's defaults (k_s = 5000 N/m, k_d set for a
+// dry restitution of 0.6, k_bridge = 4 k_d, w_f = 0.6, w_threshold = 0.5; friction is left on,
+// head-on it does nothing: v_t = 0) and the radius shrink off so that d = 2R whatever the wetness.
+// The model is the paper's, not the default: these tests check its eqs. 11 and 13, the wetness
+// damping and the liquid bridge, which only it has (the default static model replaces the bridge by
+// capillary cohesion, tested in static_model_test.cpp). Their default-settings twin is
+// DryGrainsReboundWithTheAnalyticRestitutionAtTheDefaults below.
 swWorldDef collisionDef(swBackend backend, float kBridge) {
     swWorldDef def = worldDef(backend);
+    def.model = SW_MODEL_PAPER;
     def.gravity = vec3(0, 0, 0);
     def.threadCount = 1;
     def.params.k_bridge = kBridge;
@@ -67,10 +72,12 @@ swWorldDef collisionDef(swBackend backend, float kBridge) {
 }
 
 // Grain i at the left moving +x, grain j at the right moving -x, each at speed v, starting 0.05 R
-// apart. Fixed substeps of 5 us: the contact lasts pi / omega ~ 3.3 ms, ~650 substeps, where
-// symplectic Euler's restitution differs from the closed form by < 0.05% (a reference integration
-// of these equations at 10 us: 0.07 - 0.4%).
-CollisionResult collide(const swWorldDef& def, float wi, float wj, float v = 0.1f) {
+// apart. Fixed substeps of 5 us (substep > 0) where the test compares with the closed form to 2%:
+// the contact lasts pi / omega ~ 3.3 ms, ~650 substeps, where symplectic Euler's restitution differs
+// from the closed form by < 0.05% (a reference integration of these equations at 10 us: 0.07 -
+// 0.4%). substep = 0: what a user gets, frames of 1/240 s with the automatic substeps (about ten
+// a contact), for the twin at the defaults.
+CollisionResult collide(const swWorldDef& def, float wi, float wj, float v = 0.1f, float substep = 5e-6f) {
     CollisionResult out;
     World world(def);
     EXPECT_TRUE(world.valid()) << swGetLastError();
@@ -94,10 +101,13 @@ CollisionResult collide(const swWorldDef& def, float wi, float wj, float v = 0.1
     const uint32_t left = ps[0].x[0] < ps[1].x[0] ? ps[0].id : ps[1].id;
     const uint32_t right = ps[0].x[0] < ps[1].x[0] ? ps[1].id : ps[0].id;
 
-    const float substep = 5e-6f;
-    // Approach 0.05 R at 0.2 m/s (2.5 ms), contact ~3.5 ms, then fly apart: 12 ms in all.
-    for (int s = 0; s < 2400; ++s) {
-        if (swWorld_Step(world.id(), substep, 1) != SW_OK) {
+    // Approach 0.05 R at 0.2 m/s (2.5 ms), contact ~3.5 ms, then fly apart: 12 ms in all (12.5 ms
+    // in three frames at the automatic substeps; the overlap is then sampled once a frame only).
+    const bool automatic = substep == 0.0f;
+    const int steps = automatic ? 3 : 2400;
+    for (int s = 0; s < steps; ++s) {
+        const swResult r = automatic ? swWorld_Step(world.id(), 1.0f / 240.0f, 0) : swWorld_Step(world.id(), substep, 1);
+        if (r != SW_OK) {
             ADD_FAILURE() << swGetLastError();
             return out;
         }
@@ -149,6 +159,25 @@ TEST_P(DemCollision, DryGrainsReboundWithTheAnalyticRestitution) {
     // resolve it to 6e-8 m, 4e-4 of it).
     const double overlap = predictContact(m, def.params.k_s, def.params.k_d, def.params.k_d, 0.2).maxOverlap;
     EXPECT_NEAR(r.maxOverlap / overlap, 1.0, 0.02);
+}
+
+// The twin at what a user gets: the default model, every default parameter (the radius shrink
+// included: the grains are dry) and the automatic substeps. The default static model has the same
+// normal law, so the same closed form holds, to the accuracy of about ten substeps a contact:
+// symplectic Euler at that step (measured: 0.596 against the closed form's 0.600, on both
+// backends); 5% still fails a damper off by 10% (restitution 0.60 -> 0.57 or 0.63).
+TEST_P(DemCollision, DryGrainsReboundWithTheAnalyticRestitutionAtTheDefaults) {
+    swWorldDef def = worldDef(backend());
+    def.gravity = vec3(0, 0, 0);  // a head-on pair in free space: the scene, not a setting
+    const double m = grainMass(def);
+    ASSERT_GT(m, 0.0);
+    const double expected = textbookRestitution(m, def.params.k_s, def.params.k_d);
+    const CollisionResult r = collide(def, 0.0f, 0.0f, 0.1f, 0.0f);
+    World probe(def);
+    std::printf("dry at the defaults (%s, %s model): restitution %.4f, analytic %.4f\n", backendName(backend()),
+                modelName(info(probe.id()).model), r.restitution, expected);
+    ASSERT_TRUE(r.separated);
+    EXPECT_NEAR(r.restitution / expected, 1.0, 0.05);
 }
 
 // Wet grains: the damper is k_d (1 + w_i + w_j) (eq. 11), so the same formula with c scaled gives

@@ -28,12 +28,13 @@ constexpr float kR = 0.01f;
 
 inline swVec3 vec3(float x, float y, float z) { return swVec3{x, y, z}; }
 
-// A world def on `backend` with the library's defaults; tests override what they need.
-// threadCount applies to the cpu backend only; the gl backend ignores it.
+// A world def on `backend` with what a user gets: swDefaultWorldDef (the default model, automatic
+// substeps when stepped with substeps = 0) and the default parameters for R = kR. Tests override
+// what they need, and each override says why (SPEC: a test that needs a special setting has a
+// default-settings twin). threadCount applies to the cpu backend only; the gl backend ignores it.
 inline swWorldDef worldDef(swBackend backend) {
     swWorldDef def = swDefaultWorldDef();
     def.backend = backend;
-    def.model = SW_MODEL_PAPER;
     def.particleRadius = kR;
     def.params = swDefaultModelParams(kR);
     def.threadCount = 2;
@@ -257,13 +258,10 @@ inline swWorldInfo info(swWorldId world) {
     return i;
 }
 
-// A box on the lattice option (SW_PACKING_LATTICE), not the default random packing: the suites
-// that use this helper were written against the lattice's known positions (a grain's layer, its
-// six touching neighbours, a bed's flat top). What users get by default, the random packing and how
-// it behaves, is tested in packing_test.cpp, which sets `packing` itself. Moving the older suites
-// to the default packing is issue 11's part 7.
+// A box as swDefaultBoxDef makes it: the default random packing for sand (and water) unless a test
+// asks for SW_PACKING_LATTICE, saying why (a closed form that needs each grain's neighbours known).
 inline swBoxDef boxDef(swVec3 lo, swVec3 hi, float wetness = 0.0f, swVec3 velocity = swVec3{0, 0, 0},
-                       swPacking packing = SW_PACKING_LATTICE) {
+                       swPacking packing = SW_PACKING_RANDOM) {
     swBoxDef b = swDefaultBoxDef();
     b.lo = lo;
     b.hi = hi;

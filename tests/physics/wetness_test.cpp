@@ -208,6 +208,7 @@ TEST_P(SaturatedSand, AbsorbsNothing) {
 // - k_p = 20/s: the second layer reaches w_threshold after 14 ms, turns overwet and wets the third
 //   one: more water moved (>= 36 * 0.2 = 7.2), more wet grains (72 instead of 36), wet grains deeper.
 // The sand first settles for 0.1 s with k_p = 0, so that every contact exists when spreading starts.
+// Its default-settings twin is OverwetSandWetsTheBedBelowAtTheDefaults.
 struct SpreadOutcome {
     double moved = 0;         // water in the grains that started dry
     uint32_t wetGrains = 0;   // of those, grains with w > 0
@@ -226,8 +227,11 @@ SpreadOutcome spreadFor(swBackend backend, float kP, float T) {
     World world(def);
     EXPECT_TRUE(world.valid()) << swGetLastError();
     if (!world.valid()) return o;
-    const swBoxDef dryBox = boxDef(vec3(0, 0, 0), vec3(12 * kR, 8 * kR, 12 * kR), 0.0f);
-    const swBoxDef wetBox = boxDef(vec3(0, 8 * kR, 0), vec3(12 * kR, 10 * kR, 12 * kR), def.params.w_max);
+    // The lattice, not the default packing: the closed form needs each top grain to touch exactly
+    // one grain below it.
+    const swBoxDef dryBox = boxDef(vec3(0, 0, 0), vec3(12 * kR, 8 * kR, 12 * kR), 0.0f, vec3(0, 0, 0), SW_PACKING_LATTICE);
+    const swBoxDef wetBox =
+        boxDef(vec3(0, 8 * kR, 0), vec3(12 * kR, 10 * kR, 12 * kR), def.params.w_max, vec3(0, 0, 0), SW_PACKING_LATTICE);
     uint32_t nDry = 0, nWet = 0;
     EXPECT_EQ(swWorld_AddSandBox(world.id(), &dryBox, &nDry), SW_OK) << swGetLastError();
     std::set<uint32_t> initiallyDry;
@@ -270,6 +274,100 @@ TEST_P(Wetness, LargerKpSpreadsWaterFaster) {
     EXPECT_GT(fast.moved, 0.9 * 36 * 0.2);
     EXPECT_GT(fast.wetGrains, slow.wetGrains);
     EXPECT_LT(fast.deepestWetY, slow.deepestWetY - kR) << "water did not go deeper with the larger k_p";
+}
+
+
+// The twins at what a user gets: the default model and parameters, the default packing, frames of
+// 1/60 s with the automatic substeps.
+//
+// Water budget: the faucet of the test above at its default w_fluid (0.25) pours on the same bed
+// for 1 s; after every frame the water in all particles equals emitted * w_fluid (to 1e-6, the
+// bound above), no grain holds more than w_max, and the bed absorbed some of it.
+TEST_P(WaterBudget, WaterIsConservedUnderAFaucetAtTheDefaults) {
+    swWorldDef def = worldDef(backend());
+    def.model = std::get<1>(GetParam());
+    def.domainMin = vec3(0, 0, 0);
+    def.domainMax = vec3(0.16f, 0.3f, 0.16f);
+    World world(def);
+    ASSERT_TRUE(world.valid()) << swGetLastError();
+    const swModelParams params = def.params;
+    const swBoxDef sand = boxDef(vec3(0, 0, 0), vec3(0.16f, 6 * kR, 0.16f));
+    SW_ASSERT_OK(swWorld_AddSandBox(world.id(), &sand, nullptr));
+    swFaucetDef faucet = swDefaultFaucetDef();
+    faucet.position = vec3(0.08f, 0.15f, 0.08f);
+    faucet.direction = vec3(0, -1, 0);
+    faucet.speed = 1.0f;
+    faucet.radius = 2 * kR;
+    faucet.rate = 1000.0f;
+    swEmitterId emitter{};
+    SW_ASSERT_OK(swWorld_CreateFaucet(world.id(), &faucet, &emitter));
+    double worst = 0.0;
+    uint64_t emitted = 0;
+    for (int f = 0; f < 60; ++f) {
+        SW_ASSERT_OK(swWorld_Step(world.id(), 1.0f / 60.0f, 0));
+        swFaucetDef now{};
+        SW_ASSERT_OK(swEmitter_GetDef(emitter, &now, &emitted));
+        const WaterCount c = countWater(world.id(), params.w_max);
+        const double poured = double(emitted) * params.w_fluid;
+        if (poured > 0) worst = std::max(worst, std::fabs(c.fluid + c.sand - poured) / poured);
+        ASSERT_LE(c.sandMax, params.w_max) << "a grain exceeds w_max after frame " << f;
+        ASSERT_GE(c.sandMin, 0.0f) << "negative wetness after frame " << f;
+    }
+    const WaterCount end = countWater(world.id(), params.w_max);
+    std::printf("faucet on sand at the defaults (%s): %llu emitted in 1 s, %u fluid left, water in sand %.3f, worst "
+                "|water - poured| / poured = %.3g\n",
+                paramName(GetParam()).c_str(), (unsigned long long)emitted, end.fluidCount, end.sand, worst);
+    EXPECT_NEAR(double(emitted), 1000.0, 10.0) << "a second of the faucet";
+    EXPECT_GT(end.sand, 0.1 * double(emitted) * params.w_fluid) << "the bed absorbed (almost) nothing";
+    EXPECT_LT(worst, 1e-6);
+}
+
+// Spreading: a layer of overwet sand (w_max) on a dry bed, both in the default packing. In 0.5 s
+// at the default k_p (5/s) an overwet grain passes on 1 - exp(-2.5) = 92% of its excess over
+// w_threshold while it touches dry or wet grains: at least a quarter of the layer's excess,
+// 36 * 0.5 / 4, must be in the bed, spread over most of the bed's top layer (36 grains; the water
+// goes deeper only once that layer itself passes w_threshold), and no water is lost. Twice the
+// default k_p moves more in the first 0.1 s.
+TEST_P(Wetness, OverwetSandWetsTheBedBelowAtTheDefaults) {
+    auto spread = [&](float kpFactor, float seconds, SpreadOutcome& o, double& total) {
+        swWorldDef def = worldDef(backend());
+        def.domainMin = vec3(0, 0, 0);
+        def.domainMax = vec3(12 * kR, 0.2f, 12 * kR);
+        def.params.k_p *= kpFactor;
+        World world(def);
+        ASSERT_TRUE(world.valid()) << swGetLastError();
+        const swBoxDef dryBox = boxDef(vec3(0, 0, 0), vec3(12 * kR, 8 * kR, 12 * kR));
+        const swBoxDef wetBox = boxDef(vec3(0, 8 * kR, 0), vec3(12 * kR, 10 * kR, 12 * kR), def.params.w_max);
+        SW_ASSERT_OK(swWorld_AddSandBox(world.id(), &dryBox, nullptr));
+        std::set<uint32_t> dry;
+        for (const Particle& p : readParticles(world.id())) dry.insert(p.id);
+        SW_ASSERT_OK(swWorld_AddSandBox(world.id(), &wetBox, nullptr));
+        const double before = stats(world.id()).waterTotal;
+        const int frames = int(std::lround(seconds * 60.0f));
+        for (int f = 0; f < frames; ++f) SW_ASSERT_OK(swWorld_Step(world.id(), 1.0f / 60.0f, 0));
+        for (const Particle& p : readParticles(world.id())) {
+            if (!dry.count(p.id)) continue;
+            o.moved += p.wetness;
+            if (p.wetness > 0) {
+                ++o.wetGrains;
+                o.deepestWetY = std::min(o.deepestWetY, p.x[1]);
+            }
+        }
+        total = stats(world.id()).waterTotal - before;
+    };
+    const swModelParams p = swDefaultModelParams(kR);
+    SpreadOutcome half, early, earlyFast;
+    double lost = 0, lostEarly = 0, lostFast = 0;
+    spread(1.0f, 0.5f, half, lost);
+    spread(1.0f, 0.1f, early, lostEarly);
+    spread(2.0f, 0.1f, earlyFast, lostFast);
+    std::printf("overwet on dry at the defaults (%s): 0.5 s: %.3f moved, %u wet grains, deepest at y = %.3f; 0.1 s: "
+                "%.3f moved at k_p, %.3f at 2 k_p\n",
+                backendName(backend()), half.moved, half.wetGrains, half.deepestWetY, early.moved, earlyFast.moved);
+    EXPECT_GT(half.moved, 0.25 * 36 * (p.w_max - p.w_threshold));
+    EXPECT_GE(half.wetGrains, 30u) << "the water reached only a few of the grains under the overwet layer";
+    EXPECT_GT(earlyFast.moved, 1.2 * early.moved) << "a larger k_p did not spread faster";
+    for (double d : {lost, lostEarly, lostFast}) EXPECT_NEAR(d, 0.0, 1e-5) << "water was lost or made";
 }
 
 }  // namespace
