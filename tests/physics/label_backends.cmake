@@ -9,8 +9,8 @@
 # of times), so `make test` leaves them out (ctest -LE long) and `make test-long` runs them. The
 # agreement tests (backend_agreement_test.cpp) compare gl with cpu on every `make test`.
 set(sw_long_on_gl
-  "StaticModel.DryHeapStandsAtAnAngleOfReposeAndKeepsIt"
-  "Column.WetColumnStandsDryCollapsesOverwetSpreads"
+  "DryHeap.FourteenGrainsAcrossStandsAtTheAngleOfReposeOfDrySand"
+  "Column.DampColumnStandsDryCollapsesOverwetSpreads"
   "DemCollision.LiquidBridgeActsOnlyOnSeparatingWetPairs"
   "DemCollision.WetGrainsReboundLessByTheWetnessDampingLaw"
   "SphFluid.HydrostaticTankSettlesToTheDensityProfileTheStiffnessPredicts"
@@ -20,6 +20,10 @@ set(sw_long_on_gl
   "Colliders.EveryShapeSweptAt20MetresPerSecondLeavesNoSandOrWaterInside"
   # 1250 grains for 3 s (about three minutes on llvmpipe); its cpu runs stay in `make test`.
   "Blocks.DryBlocksSlumpAndDampOnesStandAtTheDefaults")
+# Scenes long on every backend (minutes on cpu too): `make test-long` runs them everywhere.
+set(sw_long_everywhere
+  # 2500 grains for 18 s: about two minutes on cpu.
+  "DryHeap.TwentyGrainsAcrossStandsAtTheAngleOfReposeOfDrySand")
 foreach(sw_test IN LISTS sandwater_physics_TESTS)
   foreach(sw_backend cpu gl)
     if(sw_test MATCHES "/${sw_backend}(_[A-Za-z_]+)?( |$)")
@@ -30,14 +34,16 @@ foreach(sw_test IN LISTS sandwater_physics_TESTS)
         set(sw_timeout 600)
       endif()
       set(sw_labels "physics;${sw_backend}")
+      set(sw_long_here ${sw_long_everywhere})
       if(NOT sw_backend STREQUAL "cpu")
-        foreach(sw_long IN LISTS sw_long_on_gl)
-          string(FIND "${sw_test}" "${sw_long}/" sw_at)
-          if(NOT sw_at EQUAL -1)
-            list(APPEND sw_labels long)
-          endif()
-        endforeach()
+        list(APPEND sw_long_here ${sw_long_on_gl})
       endif()
+      foreach(sw_long IN LISTS sw_long_here)
+        string(FIND "${sw_test}" "${sw_long}/" sw_at)
+        if(NOT sw_at EQUAL -1)
+          list(APPEND sw_labels long)
+        endif()
+      endforeach()
       set_tests_properties("${sw_test}" PROPERTIES LABELS "${sw_labels}" TIMEOUT ${sw_timeout})
     endif()
   endforeach()
