@@ -60,7 +60,22 @@ WaterCount countWater(swWorldId world, float wMax) {
 // ~6e-8 of the ~290 units poured (measured: 3e-8). The bound 1e-6 relative is 15x above that and far
 // below one fluid particle's water (1 / 290 = 3e-3 of the total): losing or duplicating one particle's
 // water fails, and so does a giver that keeps 0.1% of what it spreads (measured 1.2e-5).
-class WaterBudget : public BackendTest<BackendModel> {};
+class WaterBudget : public BackendTest<BackendModel> {
+protected:
+    // A faucet 0.09 m above the bed pours 1000 particles/s at 1 m/s (its nozzle allows 1257/s).
+    const swFaucetDef& bedFaucet() {
+        faucet_ = swDefaultFaucetDef();
+        faucet_.position = vec3(0.08f, 0.15f, 0.08f);
+        faucet_.direction = vec3(0, -1, 0);
+        faucet_.speed = 1.0f;
+        faucet_.radius = 2 * kR;
+        faucet_.rate = 1000.0f;
+        return faucet_;
+    }
+
+private:
+    swFaucetDef faucet_{};
+};
 
 TEST_P(WaterBudget, WaterIsConservedAndNoGrainExceedsWMaxUnderAFaucet) {
     swWorldDef def = worldDef(backend());
@@ -80,15 +95,8 @@ TEST_P(WaterBudget, WaterIsConservedAndNoGrainExceedsWMaxUnderAFaucet) {
     SW_ASSERT_OK(swWorld_AddSandBox(world.id(), &sand, &grains));
     ASSERT_EQ(grains, 192u);
 
-    // A faucet 0.09 m above the bed pours 1000 particles/s at 1 m/s (its nozzle allows 1257/s).
-    swFaucetDef faucet = swDefaultFaucetDef();
-    faucet.position = vec3(0.08f, 0.15f, 0.08f);
-    faucet.direction = vec3(0, -1, 0);
-    faucet.speed = 1.0f;
-    faucet.radius = 2 * kR;
-    faucet.rate = 1000.0f;
     swEmitterId emitter{};
-    SW_ASSERT_OK(swWorld_CreateFaucet(world.id(), &faucet, &emitter));
+    SW_ASSERT_OK(swWorld_CreateFaucet(world.id(), &bedFaucet(), &emitter));
 
     // Fixed substeps of 125 us, below the automatic choice (DEM contact duration / 10 = 147 us).
     const float substep = 1.25e-4f;
@@ -293,14 +301,8 @@ TEST_P(WaterBudget, WaterIsConservedUnderAFaucetAtTheDefaults) {
     const swModelParams params = def.params;
     const swBoxDef sand = boxDef(vec3(0, 0, 0), vec3(0.16f, 6 * kR, 0.16f));
     SW_ASSERT_OK(swWorld_AddSandBox(world.id(), &sand, nullptr));
-    swFaucetDef faucet = swDefaultFaucetDef();
-    faucet.position = vec3(0.08f, 0.15f, 0.08f);
-    faucet.direction = vec3(0, -1, 0);
-    faucet.speed = 1.0f;
-    faucet.radius = 2 * kR;
-    faucet.rate = 1000.0f;
     swEmitterId emitter{};
-    SW_ASSERT_OK(swWorld_CreateFaucet(world.id(), &faucet, &emitter));
+    SW_ASSERT_OK(swWorld_CreateFaucet(world.id(), &bedFaucet(), &emitter));
     double worst = 0.0;
     uint64_t emitted = 0;
     for (int f = 0; f < 60; ++f) {
