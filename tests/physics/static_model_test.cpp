@@ -125,8 +125,9 @@ class StaticModel : public BackendTest<> {};
 // faster, or with more wall friction, a narrow tube carries its column up and drops it as a whole,
 // and a released column spreads to a flatter deposit than the angle of repose (Lube et al. 2004;
 // the dry blocks of packing_test.cpp). The 14R heap (882 grains, 14 s) runs in `make test` on
-// every backend (gl: `long`), the 20R one (2500 grains, 18 s, about two minutes on cpu) in
-// `make test-long`. At 10R across (325 grains) the same protocol measures 23-30 degrees over three
+// every backend (gl: `long`), the 20R one (2500 grains, 18 s, two to six minutes on cpu) in
+// `make test-long`. Measured on cpu: 34.5 degrees at 14R (30.1 and 32.0 with seeds 2 and 3), 31.2
+// at 20R. At 10R across (325 grains) the same protocol measures 23-30 degrees over three
 // seeds, below real sand: left open in issue 11.
 class DryHeap : public BackendTest<> {
 protected:
@@ -171,7 +172,7 @@ TEST_P(DryHeap, TwentyGrainsAcrossStandsAtTheAngleOfReposeOfDrySand) {
 // of 0.88 a^(1/6) R0 for aspect ratio a = H0/R0 > 0.74, R0 the radius of a cylinder of the same
 // base area; here R0 = 16R / sqrt(pi), a = 3.5, so H_final = 0.31 H0; we accept 0.2-0.5 of H0. An
 // overwet one (w = 0.9) flows out at least as far as the dry one (95th-percentile runout) and ends
-// lower. Measured on cpu with the default packing: damp, see the printout; dry 0.31; overwet 0.27.
+// lower. Measured on cpu with the default packing: damp 1.00, dry 0.31, overwet 0.27.
 // A wetter column, w = 0.2, ends at 0.64 of its height here (it stood at 0.9 on the old jittered
 // lattice, which hid how weak cohesion is): taller than the dry one, but not standing; left open in
 // issue 11. Small version: 12R x 24R (360 grains, the same aspect ratio), settled 1 s, released for
