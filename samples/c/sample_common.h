@@ -304,14 +304,6 @@ static inline uint32_t sample_add_jittered_shape(swWorldId w, swVec3 lo, swVec3 
     return added;
 }
 
-/* Grains on a slightly loose lattice (spacing 2.1 R) with a small random jitter, filling [lo, hi]: unlike
- * swWorld_AddSandBox's exact stacking, a jittered column cannot stand as a perfect lattice, so it
- * collapses as real sand does. Deterministic for a given seed. Returns the number added. */
-static inline uint32_t sample_add_jittered_sand(swWorldId w, swVec3 lo, swVec3 hi, float wetness, uint32_t seed)
-{
-    return sample_add_jittered_shape(w, lo, hi, 2.1f * sample_info(w).particleRadius, NULL, NULL, wetness, seed);
-}
-
 /* ---------------------------------------------------------------- reading the buffers */
 
 /* Positions, wetness and phase mapped together; unmap with sample_unmap before the next step. */

@@ -8,6 +8,8 @@
  * rolling resistance and capillary cohesion hold each pile where it stops (samples/README.md gives
  * measured heights). The summary gives each column's height and spread at the start and the end.
  *
+ * Each column is a box from swWorld_AddSandBox, in its default random packing.
+ *
  * Default: 3 x 2.3k grains.  --full: 3 x 32k grains as in the paper.
  *
  *   three_columns [--model default|paper|static] [--frames N] [--threads N] [--full] [--every N]
@@ -41,7 +43,7 @@ int main(int argc, char** argv)
     SampleOptions o = sample_parse(argc, argv,
         "Fig. 7: columns dropped dry, wet and overwet make three different piles", 180);
     const int side = o.full ? 20 : 10, layers = o.full ? 80 : 23;
-    const float s = 0.021f;
+    const float s = 0.02f; /* the box holds side x layers x side grains of R = 1 cm */
     const float pitch = o.full ? 2.0f : 1.0f; /* far enough apart that the piles do not touch */
     const float depth = pitch;
     const float height = s * (float)layers + 0.3f;
@@ -64,10 +66,12 @@ int main(int argc, char** argv)
     wetness[2] = 0.5f * (p.w_threshold + p.w_max);       /* overwet */
     for (c = 0; c < 3; ++c) {
         sc.cx[c] = pitch * ((float)c + 0.5f);
-        sample_add_jittered_sand(w, sample_vec3(sc.cx[c] - 0.5f * s * (float)side, 0.05f, sc.cz - 0.5f * s * (float)side),
-                                 sample_vec3(sc.cx[c] + 0.5f * s * (float)side, 0.05f + s * (float)layers + 1e-4f,
-                                             sc.cz + 0.5f * s * (float)side),
-                                 wetness[c], (uint32_t)(c + 1));
+        /* A box as a user makes one: swWorld_AddSandBox's default random packing. */
+        swBoxDef box = swDefaultBoxDef();
+        box.lo = sample_vec3(sc.cx[c] - 0.5f * s * (float)side, 0.05f, sc.cz - 0.5f * s * (float)side);
+        box.hi = sample_vec3(sc.cx[c] + 0.5f * s * (float)side, 0.05f + s * (float)layers, sc.cz + 0.5f * s * (float)side);
+        box.wetness = wetness[c];
+        SAMPLE_CHECK(swWorld_AddSandBox(w, &box, NULL));
     }
     sample_print_header("three_columns (paper Fig. 7)", "dry, wet and overwet columns slump into different piles", w, &o);
     printf("  wetness: dry %.2f, wet %.2f, overwet %.2f (w_threshold %.2f, w_max %.2f)\n", (double)wetness[0],

@@ -64,29 +64,6 @@ def model_arg(name):
     return None if name in (None, "default") else name
 
 
-def add_jittered_sand(w, lo, hi, wetness, seed):
-    """Grains on a slightly loose lattice (spacing 2.1 R) with a small random jitter, filling [lo, hi]:
-    unlike add_sand_box's exact stacking, a jittered column cannot stand as a perfect lattice, so it
-    collapses as real sand does. The same generator and layout as the C samples. Returns the count."""
-    R = w.info["particle_radius"]
-    s = 2.1 * R
-    nx, ny, nz = (int((b - a) / s) for a, b in zip(lo, hi))
-    if min(nx, ny, nz) <= 0:
-        return 0
-    n = nx * ny * nz
-    # the C samples' LCG, in uint32 arithmetic: three draws per grain, x then y then z
-    state = (seed * 747796405 + 2891336453) & 0xFFFFFFFF
-    draws = np.empty(3 * n, dtype=np.uint32)
-    for k in range(3 * n):
-        state = (state * 1664525 + 1013904223) & 0xFFFFFFFF
-        draws[k] = state
-    jitter = ((draws >> 8).astype(np.float64) / 16777216.0 - 0.5) * 0.08 * R
-    l, j, i = np.meshgrid(np.arange(nz), np.arange(ny), np.arange(nx), indexing="ij")  # x fastest
-    lattice = np.stack([lo[0] + (i.ravel() + 0.5) * s, lo[1] + (j.ravel() + 0.5) * s, lo[2] + (l.ravel() + 0.5) * s], 1)
-    positions = lattice + jitter.reshape(n, 3)
-    return w.add_particles(positions, phase=sw.SAND, wetness=np.full(n, wetness))
-
-
 def _lcg_jitter(seed, count, R):
     """(count, 3) jitter of up to +-0.04 R per axis, float32: the C samples' LCG, three draws per grain."""
     state = (seed * 747796405 + 2891336453) & 0xFFFFFFFF

@@ -23,7 +23,7 @@ import sample_common as common
 def main(argv=None):
     options = common.parse(argv, "Fig. 7: columns dropped dry, wet and overwet make three different piles", 180)
     side, layers = (20, 80) if options.full else (10, 23)
-    s = 0.021
+    s = 0.02  # the box holds side x layers x side grains of R = 1 cm
     pitch = depth = 2.0 if options.full else 1.0  # far enough apart that the piles do not touch
     height = s * layers + 0.3
     with common.make_world(options, (3 * pitch, height, depth), 100_000 if options.full else 8_000) as w:
@@ -32,8 +32,9 @@ def main(argv=None):
         wetness = [0.0, 0.6 * p["w_threshold"], 0.5 * (p["w_threshold"] + p["w_max"])]  # dry, wet, overwet
         cxs = [pitch * (c + 0.5) for c in range(3)]
         for c, (cx, wet) in enumerate(zip(cxs, wetness)):
-            common.add_jittered_sand(w, (cx - 0.5 * s * side, 0.05, cz - 0.5 * s * side),
-                                     (cx + 0.5 * s * side, 0.05 + s * layers + 1e-4, cz + 0.5 * s * side), wet, c + 1)
+            # a box as a user makes one: add_sand_box's default random packing
+            w.add_sand_box((cx - 0.5 * s * side, 0.05, cz - 0.5 * s * side),
+                           (cx + 0.5 * s * side, 0.05 + s * layers, cz + 0.5 * s * side), wetness=wet)
 
         def shapes():
             view = common.View.of(w)
