@@ -19,7 +19,9 @@ set(sw_long_on_gl
   "Colliders.SandAndWaterThrownAt20MetresPerSecondStayOutOfStaticColliders"
   "Colliders.EveryShapeSweptAt20MetresPerSecondLeavesNoSandOrWaterInside"
   # 1250 grains for 3 s (about three minutes on llvmpipe); its cpu runs stay in `make test`.
-  "Blocks.DryBlocksSlumpAndDampOnesStandAtTheDefaults")
+  "Blocks.DryBlocksSlumpAndDampOnesStandAtTheDefaults"
+  # 1280 grains for 3 s, as the blocks.
+  "DampColumn.SixteenCentimetresWideStandsFortyTall")
 # Scenes long on every backend (minutes on cpu too): `make test-long` runs them everywhere.
 set(sw_long_everywhere
   # 2500 grains for 18 s: about two minutes on cpu.

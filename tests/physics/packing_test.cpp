@@ -123,9 +123,9 @@ INSTANTIATE_TEST_SUITE_P(Backends, Packing, ::testing::Values(SW_BACKEND_CPU), P
 // Blocks twice as tall as wide (10 x 20 x 10 cm, 250 grains each), dropped at once in one world,
 // far apart: dry, damp (w = 0.05, the strongest cohesion), wet (0.25) and overwet (0.9). After 3 s:
 // - a dry block slumps below half its height under both models (Lube et al. 2004 measure about a
-//   third for this aspect ratio; measured 0.28 static, 0.10 paper, which has no static friction);
+//   third for this aspect ratio; measured 0.25 static, 0.18 paper, which has no static friction);
 // - in the static model a damp block keeps 85% (measured 0.97), a wet one stands higher than the dry
-//   one (0.91) and an overwet one lower (0.17): Fig. 7's order;
+//   one (0.94) and an overwet one lower (0.16): Fig. 7's order;
 // - a dry block on the lattice option keeps 0.99 of its height (why the lattice is not the default).
 class Blocks : public BackendTest<BackendModel> {
 protected:
@@ -190,5 +190,30 @@ TEST_P(Blocks, DryBlocksSlumpAndDampOnesStandAtTheDefaults) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Backends, Blocks, testBackendsAndModels(), ParamName());
+
+// The damp column: 16 cm wide and 40 cm tall (1280 grains, w = 0.05), dropped at once at the
+// defaults, keeps at least 85% of its height after 3 s, as real damp sand of that width does
+// (Pakpour et al. 2012 stand such columns well over half a metre). Measured on cpu: 0.95. With the
+// cohesion of five grain weights used before (k_c, now ten) it fell to 0.41.
+class DampColumn : public BackendTest<> {};
+
+TEST_P(DampColumn, SixteenCentimetresWideStandsFortyTall) {
+    World world(defaultsOn(backend()));
+    ASSERT_TRUE(world.valid()) << swGetLastError();
+    const float height = 0.4f;
+    const swBoxDef box = boxDef(vec3(0.42f, 0.0f, 0.42f), vec3(0.58f, height, 0.58f), 0.05f);
+    uint32_t added = 0;
+    SW_ASSERT_OK(swWorld_AddSandBox(world.id(), &box, &added));
+    ASSERT_EQ(added, 1280u);
+    for (int f = 0; f < 90; ++f) SW_ASSERT_OK(swWorld_Step(world.id(), 1.0f / 30.0f, 0));
+    std::vector<float> tops;
+    for (const Particle& p : readParticles(world.id())) tops.push_back(p.x[1] + p.radius);
+    std::sort(tops.begin(), tops.end());
+    const double kept = tops[size_t(0.99 * (tops.size() - 1))] / height;
+    std::printf("damp column 16 x 40 cm (%s): keeps %.2f of its height\n", backendName(backend()), kept);
+    EXPECT_GE(kept, 0.85) << "a damp column 16 cm wide did not stand 40 cm tall";
+}
+
+INSTANTIATE_TEST_SUITE_P(Backends, DampColumn, testBackends(), ParamName());
 
 }  // namespace
