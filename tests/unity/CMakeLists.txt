@@ -92,6 +92,10 @@ if(NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize")
     sw_unity_host_test(sandwater_unity_host_test_asan)
     target_compile_options(sandwater_unity_host_test_asan PRIVATE -fsanitize=address -fno-omit-frame-pointer -O1 -g)
     target_link_options(sandwater_unity_host_test_asan PRIVATE -fsanitize=address)
+    # LeakSanitizer's tracer can crash at exit beside llvmpipe's threads; lsan_retry.sh runs the test
+    # once more then, and only then (a failure or a leak report still fails).
+    set_property(TARGET sandwater_unity_host_test_asan PROPERTY CROSSCOMPILING_EMULATOR
+                 "${CMAKE_CURRENT_SOURCE_DIR}/lsan_retry.sh")
     gtest_discover_tests(sandwater_unity_host_test_asan DISCOVERY_MODE PRE_TEST TEST_PREFIX "unity_host_asan."
                          PROPERTIES LABELS unity TIMEOUT 300
                          ENVIRONMENT "ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:halt_on_error=1")
