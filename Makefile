@@ -31,7 +31,7 @@ capture: build
 # SANDWATER_TEST_BACKENDS=cpu leaves gl out (ctest -LE gl does the same for the C tests).
 GL_REQUIRED = $${SANDWATER_GL_REQUIRED:-$$(bash .ci/gl-expected)}
 
-# The gl variants of the nine longest physics scenes, and the 20R dry heap on every backend, carry
+# The gl variants of the nine longest physics scenes, and the 20R dry heap (cpu only), carry
 # the label `long` (minutes each): `make test` leaves them out, `make test-long` runs just them.
 test-c: build
 	@echo "test-c: SANDWATER_GL_REQUIRED=$(GL_REQUIRED)"

@@ -60,22 +60,18 @@ WaterCount countWater(swWorldId world, float wMax) {
 // ~6e-8 of the ~290 units poured (measured: 3e-8). The bound 1e-6 relative is 15x above that and far
 // below one fluid particle's water (1 / 290 = 3e-3 of the total): losing or duplicating one particle's
 // water fails, and so does a giver that keeps 0.1% of what it spreads (measured 1.2e-5).
-class WaterBudget : public BackendTest<BackendModel> {
-protected:
-    // A faucet 0.09 m above the bed pours 1000 particles/s at 1 m/s (its nozzle allows 1257/s).
-    const swFaucetDef& bedFaucet() {
-        faucet_ = swDefaultFaucetDef();
-        faucet_.position = vec3(0.08f, 0.15f, 0.08f);
-        faucet_.direction = vec3(0, -1, 0);
-        faucet_.speed = 1.0f;
-        faucet_.radius = 2 * kR;
-        faucet_.rate = 1000.0f;
-        return faucet_;
-    }
+// A faucet 0.09 m above the bed pours 1000 particles/s at 1 m/s (its nozzle allows 1257/s).
+swFaucetDef bedFaucet() {
+    swFaucetDef faucet = swDefaultFaucetDef();
+    faucet.position = vec3(0.08f, 0.15f, 0.08f);
+    faucet.direction = vec3(0, -1, 0);
+    faucet.speed = 1.0f;
+    faucet.radius = 2 * kR;
+    faucet.rate = 1000.0f;
+    return faucet;
+}
 
-private:
-    swFaucetDef faucet_{};
-};
+class WaterBudget : public BackendTest<BackendModel> {};
 
 TEST_P(WaterBudget, WaterIsConservedAndNoGrainExceedsWMaxUnderAFaucet) {
     swWorldDef def = worldDef(backend());
@@ -95,8 +91,9 @@ TEST_P(WaterBudget, WaterIsConservedAndNoGrainExceedsWMaxUnderAFaucet) {
     SW_ASSERT_OK(swWorld_AddSandBox(world.id(), &sand, &grains));
     ASSERT_EQ(grains, 192u);
 
+    const swFaucetDef faucet = bedFaucet();
     swEmitterId emitter{};
-    SW_ASSERT_OK(swWorld_CreateFaucet(world.id(), &bedFaucet(), &emitter));
+    SW_ASSERT_OK(swWorld_CreateFaucet(world.id(), &faucet, &emitter));
 
     // Fixed substeps of 125 us, below the automatic choice (DEM contact duration / 10 = 147 us).
     const float substep = 1.25e-4f;
@@ -221,6 +218,18 @@ struct SpreadOutcome {
     double moved = 0;         // water in the grains that started dry
     uint32_t wetGrains = 0;   // of those, grains with w > 0
     float deepestWetY = 1e9f; // lowest centre of a wet one, m
+    // Adds up the grains of `world` whose ids are in `dry` (the grains that started dry).
+    SpreadOutcome& of(swWorldId world, const std::set<uint32_t>& dry) {
+        for (const Particle& p : readParticles(world)) {
+            if (!dry.count(p.id)) continue;
+            moved += p.wetness;
+            if (p.wetness > 0) {
+                ++wetGrains;
+                deepestWetY = std::min(deepestWetY, p.x[1]);
+            }
+        }
+        return *this;
+    }
 };
 
 SpreadOutcome spreadFor(swBackend backend, float kP, float T) {
@@ -255,14 +264,7 @@ SpreadOutcome spreadFor(swBackend backend, float kP, float T) {
     EXPECT_EQ(swWorld_SetParams(world.id(), &params), SW_OK) << swGetLastError();
     EXPECT_EQ(swWorld_Step(world.id(), T, 0), SW_OK) << swGetLastError();
 
-    for (const Particle& p : readParticles(world.id())) {
-        if (!initiallyDry.count(p.id)) continue;
-        o.moved += p.wetness;
-        if (p.wetness > 0) {
-            ++o.wetGrains;
-            o.deepestWetY = std::min(o.deepestWetY, p.x[1]);
-        }
-    }
+    o.of(world.id(), initiallyDry);
     return o;
 }
 
@@ -301,8 +303,9 @@ TEST_P(WaterBudget, WaterIsConservedUnderAFaucetAtTheDefaults) {
     const swModelParams params = def.params;
     const swBoxDef sand = boxDef(vec3(0, 0, 0), vec3(0.16f, 6 * kR, 0.16f));
     SW_ASSERT_OK(swWorld_AddSandBox(world.id(), &sand, nullptr));
+    const swFaucetDef faucet = bedFaucet();
     swEmitterId emitter{};
-    SW_ASSERT_OK(swWorld_CreateFaucet(world.id(), &bedFaucet(), &emitter));
+    SW_ASSERT_OK(swWorld_CreateFaucet(world.id(), &faucet, &emitter));
     double worst = 0.0;
     uint64_t emitted = 0;
     for (int f = 0; f < 60; ++f) {
@@ -347,14 +350,7 @@ TEST_P(Wetness, OverwetSandWetsTheBedBelowAtTheDefaults) {
         const double before = stats(world.id()).waterTotal;
         const int frames = int(std::lround(seconds * 60.0f));
         for (int f = 0; f < frames; ++f) SW_ASSERT_OK(swWorld_Step(world.id(), 1.0f / 60.0f, 0));
-        for (const Particle& p : readParticles(world.id())) {
-            if (!dry.count(p.id)) continue;
-            o.moved += p.wetness;
-            if (p.wetness > 0) {
-                ++o.wetGrains;
-                o.deepestWetY = std::min(o.deepestWetY, p.x[1]);
-            }
-        }
+        o.of(world.id(), dry);
         total = stats(world.id()).waterTotal - before;
     };
     const swModelParams p = swDefaultModelParams(kR);
