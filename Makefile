@@ -4,7 +4,7 @@ VENV ?= build/venv
 PY := $(VENV)/bin/python
 JOBS ?= $(shell nproc)
 
-.PHONY: all deps build run capture test test-c test-long test-python bench clean
+.PHONY: all deps build run capture test test-c test-long test-python bench bench-peers clean
 
 all: build
 
@@ -49,6 +49,11 @@ test: test-c test-python
 
 bench: build
 	./build/release/samples/sandwater_benchmark $(ARGS)
+
+# sandwater beside Taichi on shared/peers' reference scenes, one after the other: make bench-peers SIZE=16k
+SIZE ?= 64k
+bench-peers: build
+	./samples/bench/peers.sh $(SIZE)
 
 clean:
 	rm -rf build

@@ -34,6 +34,15 @@ if(UNIX)
   target_link_libraries(sandwater_benchmark PRIVATE m)
 endif()
 
+# The peers' reference scenes (shared/peers), for the particle-steps/s beside Taichi's: samples/bench/peers.sh.
+add_executable(sandwater_peers bench/peers.c)
+set_target_properties(sandwater_peers PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
+target_compile_options(sandwater_peers PRIVATE ${SANDWATER_SAMPLE_WARNINGS})
+target_link_libraries(sandwater_peers PRIVATE sandwater::sandwater)
+if(UNIX)
+  target_link_libraries(sandwater_peers PRIVATE m)
+endif()
+
 # A hash of every particle array after a fixed mixed run (both models, both backends): run before and
 # after a change that must not change behaviour, and compare.
 add_executable(sandwater_state_hash bench/state_hash.c)
