@@ -228,7 +228,9 @@ TEST_P(Colliders, SandAndWaterThrownAt20MetresPerSecondStayOutOfStaticColliders)
 // 300 grains resting on a static box, the only floor under them (the domain floor is 30 cm
 // below): the box reports their weight, pointing down, and the torque of that weight about its
 // centre. The block stands off the centre along x so the torque is not zero. The block is dry sand
-// in the default packing, so it slumps a little: the box reaches 7 cm past its edges.
+// in the default packing, so it slumps a little: the box reaches 7 cm past its edges. Measured
+// after a second, when it has come to rest (0.4 s after it was laid, it was still slumping: the
+// mean force over the last step read 1.4% above its weight and the torque 12% off).
 TEST_P(Colliders, SandRestingOnABoxReportsItsWeightAndTorque) {
     World w(defaultWorld(backend()));
     ASSERT_TRUE(w.valid()) << swGetLastError();
@@ -246,7 +248,7 @@ TEST_P(Colliders, SandRestingOnABoxReportsItsWeightAndTorque) {
     uint32_t n = 0;
     SW_ASSERT_OK(swWorld_AddSandBox(w.id(), &block, &n));
     ASSERT_EQ(n, 300u);
-    for (int s = 0; s < 24; ++s) SW_ASSERT_OK(swWorld_Step(w.id(), 1.0f / 60.0f, 0));
+    for (int s = 0; s < 60; ++s) SW_ASSERT_OK(swWorld_Step(w.id(), 1.0f / 60.0f, 0));
     SW_ASSERT_OK(swCollider_GetForce(id, &f, &t));
     const float m = info(w.id()).grainMass, g = 9.81f;
     // The grains on the box (all of them, unless some slid off), and their weight's torque about

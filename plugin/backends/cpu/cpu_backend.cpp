@@ -19,7 +19,8 @@ CpuBackend::CpuBackend(uint32_t capacity, uint32_t threadCount, uint32_t maxCont
     wet_.resize(cap_); radius_.resize(cap_); density_.resize(cap_); pressure_.resize(cap_);
     phase_.resize(cap_); id_.resize(cap_);
     cell_.resize(cap_); perm_.resize(cap_);
-    neighbours_.resize(size_t(cap_) * SW_MAX_LISTED); neighbourCount_.resize(cap_);
+    listBegin_.resize(cap_); listLen_.resize(cap_); listFrom_.resize(cap_);
+    listBlocks_.resize((size_t(cap_) + kListBlock - 1) / kListBlock);
     water_.resize(cap_); role_.resize(cap_); dead_.resize(cap_); recvCount_.resize(cap_);
     firstReceiver_.resize(cap_); offerShare_.resize(cap_); offerRest_.resize(cap_); offered_.resize(cap_); room_.resize(cap_);
     scratch4_.resize(cap_); scratchF_.resize(cap_); scratchB_.resize(cap_); scratchU_.resize(cap_);
@@ -27,12 +28,15 @@ CpuBackend::CpuBackend(uint32_t capacity, uint32_t threadCount, uint32_t maxCont
 
 uint32_t CpuBackend::bytesPerParticle() const {
     // Every per-particle array above, scratch included.
-    return uint32_t(6 * sizeof(F4) + 5 * sizeof(float) + (11 + SW_MAX_LISTED) * sizeof(uint32_t) + sizeof(uint64_t) +
+    // The neighbour lists' entries are not here: their number varies (bytesAllocated counts them).
+    return uint32_t(7 * sizeof(F4) + 5 * sizeof(float) + 12 * sizeof(uint32_t) + sizeof(uint64_t) +
                     4 * sizeof(uint8_t) + 2 * maxContacts_ * (sizeof(uint32_t) + 2 * sizeof(F4)));
 }
 
 uint64_t CpuBackend::bytesAllocated() const {
-    return uint64_t(bytesPerParticle()) * cap_ + uint64_t(cellStart_.capacity() + cellCursor_.capacity()) * 4;
+    uint64_t lists = 0;
+    for (const std::vector<uint32_t>& b : listBlocks_) lists += b.capacity();
+    return uint64_t(bytesPerParticle()) * cap_ + uint64_t(cellStart_.capacity() + cellCursor_.capacity() + lists) * 4;
 }
 
 void CpuBackend::append(const NewParticles& in, const SimConstants& c) {
@@ -55,6 +59,7 @@ void CpuBackend::append(const NewParticles& in, const SimConstants& c) {
         radius_[i] = in.phase[a] == SW_PHASE_FLUID ? c.u.fluidRadius : m.grainRadius(wet_[i]);
     }
     n_ += k;
+    listsValid_ = false;
 }
 
 void CpuBackend::reserveLoads(uint32_t colliders) {

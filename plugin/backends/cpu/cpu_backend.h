@@ -40,13 +40,25 @@ public:
     void unmap(swBufferType) override {}
 
 private:
-    // Every particle within h of particle i, in grid order: from its neighbour list, or by scanning
-    // the 27 cells when the list overflowed (the same particles in the same order either way).
+    // How far particle i's neighbours reach: h for fluid (every formula of a pair with a fluid
+    // particle is zero from h), the grid's cellSize for grains (contacts and liquid bridges).
+    float listReach(uint32_t i, const SimConstants& c) const {
+        return phase_[i] == SW_PHASE_FLUID ? c.u.h : c.u.cellSize;
+    }
+    // Every particle within listReach of particle i, in the order of the arrays: its neighbour
+    // list, filtered by the distance now.
     template <class Fn>
     void forNeighbours(uint32_t i, const SimConstants& c, Fn&& fn) const;
-    // True where a cell held more than SW_MAX_PER_CELL (only its first ones were visited).
+    // Every particle of i's list with its distance squared, some beyond the reach (to the skin).
     template <class Fn>
-    bool scanCells(uint32_t i, const SimConstants& c, Fn&& fn) const;
+    void forListed(uint32_t i, Fn&& fn) const;
+    // Every particle within sqrt(reach2) of i by scanning the 27 cells of the cpu's grid; true where
+    // a cell held more than SW_MAX_PER_CELL (only its first ones were visited).
+    template <class Fn>
+    bool scanCells(uint32_t i, float reach2, Fn&& fn) const;
+    // True when the lists of the last rebuild still hold every pair within the reach: nothing was
+    // added or removed since, the reach is the same, and no particle has moved half the skin.
+    bool listsStillHold(const SimConstants& c);
     template <class T>
     void permute(std::vector<T>& data, std::vector<T>& scratch);
     void permuteContacts();
@@ -62,9 +74,22 @@ private:
     std::vector<float> wet_, radius_, density_, pressure_;
     std::vector<uint8_t> phase_;
     std::vector<uint32_t> id_;
-    // Grid.
+    // Grid and neighbour lists, rebuilt together only when the lists stop holding (Verlet lists):
+    // each list has every particle within the reach plus a skin (kSkin R) at the rebuild, so it
+    // holds every pair within the reach until some particle has moved half the skin. The grid's
+    // cells are reach + skin wide, so that a rebuild finds those in the 27 cells around each.
+    // Lists are stored by blocks of kListBlock particles (each block's lists end to end, built by
+    // one thread): particle i's are listBlocks_[i / kListBlock][listBegin_[i] .. + listLen_[i]].
+    static constexpr float kSkin = 0.15f;  // in R
+    static constexpr uint32_t kListBlock = 256;
     std::vector<uint32_t> cell_, perm_, cellStart_, cellCursor_;
-    std::vector<uint32_t> neighbours_, neighbourCount_;  // SW_MAX_LISTED slots per particle
+    std::vector<std::vector<uint32_t>> listBlocks_;
+    std::vector<uint32_t> listBegin_, listLen_;
+    std::vector<F4> listFrom_;  // each particle's position at the last rebuild
+    bool listsValid_ = false;
+    float listReach_ = 0.0f, gridCell_ = 0.0f;
+    uint32_t gridDims_[3] = {1, 1, 1};
+    uint64_t rebuilds_ = 0;
     // Wetness transfer: water in integer units (wet_ mirrors it as float), roles (SW_ROLE_*) and offers.
     std::vector<uint32_t> water_;
     std::vector<uint8_t> role_, dead_;

@@ -11,8 +11,11 @@ void CpuBackend::density(const SimConstants& c) {
         for (uint32_t i = b; i < e; ++i) {
             if (phase_[i] != SW_PHASE_FLUID) continue;
             float sum = m.poly6(0.0f);
-            forNeighbours(i, c, [&](uint32_t j, const model::vec3&, float r2) SW_VISIT {
-                if (phase_[j] == SW_PHASE_FLUID) sum += m.poly6(r2);
+            // poly6 is zero from h, so the list's pairs beyond the reach add nothing (+0, the same
+            // bits as leaving them out); written without a branch.
+            forListed(i, [&](uint32_t j, float r2) SW_VISIT {
+                const float w = m.poly6(r2);
+                sum += phase_[j] == SW_PHASE_FLUID ? w : 0.0f;
             });
             float rho = c.u.fluidMass * sum;
             forWalls(m, c, v3(pos_[i]), c.u.h, [&](const model::WallContact& s, uint32_t) SW_VISIT {

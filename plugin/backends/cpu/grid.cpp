@@ -1,24 +1,58 @@
-// Pass build_grid (grid.comp, move.comp stage 0 and neighbour_lists.comp in the gl backend): each
-// particle's cell, a stable counting sort by cell, every particle array put in that order, and the
-// neighbour lists.
+// Pass build_grid (grid.comp, move.comp stage 0 and neighbour_lists.comp in the gl backend): when
+// the neighbour lists no longer hold (listsStillHold), each particle's cell, a stable counting sort
+// by cell, every particle array put in that order, and new lists; otherwise nothing moves and the
+// lists of the last rebuild serve, filtered by the distance in every pass (forNeighbours).
 #include "backends/cpu/neighbours.h"
+
+#include <cmath>
+#include <cstring>
 
 namespace sw {
 
+bool CpuBackend::listsStillHold(const SimConstants& c) {
+    if (!listsValid_ || listReach_ != c.u.cellSize) return false;
+    // The largest displacement since the rebuild: a max, so the same for any thread count.
+    std::atomic<uint32_t> worst{0};  // the bits of a non-negative float order as the float
+    pool_.parallelFor(n_, [&](uint32_t b, uint32_t e) {
+        float m = 0.0f;
+        for (uint32_t i = b; i < e; ++i) {
+            const model::vec3 d = v3(pos_[i]) - v3(listFrom_[i]);
+            m = std::max(m, dot(d, d));
+        }
+        uint32_t bits;
+        std::memcpy(&bits, &m, sizeof bits);
+        uint32_t seen = worst.load(std::memory_order_relaxed);
+        while (bits > seen && !worst.compare_exchange_weak(seen, bits, std::memory_order_relaxed)) {}
+    });
+    float moved2;
+    const uint32_t bits = worst.load();
+    std::memcpy(&moved2, &bits, sizeof moved2);
+    // Two particles each within half the skin of where they were cannot have closed the skin.
+    const float half = 0.5f * kSkin * c.u.R;
+    return moved2 < half * half;  // false for NaN
+}
+
 void CpuBackend::buildGrid(const SimConstants& c) {
-    const uint32_t nx = c.u.gridDims.x, ny = c.u.gridDims.y, nz = c.u.gridDims.z;
+    if (listsStillHold(c)) return;
+    ++rebuilds_;
+    gridCell_ = c.u.cellSize + kSkin * c.u.R;
+    const float lo[3] = {c.u.domainMin.x, c.u.domainMin.y, c.u.domainMin.z};
+    const float hi[3] = {c.u.domainMax.x, c.u.domainMax.y, c.u.domainMax.z};
+    for (int a = 0; a < 3; ++a)
+        gridDims_[a] = std::max<uint32_t>(1, uint32_t(std::ceil((hi[a] - lo[a]) / gridCell_)));
+    const uint32_t nx = gridDims_[0], ny = gridDims_[1], nz = gridDims_[2];
     const size_t cells = size_t(nx) * ny * nz;
     if (cellStart_.size() != cells + 1) {
         cellStart_.assign(cells + 1, 0);
         cellCursor_.assign(cells, 0);
     }
-    const float lo[3] = {c.u.domainMin.x, c.u.domainMin.y, c.u.domainMin.z};
+    const float cellSize = gridCell_;
     pool_.parallelFor(n_, [&](uint32_t b, uint32_t e) {
         for (uint32_t i = b; i < e; ++i) {
             const F4& x = pos_[i];
-            const uint32_t cx = model::axisCell(x.x, lo[0], c.u.cellSize, nx);
-            const uint32_t cy = model::axisCell(x.y, lo[1], c.u.cellSize, ny);
-            const uint32_t cz = model::axisCell(x.z, lo[2], c.u.cellSize, nz);
+            const uint32_t cx = model::axisCell(x.x, lo[0], cellSize, nx);
+            const uint32_t cy = model::axisCell(x.y, lo[1], cellSize, ny);
+            const uint32_t cz = model::axisCell(x.z, lo[2], cellSize, nz);
             cell_[i] = model::cellIndex(cx, cy, cz, nx, ny);
         }
     });
@@ -43,6 +77,9 @@ void CpuBackend::buildGrid(const SimConstants& c) {
         permuteContacts();
     }
     neighbourLists(c);
+    std::copy_n(pos_.begin(), n_, listFrom_.begin());
+    listReach_ = c.u.cellSize;
+    listsValid_ = true;
 }
 
 }  // namespace sw

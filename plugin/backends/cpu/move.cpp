@@ -61,6 +61,7 @@ void CpuBackend::compact(const SimConstants&) {
         dead_[out] = 0;
         ++out;
     }
+    if (out != n_) listsValid_ = false;
     n_ = out;
 }
 

@@ -1,21 +1,29 @@
 // Pass build_grid, its last part (neighbour_lists.comp): each particle lists every other particle
-// within the cell size in the 27 cells around it, in grid order; valid until integrate moves them.
-// A particle next to a cell of more than SW_MAX_PER_CELL keeps the first SW_MAX_LISTED of them.
+// within the reach plus the skin in the 27 cells around it, in grid order, kept until the lists
+// stop holding (buildGrid). A particle next to a cell of more than SW_MAX_PER_CELL keeps the first
+// SW_MAX_LISTED of them.
 #include "backends/cpu/neighbours.h"
 
 namespace sw {
 
 void CpuBackend::neighbourLists(const SimConstants& c) {
-    pool_.parallelFor(n_, [&](uint32_t b, uint32_t e) {
-        for (uint32_t i = b; i < e; ++i) {
-            uint32_t* list = &neighbours_[size_t(i) * SW_MAX_LISTED];
-            uint32_t count = 0;
-            const bool crowded = scanCells(i, c, [&](uint32_t j, const model::vec3&, float) SW_VISIT {
-                if (count < SW_MAX_LISTED) list[count] = j;
-                ++count;
-            });
-            // Next to a crowded cell: the first SW_MAX_LISTED only, never the scan again.
-            neighbourCount_[i] = crowded ? std::min<uint32_t>(count, SW_MAX_LISTED) : count;
+    const float skin = kSkin * c.u.R;
+    const uint32_t blocks = (n_ + kListBlock - 1) / kListBlock;
+    pool_.parallelFor(blocks, [&](uint32_t bb, uint32_t be) {
+        for (uint32_t block = bb; block < be; ++block) {
+            std::vector<uint32_t>& out = listBlocks_[block];
+            out.clear();
+            const uint32_t end = std::min(n_, (block + 1) * kListBlock);
+            for (uint32_t i = block * kListBlock; i < end; ++i) {
+                const size_t begin = out.size();
+                const float reach = listReach(i, c) + skin;
+                const bool crowded =
+                    scanCells(i, reach * reach, [&](uint32_t j, const model::vec3&, float) SW_VISIT { out.push_back(j); });
+                // Next to a crowded cell: the first SW_MAX_LISTED only.
+                if (crowded && out.size() - begin > SW_MAX_LISTED) out.resize(begin + SW_MAX_LISTED);
+                listBegin_[i] = uint32_t(begin);
+                listLen_[i] = uint32_t(out.size() - begin);
+            }
         }
     });
 }

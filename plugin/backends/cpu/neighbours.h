@@ -1,10 +1,10 @@
-// Every particle within the cell size of particle i, in grid order (neighbours.glsl in the gl
-// backend): from its neighbour list, or by scanning the 27 cells when the list overflowed; the
-// same particles in the same order either way. Of a cell holding more than SW_MAX_PER_CELL
-// particles only the first SW_MAX_PER_CELL (in grid order) are seen, so a visit costs at most
-// 27 SW_MAX_PER_CELL tests however crowded the cells (buildGrid raises SW_FLAG_CROWDED_CELL), and
-// a particle whose scan met such a cell keeps only the first SW_MAX_LISTED neighbours of its list
-// (neighbourLists), so the passes after the lists visit at most SW_MAX_LISTED each.
+// Every particle within the neighbour reach (c.u.cellSize) of particle i, in the order of the
+// arrays (neighbours.glsl in the gl backend): its Verlet list (neighbourLists), filtered by the
+// distance now. A list is built by scanning the 27 cells of the cpu's grid; of a cell holding more
+// than SW_MAX_PER_CELL particles only the first SW_MAX_PER_CELL (in grid order) are seen, so a scan
+// costs at most 27 SW_MAX_PER_CELL tests however crowded the cells (buildGrid raises
+// SW_FLAG_CROWDED_CELL), and a particle whose scan met such a cell keeps only the first
+// SW_MAX_LISTED, so the passes visit at most SW_MAX_LISTED each there.
 // Included by the passes that visit neighbours.
 #pragma once
 
@@ -29,39 +29,63 @@ inline void store(F4& a, const model::vec3& v) { a.x = v.x; a.y = v.y; a.z = v.z
 
 template <class Fn>
 void CpuBackend::forNeighbours(uint32_t i, const SimConstants& c, Fn&& fn) const {
-    const uint32_t count = neighbourCount_[i];
-    if (count > SW_MAX_LISTED) {
-        scanCells(i, c, fn);
-        return;
-    }
     const model::vec3 xi = v3(pos_[i]);
-    const uint32_t* list = &neighbours_[size_t(i) * SW_MAX_LISTED];
+    const float reach = listReach(i, c), reach2 = reach * reach;
+    const uint32_t* list = listBlocks_[i / kListBlock].data() + listBegin_[i];
+    const uint32_t count = listLen_[i];
+    // The distance test without a branch (a list holds a third more than the reach: the skin),
+    // gathering those within reach into a chunk, then the visits.
+    constexpr uint32_t kChunk = 64;
+    uint32_t js[kChunk];
+    for (uint32_t k0 = 0; k0 < count; k0 += kChunk) {
+        const uint32_t k1 = std::min(count, k0 + kChunk);
+        uint32_t m = 0;
+        for (uint32_t k = k0; k < k1; ++k) {
+            const uint32_t j = list[k];
+            const model::vec3 d = xi - v3(pos_[j]);
+            js[m] = j;
+            m += dot(d, d) < reach2 ? 1u : 0u;
+        }
+        for (uint32_t q = 0; q < m; ++q) {
+            const uint32_t j = js[q];
+            const model::vec3 d = xi - v3(pos_[j]);
+            fn(j, d, dot(d, d));
+        }
+    }
+}
+
+// Every particle of i's list, some of them beyond the reach (out to the skin): for a pass whose
+// formula is zero there anyway and cheaper than the distance test (density's poly6).
+template <class Fn>
+void CpuBackend::forListed(uint32_t i, Fn&& fn) const {
+    const model::vec3 xi = v3(pos_[i]);
+    const uint32_t* list = listBlocks_[i / kListBlock].data() + listBegin_[i];
+    const uint32_t count = listLen_[i];
     for (uint32_t k = 0; k < count; ++k) {
         const uint32_t j = list[k];
         const model::vec3 d = xi - v3(pos_[j]);
-        fn(j, d, dot(d, d));
+        fn(j, dot(d, d));
     }
 }
 
 template <class Fn>
-bool CpuBackend::scanCells(uint32_t i, const SimConstants& c, Fn&& fn) const {
+bool CpuBackend::scanCells(uint32_t i, float reach2, Fn&& fn) const {
     bool crowded = false;
-    const uint32_t nx = c.u.gridDims.x, ny = c.u.gridDims.y, nz = c.u.gridDims.z;
+    const uint32_t nx = gridDims_[0], ny = gridDims_[1], nz = gridDims_[2];
     const uint32_t cell = cell_[i];
     const int cx = int(cell % nx), cy = int((cell / nx) % ny), cz = int(cell / (nx * ny));
     const model::vec3 xi = v3(pos_[i]);
     // The reach test runs on the padded 4-float positions (4th float always 0) in one SIMD step; it
-    // is symmetric in i and j, and fn gets d and r2 from the same formula as forNeighbours.
+    // is symmetric in i and j.
     using Vec4Map = Eigen::Map<const Eigen::Vector4f, Eigen::Aligned16>;
     const Eigen::Vector4f xi4 = Vec4Map(&pos_[i].x);
-    const float h2 = c.u.cellSize * c.u.cellSize;
     const int x0 = std::max(cx - 1, 0), x1 = std::min(cx + 1, int(nx) - 1);
     for (int z = std::max(cz - 1, 0); z <= std::min(cz + 1, int(nz) - 1); ++z)
         for (int y = std::max(cy - 1, 0); y <= std::min(cy + 1, int(ny) - 1); ++y) {
             const uint32_t row = nx * (uint32_t(y) + ny * uint32_t(z));
             auto scan = [&](uint32_t b, uint32_t e) SW_VISIT {
                 for (uint32_t j = b; j < e; ++j) {
-                    if ((xi4 - Vec4Map(&pos_[j].x)).squaredNorm() >= h2 || j == i) continue;
+                    if ((xi4 - Vec4Map(&pos_[j].x)).squaredNorm() >= reach2 || j == i) continue;
                     const model::vec3 d = xi - v3(pos_[j]);
                     fn(j, d, dot(d, d));
                 }
