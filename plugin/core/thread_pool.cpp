@@ -1,5 +1,7 @@
 #include "core/thread_pool.h"
 
+#include <algorithm>
+
 #if defined(__x86_64__) || defined(_M_X64) || defined(__i386__)
 #include <immintrin.h>
 #define SW_PAUSE() _mm_pause()
@@ -51,9 +53,9 @@ ThreadPool::~ThreadPool() {
     for (std::thread& t : workers_) t.join();
 }
 
-void ThreadPool::parallelFor(uint32_t count, const std::function<void(uint32_t, uint32_t)>& fn) {
+void ThreadPool::parallelFor(uint32_t count, const std::function<void(uint32_t, uint32_t)>& fn, uint32_t serialBelow) {
     const uint32_t parts = threadCount();
-    if (parts == 1 || count < 256) {
+    if (parts == 1 || count < std::max(serialBelow, 2u)) {
         if (count) fn(0, count);
         return;
     }

@@ -26,8 +26,10 @@ public:
 
     uint32_t threadCount() const { return uint32_t(workers_.size()) + 1; }
 
-    /// Calls fn(begin, end) over [0, count) split into chunks; returns when all are done.
-    void parallelFor(uint32_t count, const std::function<void(uint32_t, uint32_t)>& fn);
+    /// Calls fn(begin, end) over [0, count) split into chunks; returns when all are done. Below
+    /// `serialBelow` items the calling thread does it all (not worth waking the others for small
+    /// loops of cheap items; a loop of a few large items, such as blocks of particles, passes 2).
+    void parallelFor(uint32_t count, const std::function<void(uint32_t, uint32_t)>& fn, uint32_t serialBelow = 256);
 
 private:
     void workerLoop(uint32_t index);

@@ -80,14 +80,20 @@ private:
     // cells are reach + skin wide, so that a rebuild finds those in the 27 cells around each.
     // Lists are stored by blocks of kListBlock particles (each block's lists end to end, built by
     // one thread): particle i's are listBlocks_[i / kListBlock][listBegin_[i] .. + listLen_[i]].
+    // A skin pays only where lists outlive a few substeps: where they did not (a fast stream, an
+    // emitter or absorption changing the count every few substeps), the next rebuilds have none
+    // (cells and lists of the reach itself, rebuilt every substep, no distance filter), and a skin
+    // is tried again every kSkinRetry rebuilds.
     static constexpr float kSkin = 0.15f;  // in R
+    static constexpr uint32_t kSkinMinLife = 3, kSkinRetry = 32;
     static constexpr uint32_t kListBlock = 256;
     std::vector<uint32_t> cell_, perm_, cellStart_, cellCursor_;
     std::vector<std::vector<uint32_t>> listBlocks_;
     std::vector<uint32_t> listBegin_, listLen_;
     std::vector<F4> listFrom_;  // each particle's position at the last rebuild
     bool listsValid_ = false;
-    float listReach_ = 0.0f, gridCell_ = 0.0f;
+    float listReach_ = 0.0f, listSkin_ = 0.0f, gridCell_ = 0.0f;
+    uint32_t listLife_ = 0, sinceSkinTry_ = 0;  // substeps the lists have served; rebuilds without a skin
     uint32_t gridDims_[3] = {1, 1, 1};
     uint64_t rebuilds_ = 0;
     // Wetness transfer: water in integer units (wet_ mirrors it as float), roles (SW_ROLE_*) and offers.

@@ -10,7 +10,7 @@
 namespace sw {
 
 bool CpuBackend::listsStillHold(const SimConstants& c) {
-    if (!listsValid_ || listReach_ != c.u.cellSize) return false;
+    if (!listsValid_ || listReach_ != c.u.cellSize || listSkin_ <= 0.0f) return false;
     // The largest displacement since the rebuild: a max, so the same for any thread count.
     std::atomic<uint32_t> worst{0};  // the bits of a non-negative float order as the float
     pool_.parallelFor(n_, [&](uint32_t b, uint32_t e) {
@@ -28,14 +28,24 @@ bool CpuBackend::listsStillHold(const SimConstants& c) {
     const uint32_t bits = worst.load();
     std::memcpy(&moved2, &bits, sizeof moved2);
     // Two particles each within half the skin of where they were cannot have closed the skin.
-    const float half = 0.5f * kSkin * c.u.R;
+    const float half = 0.5f * listSkin_;
     return moved2 < half * half;  // false for NaN
 }
 
 void CpuBackend::buildGrid(const SimConstants& c) {
-    if (listsStillHold(c)) return;
+    if (listsStillHold(c)) {
+        ++listLife_;
+        return;
+    }
     ++rebuilds_;
-    gridCell_ = c.u.cellSize + kSkin * c.u.R;
+    // The skin of this rebuild: none once lists with one served fewer than kSkinMinLife substeps,
+    // until kSkinRetry rebuilds later (decided from the state alone: any thread count, same lists).
+    bool skin = listSkin_ > 0.0f ? listLife_ >= kSkinMinLife : ++sinceSkinTry_ >= kSkinRetry;
+    if (rebuilds_ == 1) skin = true;
+    if (skin) sinceSkinTry_ = 0;
+    listSkin_ = skin ? kSkin * c.u.R : 0.0f;
+    listLife_ = 1;
+    gridCell_ = c.u.cellSize + listSkin_;
     const float lo[3] = {c.u.domainMin.x, c.u.domainMin.y, c.u.domainMin.z};
     const float hi[3] = {c.u.domainMax.x, c.u.domainMax.y, c.u.domainMax.z};
     for (int a = 0; a < 3; ++a)

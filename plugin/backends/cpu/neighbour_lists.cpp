@@ -7,8 +7,9 @@
 namespace sw {
 
 void CpuBackend::neighbourLists(const SimConstants& c) {
-    const float skin = kSkin * c.u.R;
+    const float skin = listSkin_;
     const uint32_t blocks = (n_ + kListBlock - 1) / kListBlock;
+    // Blocks of kListBlock particles each: split among the threads however few they are.
     pool_.parallelFor(blocks, [&](uint32_t bb, uint32_t be) {
         for (uint32_t block = bb; block < be; ++block) {
             std::vector<uint32_t>& out = listBlocks_[block];
@@ -25,7 +26,7 @@ void CpuBackend::neighbourLists(const SimConstants& c) {
                 listLen_[i] = uint32_t(out.size() - begin);
             }
         }
-    });
+    }, 2);
 }
 
 }  // namespace sw

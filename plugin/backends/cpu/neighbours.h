@@ -33,6 +33,14 @@ void CpuBackend::forNeighbours(uint32_t i, const SimConstants& c, Fn&& fn) const
     const float reach = listReach(i, c), reach2 = reach * reach;
     const uint32_t* list = listBlocks_[i / kListBlock].data() + listBegin_[i];
     const uint32_t count = listLen_[i];
+    if (listSkin_ <= 0.0f) {  // lists of this substep's positions: every one is within reach
+        for (uint32_t k = 0; k < count; ++k) {
+            const uint32_t j = list[k];
+            const model::vec3 d = xi - v3(pos_[j]);
+            fn(j, d, dot(d, d));
+        }
+        return;
+    }
     // The distance test without a branch (a list holds a third more than the reach: the skin),
     // gathering those within reach into a chunk, then the visits.
     constexpr uint32_t kChunk = 64;
