@@ -124,6 +124,31 @@ Outcome runShortScene(swBackend backend, swModel model, int substeps) {
     return finish(world.id());
 }
 
+// The lists scene, 0.2 x 0.3 x 0.2 m: the short scene's bed of 400 jittered dry grains at rest, a
+// layer of 10 x 2 x 10 jittered grains sliding over it at 1 m/s along x, and a block of 10 x 4 x
+// 10 fluid particles falling onto it at 1 m/s. Nothing is added after the start, so the cpu
+// backend keeps its neighbour lists across substeps (a skin of 0.15 R: rebuilt once something
+// has moved 0.75 mm, every six substeps here), renumbering them as the water soaks in; gl
+// rebuilds its lists every substep. The layers pass each other by 1.25 R in 100 substeps, so
+// pairs keep coming into reach that were past the skin at the last rebuild.
+Outcome runListsScene(swBackend backend, swModel model, int substeps) {
+    swWorldDef def = worldDef(backend);
+    def.model = model;
+    def.seed = 5;
+    def.domainMin = vec3(0, 0, 0);
+    def.domainMax = vec3(0.2f, 0.3f, 0.2f);
+    World world(def);
+    EXPECT_TRUE(world.valid()) << swGetLastError();
+    if (!world.valid()) return Outcome{};
+    addJitteredSand(world.id(), vec3(0, 0, 0), vec3(0.2f, 8 * kR, 0.2f), vec3(0, 0, 0), 0.0f);
+    addJitteredSand(world.id(), vec3(0.05f, 8 * kR, 0.05f), vec3(0.15f, 12 * kR, 0.15f), vec3(1.0f, 0, 0), 0.0f);
+    const swBoxDef water = boxDef(vec3(0.05f, 12 * kR, 0.05f), vec3(0.15f, 16 * kR, 0.15f), 0.0f, vec3(0, -1.0f, 0));
+    EXPECT_EQ(swWorld_AddWaterBox(world.id(), &water, nullptr), SW_OK) << swGetLastError();
+    for (int done = 0; done < substeps; done += 20)
+        EXPECT_EQ(swWorld_Step(world.id(), 20 * kSubstep, 20), SW_OK) << swGetLastError();
+    return finish(world.id());
+}
+
 // The long scene, 0.3 x 0.5 x 0.3 m: a column of 8 x 8 x 16 = 1024 jittered dry grains (16R
 // across, 32R tall, standing on the floor, nothing holding it) collapses while a faucet 0.1 m above
 // its top pours 5000 particles/s on it through a nozzle of radius 5R. 2000 substeps of 125 us
@@ -263,6 +288,46 @@ TEST_P(BackendAgreement, ShortRunMatchesCpuPerParticle) {
     EXPECT_LT(w99, 1e-3);
     EXPECT_NEAR(other.stats.waterTotal, cpu.stats.waterTotal, 1e-6 * cpu.stats.waterTotal);
     EXPECT_NEAR(other.stats.waterEmitted, cpu.stats.waterEmitted, 1e-9 * cpu.stats.waterEmitted);
+}
+
+// The lists scene, 100 substeps: the cpu backend serves each substep from neighbour lists built
+// up to several substeps before and renumbered after every absorption, gl from lists of that
+// substep. Every pair within reach must still be seen: per particle, the two agree to rounding.
+TEST_P(BackendAgreement, ListsKeptAcrossSubstepsSeeEveryPair) {
+    const int substeps = 100;
+    const Outcome start = runListsScene(SW_BACKEND_CPU, model(), 0);
+    const Outcome cpu = runListsScene(SW_BACKEND_CPU, model(), substeps);
+    const Outcome other = runListsScene(backend(), model(), substeps);
+    ASSERT_FALSE(cpu.byId.empty());
+    ASSERT_EQ(other.byId.size(), cpu.byId.size()) << "the same particles absorbed on both";
+    const float h = cpu.info.h;
+    std::vector<double> dx, moved;
+    for (size_t k = 0; k < cpu.byId.size(); ++k) {
+        const Particle& a = cpu.byId[k];
+        const Particle& b = other.byId[k];
+        ASSERT_EQ(a.id, b.id);
+        dx.push_back(std::hypot(double(a.x[0] - b.x[0]), double(a.x[1] - b.x[1]), double(a.x[2] - b.x[2])));
+    }
+    for (const Particle& a : cpu.byId) {
+        const auto s = std::lower_bound(start.byId.begin(), start.byId.end(), a,
+                                        [](const Particle& p, const Particle& q) { return p.id < q.id; });
+        if (s != start.byId.end() && s->id == a.id)
+            moved.push_back(std::hypot(double(a.x[0] - s->x[0]), double(a.x[1] - s->x[1]), double(a.x[2] - s->x[2])));
+    }
+    // The bed stays nearly put; the layer and the water (over a third of the particles) move.
+    const double p99 = quantile(dx, 0.99), move75 = quantile(moved, 0.75);
+    std::printf("lists kept, %s vs cpu, model %s, %d substeps: %zu particles (%u fluid absorbed into %u wet grains); "
+                "|dx| 99th percentile %.3g h; motion, 75th percentile %.3g h\n",
+                backendName(backend()), modelName(model()), substeps, dx.size(),
+                start.stats.fluidCount - cpu.stats.fluidCount, cpu.stats.wetCount + cpu.stats.overwetCount, p99 / h,
+                move75 / h);
+    EXPECT_LT(cpu.stats.fluidCount, start.stats.fluidCount) << "no water soaked in: no list was renumbered";
+    EXPECT_GT(move75, 20 * 0.01 * h) << "the scene hardly moves: the comparison would prove little";
+    // Rounding alone: 7e-7 h (paper) and 1.1e-6 h (static) on llvmpipe; a cpu that never rebuilt
+    // its lists (missing the pairs that came into reach) measured 1.4e-3 and 1.6e-3 h. The bound
+    // sits between, with room for another GPU's rounding.
+    EXPECT_LT(p99, 3e-4 * h);
+    EXPECT_NEAR(other.stats.waterTotal, cpu.stats.waterTotal, 1e-6 * cpu.stats.waterTotal);
 }
 
 // Two runs on the other backend are bitwise identical: particles, order, velocities and wetness

@@ -19,7 +19,8 @@ CpuBackend::CpuBackend(uint32_t capacity, uint32_t threadCount, uint32_t maxCont
     wet_.resize(cap_); radius_.resize(cap_); density_.resize(cap_); pressure_.resize(cap_);
     phase_.resize(cap_); id_.resize(cap_);
     cell_.resize(cap_); perm_.resize(cap_);
-    listBegin_.resize(cap_); listLen_.resize(cap_); listFrom_.resize(cap_);
+    listBlock_.resize(cap_); listBegin_.resize(cap_); listLen_.resize(cap_); listFrom_.resize(cap_);
+    newIndex_.resize(cap_);
     listBlocks_.resize((size_t(cap_) + kListBlock - 1) / kListBlock);
     water_.resize(cap_); role_.resize(cap_); dead_.resize(cap_); recvCount_.resize(cap_);
     firstReceiver_.resize(cap_); offerShare_.resize(cap_); offerRest_.resize(cap_); offered_.resize(cap_); room_.resize(cap_);
@@ -29,7 +30,7 @@ CpuBackend::CpuBackend(uint32_t capacity, uint32_t threadCount, uint32_t maxCont
 uint32_t CpuBackend::bytesPerParticle() const {
     // Every per-particle array above, scratch included.
     // The neighbour lists' entries are not here: their number varies (bytesAllocated counts them).
-    return uint32_t(7 * sizeof(F4) + 5 * sizeof(float) + 12 * sizeof(uint32_t) + sizeof(uint64_t) +
+    return uint32_t(7 * sizeof(F4) + 5 * sizeof(float) + 14 * sizeof(uint32_t) + sizeof(uint64_t) +
                     4 * sizeof(uint8_t) + 2 * maxContacts_ * (sizeof(uint32_t) + 2 * sizeof(F4)));
 }
 

@@ -78,8 +78,10 @@ private:
     // each list has every particle within the reach plus a skin (kSkin R) at the rebuild, so it
     // holds every pair within the reach until some particle has moved half the skin. The grid's
     // cells are reach + skin wide, so that a rebuild finds those in the 27 cells around each.
-    // Lists are stored by blocks of kListBlock particles (each block's lists end to end, built by
-    // one thread): particle i's are listBlocks_[i / kListBlock][listBegin_[i] .. + listLen_[i]].
+    // Lists are built by blocks of kListBlock particles, one thread each, each block's lists end to
+    // end in its own vector: particle i's are listBlocks_[listBlock_[i]][listBegin_[i] .. +
+    // listLen_[i]]. Compact keeps them: each survivor takes its list's place with it, and its
+    // entries are renumbered in place (the removed dropped), so absorbed water costs no rebuild.
     // A skin pays only where lists outlive a few substeps: where they did not (a fast stream, an
     // emitter or absorption changing the count every few substeps), the next rebuilds have none
     // (cells and lists of the reach itself, rebuilt every substep, no distance filter), and a skin
@@ -89,7 +91,7 @@ private:
     static constexpr uint32_t kListBlock = 256;
     std::vector<uint32_t> cell_, perm_, cellStart_, cellCursor_;
     std::vector<std::vector<uint32_t>> listBlocks_;
-    std::vector<uint32_t> listBegin_, listLen_;
+    std::vector<uint32_t> listBlock_, listBegin_, listLen_, newIndex_;
     std::vector<F4> listFrom_;  // each particle's position at the last rebuild
     bool listsValid_ = false;
     float listReach_ = 0.0f, listSkin_ = 0.0f, gridCell_ = 0.0f;

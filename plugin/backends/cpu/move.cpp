@@ -43,10 +43,19 @@ void CpuBackend::permuteContacts() {
 // ------------------------------------------------------------------ pass: compact
 
 void CpuBackend::compact(const SimConstants&) {
+    // Each survivor's new index (the order is kept), for the neighbour lists.
+    constexpr uint32_t kRemoved = 0xFFFFFFFFu;
     uint32_t out = 0;
+    for (uint32_t i = 0; i < n_; ++i) newIndex_[i] = dead_[i] ? kRemoved : out++;
+    if (out == n_) return;
+    out = 0;
     for (uint32_t i = 0; i < n_; ++i) {
         if (dead_[i]) continue;
         if (out != i) {
+            listBlock_[out] = listBlock_[i];
+            listBegin_[out] = listBegin_[i];
+            listLen_[out] = listLen_[i];
+            listFrom_[out] = listFrom_[i];
             // Only the state that lives on; accelerations, densities and cells are recomputed.
             pos_[out] = pos_[i]; vel_[out] = vel_[i]; omega_[out] = omega_[i];
             wet_[out] = wet_[i]; water_[out] = water_[i]; radius_[out] = radius_[i];
@@ -61,8 +70,20 @@ void CpuBackend::compact(const SimConstants&) {
         dead_[out] = 0;
         ++out;
     }
-    if (out != n_) listsValid_ = false;
     n_ = out;
+    // The lists of the survivors, renumbered in place, the removed dropped (still in index order).
+    if (listsValid_)
+        pool_.parallelFor(n_, [&](uint32_t b, uint32_t e) {
+            for (uint32_t i = b; i < e; ++i) {
+                uint32_t* list = listBlocks_[listBlock_[i]].data() + listBegin_[i];
+                uint32_t kept = 0;
+                for (uint32_t k = 0; k < listLen_[i]; ++k) {
+                    const uint32_t j = newIndex_[list[k]];
+                    if (j != kRemoved) list[kept++] = j;
+                }
+                listLen_[i] = kept;
+            }
+        });
 }
 
 }  // namespace sw

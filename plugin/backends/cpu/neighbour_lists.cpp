@@ -22,6 +22,7 @@ void CpuBackend::neighbourLists(const SimConstants& c) {
                     scanCells(i, reach * reach, [&](uint32_t j, const model::vec3&, float) SW_VISIT { out.push_back(j); });
                 // Next to a crowded cell: the first SW_MAX_LISTED only.
                 if (crowded && out.size() - begin > SW_MAX_LISTED) out.resize(begin + SW_MAX_LISTED);
+                listBlock_[i] = block;
                 listBegin_[i] = uint32_t(begin);
                 listLen_[i] = uint32_t(out.size() - begin);
             }

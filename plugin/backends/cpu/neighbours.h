@@ -31,7 +31,7 @@ template <class Fn>
 void CpuBackend::forNeighbours(uint32_t i, const SimConstants& c, Fn&& fn) const {
     const model::vec3 xi = v3(pos_[i]);
     const float reach = listReach(i, c), reach2 = reach * reach;
-    const uint32_t* list = listBlocks_[i / kListBlock].data() + listBegin_[i];
+    const uint32_t* list = listBlocks_[listBlock_[i]].data() + listBegin_[i];
     const uint32_t count = listLen_[i];
     if (listSkin_ <= 0.0f) {  // lists of this substep's positions: every one is within reach
         for (uint32_t k = 0; k < count; ++k) {
@@ -67,7 +67,7 @@ void CpuBackend::forNeighbours(uint32_t i, const SimConstants& c, Fn&& fn) const
 template <class Fn>
 void CpuBackend::forListed(uint32_t i, Fn&& fn) const {
     const model::vec3 xi = v3(pos_[i]);
-    const uint32_t* list = listBlocks_[i / kListBlock].data() + listBegin_[i];
+    const uint32_t* list = listBlocks_[listBlock_[i]].data() + listBegin_[i];
     const uint32_t count = listLen_[i];
     for (uint32_t k = 0; k < count; ++k) {
         const uint32_t j = list[k];
