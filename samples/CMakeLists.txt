@@ -26,22 +26,17 @@ foreach(scene IN LISTS SANDWATER_SAMPLE_SCENES)
   endif()
 endforeach()
 
-add_executable(sandwater_benchmark bench/benchmark.c)
-set_target_properties(sandwater_benchmark PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
-target_compile_options(sandwater_benchmark PRIVATE ${SANDWATER_SAMPLE_WARNINGS})
-target_link_libraries(sandwater_benchmark PRIVATE sandwater::sandwater)
-if(UNIX)
-  target_link_libraries(sandwater_benchmark PRIVATE m)
-endif()
-
-# The peers' reference scenes (shared/peers), for the particle-steps/s beside Taichi's: samples/bench/peers.sh.
-add_executable(sandwater_peers bench/peers.c)
-set_target_properties(sandwater_peers PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
-target_compile_options(sandwater_peers PRIVATE ${SANDWATER_SAMPLE_WARNINGS})
-target_link_libraries(sandwater_peers PRIVATE sandwater::sandwater)
-if(UNIX)
-  target_link_libraries(sandwater_peers PRIVATE m)
-endif()
+# The benchmark, and the peers' reference scenes (shared/peers) for the particle-steps/s beside
+# Taichi's (samples/bench/peers.sh).
+foreach(bench benchmark peers)
+  add_executable(sandwater_${bench} bench/${bench}.c)
+  set_target_properties(sandwater_${bench} PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
+  target_compile_options(sandwater_${bench} PRIVATE ${SANDWATER_SAMPLE_WARNINGS})
+  target_link_libraries(sandwater_${bench} PRIVATE sandwater::sandwater)
+  if(UNIX)
+    target_link_libraries(sandwater_${bench} PRIVATE m)
+  endif()
+endforeach()
 
 # A hash of every particle array after a fixed mixed run (both models, both backends): run before and
 # after a change that must not change behaviour, and compare.
