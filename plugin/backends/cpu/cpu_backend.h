@@ -49,7 +49,8 @@ private:
     // list, filtered by the distance now.
     template <class Fn>
     void forNeighbours(uint32_t i, const SimConstants& c, Fn&& fn) const;
-    // Every particle of i's list with its distance squared, some beyond the reach (to the skin).
+    // Every particle of i's list with d = x_i - x_j and its length squared, some beyond the reach
+    // (out to the skin).
     template <class Fn>
     void forListed(uint32_t i, Fn&& fn) const;
     // Every particle within sqrt(reach2) of i by scanning the 27 cells of the cpu's grid; true where
@@ -57,7 +58,7 @@ private:
     template <class Fn>
     bool scanCells(uint32_t i, float reach2, Fn&& fn) const;
     // True when the lists of the last rebuild still hold every pair within the reach: nothing was
-    // added or removed since, the reach is the same, and no particle has moved half the skin.
+    // added since, the reach is the same, and no particle has moved half the skin.
     bool listsStillHold(const SimConstants& c);
     template <class T>
     void permute(std::vector<T>& data, std::vector<T>& scratch);
@@ -94,10 +95,10 @@ private:
     std::vector<uint32_t> listBlock_, listBegin_, listLen_, newIndex_;
     std::vector<F4> listFrom_;  // each particle's position at the last rebuild
     bool listsValid_ = false;
-    float listReach_ = 0.0f, listSkin_ = 0.0f, gridCell_ = 0.0f;
-    uint32_t listLife_ = 0, sinceSkinTry_ = 0;  // substeps the lists have served; rebuilds without a skin
+    float listReach_ = 0.0f, listSkin_ = 0.0f;
+    // Substeps the lists have served; rebuilds without a skin (the first rebuild tries one).
+    uint32_t listLife_ = 0, sinceSkinTry_ = kSkinRetry - 1;
     uint32_t gridDims_[3] = {1, 1, 1};
-    uint64_t rebuilds_ = 0;
     // Wetness transfer: water in integer units (wet_ mirrors it as float), roles (SW_ROLE_*) and offers.
     std::vector<uint32_t> water_;
     std::vector<uint8_t> role_, dead_;

@@ -13,7 +13,7 @@ void CpuBackend::density(const SimConstants& c) {
             float sum = m.poly6(0.0f);
             // poly6 is zero from h, so the list's pairs beyond the reach add nothing (+0, the same
             // bits as leaving them out); written without a branch.
-            forListed(i, [&](uint32_t j, float r2) SW_VISIT {
+            forListed(i, [&](uint32_t j, const model::vec3&, float r2) SW_VISIT {
                 const float w = m.poly6(r2);
                 sum += phase_[j] == SW_PHASE_FLUID ? w : 0.0f;
             });

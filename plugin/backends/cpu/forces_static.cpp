@@ -24,7 +24,7 @@ void CpuBackend::grainForcesStatic(uint32_t i, const SimConstants& c, uint64_t* 
         oldSprings[oldCount] = v3(springs[oldCount]);
         oldRolls[oldCount] = v3(rolls[oldCount]);
     }
-    uint32_t kept = 0, next = 0;
+    uint32_t kept = 0;
     bool overflow = false;
     model::vec3 f(0.0f), torque(0.0f);
     // One contact: the springs it had, the law, and the springs it keeps.
@@ -32,18 +32,8 @@ void CpuBackend::grainForcesStatic(uint32_t i, const SimConstants& c, uint64_t* 
                        const model::vec3& wj, float rj, float wetSum, float meanWet, float cohesion,
                        float reducedInertia, model::vec3& f, model::vec3& torque) {
         model::vec3 spring(0.0f), roll(0.0f);
-        // Contacts are met in the order of the last substep: the slot after the last one found is
-        // tried first, then every slot (keys are unique, so the slot found is the same either way).
-        uint32_t found = oldCount;
-        if (next < oldCount && oldKeys[next] == key) found = next;
-        else
-            for (uint32_t k = 0; k < oldCount; ++k)
-                if (oldKeys[k] == key) { found = k; break; }
-        if (found < oldCount) {
-            spring = oldSprings[found];
-            roll = oldRolls[found];
-            next = found + 1;
-        }
+        for (uint32_t k = 0; k < oldCount; ++k)
+            if (oldKeys[k] == key) { spring = oldSprings[k]; roll = oldRolls[k]; break; }
         m.staticContact(n, overlap, vi, wi3, ri, vj, wj, rj, wetSum, meanWet, cohesion, reducedInertia, spring, roll,
                         f, torque);
         if (kept == K) { overflow = true; return; }

@@ -37,26 +37,23 @@ void CpuBackend::buildGrid(const SimConstants& c) {
         ++listLife_;
         return;
     }
-    ++rebuilds_;
     // The skin of this rebuild: none once lists with one served fewer than kSkinMinLife substeps,
     // until kSkinRetry rebuilds later (decided from the state alone: any thread count, same lists).
-    bool skin = listSkin_ > 0.0f ? listLife_ >= kSkinMinLife : ++sinceSkinTry_ >= kSkinRetry;
-    if (rebuilds_ == 1) skin = true;
+    const bool skin = listSkin_ > 0.0f ? listLife_ >= kSkinMinLife : ++sinceSkinTry_ >= kSkinRetry;
     if (skin) sinceSkinTry_ = 0;
     listSkin_ = skin ? kSkin * c.u.R : 0.0f;
     listLife_ = 1;
-    gridCell_ = c.u.cellSize + listSkin_;
+    const float cellSize = c.u.cellSize + listSkin_;
     const float lo[3] = {c.u.domainMin.x, c.u.domainMin.y, c.u.domainMin.z};
     const float hi[3] = {c.u.domainMax.x, c.u.domainMax.y, c.u.domainMax.z};
     for (int a = 0; a < 3; ++a)
-        gridDims_[a] = std::max<uint32_t>(1, uint32_t(std::ceil((hi[a] - lo[a]) / gridCell_)));
+        gridDims_[a] = std::max<uint32_t>(1, uint32_t(std::ceil((hi[a] - lo[a]) / cellSize)));
     const uint32_t nx = gridDims_[0], ny = gridDims_[1], nz = gridDims_[2];
     const size_t cells = size_t(nx) * ny * nz;
     if (cellStart_.size() != cells + 1) {
         cellStart_.assign(cells + 1, 0);
         cellCursor_.assign(cells, 0);
     }
-    const float cellSize = gridCell_;
     pool_.parallelFor(n_, [&](uint32_t b, uint32_t e) {
         for (uint32_t i = b; i < e; ++i) {
             const F4& x = pos_[i];

@@ -1,4 +1,4 @@
-// Every particle within the neighbour reach (c.u.cellSize) of particle i, in the order of the
+// Every particle within the neighbour reach (listReach: h for fluid, c.u.cellSize for grains) of particle i, in the order of the
 // arrays (neighbours.glsl in the gl backend): its Verlet list (neighbourLists), filtered by the
 // distance now. A list is built by scanning the 27 cells of the cpu's grid; of a cell holding more
 // than SW_MAX_PER_CELL particles only the first SW_MAX_PER_CELL (in grid order) are seen, so a scan
@@ -34,15 +34,11 @@ void CpuBackend::forNeighbours(uint32_t i, const SimConstants& c, Fn&& fn) const
     const uint32_t* list = listBlocks_[listBlock_[i]].data() + listBegin_[i];
     const uint32_t count = listLen_[i];
     if (listSkin_ <= 0.0f) {  // lists of this substep's positions: every one is within reach
-        for (uint32_t k = 0; k < count; ++k) {
-            const uint32_t j = list[k];
-            const model::vec3 d = xi - v3(pos_[j]);
-            fn(j, d, dot(d, d));
-        }
+        forListed(i, fn);
         return;
     }
-    // The distance test without a branch (a list holds a third more than the reach: the skin),
-    // gathering those within reach into a chunk, then the visits.
+    // The distance test without a branch (with the skin a list holds about a fifth more than the
+    // reach), gathering those within reach into a chunk, then the visits.
     constexpr uint32_t kChunk = 64;
     uint32_t js[kChunk];
     for (uint32_t k0 = 0; k0 < count; k0 += kChunk) {
@@ -72,7 +68,7 @@ void CpuBackend::forListed(uint32_t i, Fn&& fn) const {
     for (uint32_t k = 0; k < count; ++k) {
         const uint32_t j = list[k];
         const model::vec3 d = xi - v3(pos_[j]);
-        fn(j, dot(d, d));
+        fn(j, d, dot(d, d));
     }
 }
 
