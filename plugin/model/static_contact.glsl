@@ -29,17 +29,27 @@ vec3 bridgePull(float strength, float r, float touch, vec3 n) {
   return (strength * (1.0f - (r - touch) / C.d_rupture)) * n;
 }
 
+// What one contact puts on grain i (staticContactForce): the whole force, its tangential part ft
+// (whose torque on a grain of radius r is cross(-r n, ft): each side of a pair takes it with its
+// own radius) and the rolling moment (zero without rolling friction).
+struct ContactForce {
+  vec3 force;
+  vec3 ft;
+  vec3 moment;
+};
+
 // One contact of grain i (velocity vi, spin wi3, radius ri): n from the partner to i, overlap > 0,
 // the partner's velocity vj, spin wj and radius rj (rj = 0 for a wall), the pair's wetness sum and
 // mean, the cohesion force already chosen and the reduced moment of inertia. spring and roll come
 // in as the contact's springs of the last substep (zero for a new contact) and leave as this
-// substep's; the force is added to f and the torque to torque. Swapping i and j negates the force
-// and the spring exactly.
+// substep's. Swapping i and j negates the force, ft, the moment and the springs exactly (so a
+// backend may evaluate a pair once and give its partner the negation).
 // Overwet contacts are lubricated: friction falls by `lubrication` times how far the mean wetness
 // has passed w_threshold on the way to w_max.
-void staticContact(vec3 n, float overlap, vec3 vi, vec3 wi3, float ri, vec3 vj, vec3 wj, float rj, float wetSum,
-                   float meanWet, float cohesion, float reducedInertia, SW_INOUT(vec3) spring, SW_INOUT(vec3) roll,
-                   SW_INOUT(vec3) f, SW_INOUT(vec3) torque) {
+ContactForce staticContactForce(vec3 n, float overlap, vec3 vi, vec3 wi3, float ri, vec3 vj, vec3 wj, float rj,
+                                float wetSum, float meanWet, float cohesion, float reducedInertia,
+                                SW_INOUT(vec3) spring, SW_INOUT(vec3) roll) {
+  ContactForce result;
   float overwetSpan = max(1e-6f, C.w_max - C.w_threshold);
   float wetFactor = 1.0f + wetSum;
   float slick = 1.0f - C.lubrication * clamp((meanWet - C.w_threshold) / overwetSpan, 0.0f, 1.0f);
@@ -58,8 +68,9 @@ void staticContact(vec3 n, float overlap, vec3 vi, vec3 wi3, float ri, vec3 vj, 
     ft *= limit / ftn;
     spring = C.k_st > 0.0f ? -ft / C.k_st : vec3(0.0f);
   }
-  force += ft;
-  torque += cross(-ri * n, ft);
+  result.force = force + ft;
+  result.ft = ft;
+  result.moment = vec3(0.0f);
   // Rolling resistance (elastic-plastic spring-dashpot, Ai et al. 2011): a rolling spring on the
   // relative rolling angle, stiffness 2.25 k_s mu_r^2 r_eff^2, capped at mu_r r_eff (|F_n| + F_c).
   if (C.mu_r > 0.0f) {
@@ -76,11 +87,23 @@ void staticContact(vec3 n, float overlap, vec3 vi, vec3 wi3, float ri, vec3 vj, 
       moment *= cap / mn;
       roll = -moment / kRoll;
     }
-    torque += moment;
+    result.moment = moment;
   } else {
     roll = vec3(0.0f);
   }
-  f += force;
+  return result;
+}
+
+// The same contact added to grain i's force f and torque (each starts from zero, so adding a zero
+// moment changes nothing).
+void staticContact(vec3 n, float overlap, vec3 vi, vec3 wi3, float ri, vec3 vj, vec3 wj, float rj, float wetSum,
+                   float meanWet, float cohesion, float reducedInertia, SW_INOUT(vec3) spring, SW_INOUT(vec3) roll,
+                   SW_INOUT(vec3) f, SW_INOUT(vec3) torque) {
+  ContactForce k = staticContactForce(n, overlap, vi, wi3, ri, vj, wj, rj, wetSum, meanWet, cohesion,
+                                      reducedInertia, spring, roll);
+  torque += cross(-ri * n, k.ft);
+  torque += k.moment;
+  f += k.force;
 }
 
 // The moment of inertia of a grain: a solid sphere of the base radius.

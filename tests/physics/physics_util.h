@@ -6,6 +6,7 @@
 #include <sandwater/sandwater.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <cstdlib>
 #include <cstring>
@@ -240,6 +241,45 @@ inline Particle findById(const std::vector<Particle>& ps, uint32_t id) {
         if (p.id == id) return p;
     ADD_FAILURE() << "no particle with id " << id;
     return Particle{};
+}
+
+// A free flight's momentum record (the momentum tests of water and of sand): steps `frames` frames
+// of dt from the particles `first` (each of mass `mass`) and keeps the worst drift of the total
+// momentum, as a fraction of sum m|v| at the start, and how much the velocities changed on average
+// (m/s), which shows that the particles met at all.
+struct MomentumRecord {
+    double worstDrift = 0.0;
+    double meanVelocityChange = 0.0;
+    std::vector<Particle> last;
+};
+inline MomentumRecord recordMomentum(swWorldId world, const std::vector<Particle>& first, double mass, int frames,
+                                     float dt) {
+    auto total = [&](const std::vector<Particle>& ps, double out[3]) {
+        out[0] = out[1] = out[2] = 0.0;
+        for (const Particle& p : ps)
+            for (int k = 0; k < 3; ++k) out[k] += mass * p.v[k];
+    };
+    double p0[3], scale = 0.0;
+    total(first, p0);
+    for (const Particle& p : first)
+        scale += mass * std::sqrt(double(p.v[0]) * p.v[0] + double(p.v[1]) * p.v[1] + double(p.v[2]) * p.v[2]);
+    MomentumRecord r;
+    for (int f = 0; f < frames; ++f) {
+        EXPECT_EQ(swWorld_Step(world, dt, 0), SW_OK) << swGetLastError();
+        r.last = readParticles(world);
+        EXPECT_EQ(r.last.size(), first.size());
+        double p[3];
+        total(r.last, p);
+        const double dp = std::sqrt((p[0] - p0[0]) * (p[0] - p0[0]) + (p[1] - p0[1]) * (p[1] - p0[1]) +
+                                    (p[2] - p0[2]) * (p[2] - p0[2]));
+        r.worstDrift = std::max(r.worstDrift, dp / scale);
+    }
+    for (const Particle& p : r.last) {
+        const Particle before = findById(first, p.id);
+        const double d[3] = {p.v[0] - before.v[0], p.v[1] - before.v[1], p.v[2] - before.v[2]};
+        r.meanVelocityChange += std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]) / double(r.last.size());
+    }
+    return r;
 }
 
 inline swStats stats(swWorldId world) {

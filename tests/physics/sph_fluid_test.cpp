@@ -216,49 +216,26 @@ TEST_P(SphFluid, FreeWaterKeepsItsMomentum) {
     ASSERT_EQ(nSmall, 64u);
     const uint32_t count = nBig + nSmall;
 
-    auto momentum = [&](double out[3]) {
-        const std::vector<Particle> ps = readParticles(world.id());
-        EXPECT_EQ(ps.size(), size_t(count));
-        out[0] = out[1] = out[2] = 0.0;
-        for (const Particle& p : ps)
-            for (int k = 0; k < 3; ++k) out[k] += double(wi.fluidMass) * p.v[k];
-        return ps;
-    };
-    double p0[3];
-    const std::vector<Particle> first = momentum(p0);
-    // The scale against which drift is measured: the momentum magnitude of the two blocks, each
-    // counted in its own frame's direction (so that a small total does not inflate the ratio).
-    double scale = 0.0;
-    for (const Particle& p : first)
+    const std::vector<Particle> first = readParticles(world.id());
+    ASSERT_EQ(first.size(), size_t(count));
+    double px = 0.0, scale = 0.0;
+    for (const Particle& p : first) {
+        px += double(wi.fluidMass) * p.v[0];
         scale += double(wi.fluidMass) * std::sqrt(double(p.v[0]) * p.v[0] + double(p.v[1]) * p.v[1] + double(p.v[2]) * p.v[2]);
-    ASSERT_NEAR(p0[0], wi.fluidMass * (512 * 0.3 - 64 * 0.2), 1e-6 * scale) << "box velocities not applied";
-
-    // 0.2 s: the blocks travel < 0.07 m, staying > 0.3 m from every wall.
-    double worst = 0.0;
-    std::vector<Particle> last;
-    for (int f = 0; f < 10; ++f) {
-        SW_ASSERT_OK(swWorld_Step(world.id(), 0.02f, 0));
-        double p[3];
-        last = momentum(p);
-        const double dp = std::sqrt((p[0] - p0[0]) * (p[0] - p0[0]) + (p[1] - p0[1]) * (p[1] - p0[1]) +
-                                    (p[2] - p0[2]) * (p[2] - p0[2]));
-        worst = std::max(worst, dp / scale);
     }
+    ASSERT_NEAR(px, wi.fluidMass * (512 * 0.3 - 64 * 0.2), 1e-6 * scale) << "box velocities not applied";
+
+    // 0.2 s: the blocks travel < 0.07 m, staying > 0.3 m from every wall. The drift is measured
+    // against sum m|v|, each block counted in its own direction (so a small total does not inflate it).
+    const MomentumRecord run = recordMomentum(world.id(), first, wi.fluidMass, 10, 0.02f);
     const swStats st = stats(world.id());
     EXPECT_EQ(st.flags & SW_FLAG_SPEED_CLAMPED, 0u) << "the speed cap would break momentum conservation";
-
-    // The blocks collided: the test exercised real pair forces.
-    double changed = 0.0;
-    for (size_t i = 0; i < last.size(); ++i) {
-        const Particle before = findById(first, last[i].id);
-        const double d[3] = {last[i].v[0] - before.v[0], last[i].v[1] - before.v[1], last[i].v[2] - before.v[2]};
-        changed += std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]) / last.size();
-    }
     std::printf("free water (%s): %llu substeps, worst momentum drift %.3g of sum m|v|, mean velocity change %.4f m/s\n",
-                backendName(backend()), (unsigned long long)st.substepsTotal, worst, changed);
-    RecordProperty("momentum_drift", std::to_string(worst));
-    EXPECT_GT(changed, 0.05) << "the blocks hardly interacted; the test would prove little";
-    EXPECT_LT(worst, 1e-5);
+                backendName(backend()), (unsigned long long)st.substepsTotal, run.worstDrift, run.meanVelocityChange);
+    RecordProperty("momentum_drift", std::to_string(run.worstDrift));
+    // The blocks collided: the test exercised real pair forces.
+    EXPECT_GT(run.meanVelocityChange, 0.05) << "the blocks hardly interacted; the test would prove little";
+    EXPECT_LT(run.worstDrift, 1e-5);
 }
 
 INSTANTIATE_TEST_SUITE_P(Backends, SphFluid, testBackendsAndModels(), ParamName());

@@ -358,6 +358,38 @@ TEST_P(StaticModel, ContactCapacityFlag) {
     }
 }
 
+// Sand in free flight keeps its total momentum. Without gravity and away from walls only pair
+// forces act (springs, friction, rolling resistance, cohesion, bridges), each the exact negation
+// of its partner's, so sum m v changes by float rounding alone. The cpu backend evaluates each pair
+// once and hands the partner the negation: a partner's share lost, added twice or taken from the
+// wrong pair shows here as a drift of order one. Two damp blocks of different sizes (cohesion
+// holds them together and bridges form), offset from each other, collide: 8 x 8 x 8 grains at
+// (0.3, 0.1, -0.2) m/s and 4 x 4 x 4 against its +x face, off-centre, at (-0.4, 0, 0.1) m/s.
+TEST_P(StaticModel, SandInFreeFlightKeepsItsMomentum) {
+    swWorldDef def = staticDef(backend(), vec3(1.0f, 1.0f, 1.0f));
+    def.gravity = vec3(0, 0, 0);
+    World world(def);
+    ASSERT_TRUE(world.valid()) << swGetLastError();
+    const float c = 0.5f, a = 8 * kR;  // the big block spans c +- a on every axis
+    const swBoxDef big = boxDef(vec3(c - a, c - a, c - a), vec3(c + a, c + a, c + a), 0.05f, vec3(0.3f, 0.1f, -0.2f));
+    const swBoxDef small = boxDef(vec3(c + a + 0.5f * kR, c, c - 6 * kR), vec3(c + a + 8.5f * kR, c + 8 * kR, c + 2 * kR),
+                                  0.05f, vec3(-0.4f, 0.0f, 0.1f));
+    uint32_t nBig = 0, nSmall = 0;
+    SW_ASSERT_OK(swWorld_AddSandBox(world.id(), &big, &nBig));
+    SW_ASSERT_OK(swWorld_AddSandBox(world.id(), &small, &nSmall));
+    ASSERT_EQ(nBig, 512u);
+    ASSERT_EQ(nSmall, 64u);
+    // 0.3 s: the blocks travel < 0.15 m, staying > 0.2 m from every wall.
+    const MomentumRecord run = recordMomentum(world.id(), readParticles(world.id()), 1.0, 15, 0.02f);
+    const swStats st = stats(world.id());
+    EXPECT_EQ(st.flags & SW_FLAG_SPEED_CLAMPED, 0u) << "the speed cap would break momentum conservation";
+    std::printf("sand in free flight (%s): %llu substeps, worst momentum drift %.3g of sum m|v|, mean velocity change "
+                "%.4f m/s\n", backendName(backend()), (unsigned long long)st.substepsTotal, run.worstDrift,
+                run.meanVelocityChange);
+    EXPECT_GT(run.meanVelocityChange, 0.05) << "the blocks hardly interacted; the test would prove little";
+    EXPECT_LT(run.worstDrift, 1e-5);
+}
+
 INSTANTIATE_TEST_SUITE_P(Backends, StaticModel, testBackends(), ParamName());
 INSTANTIATE_TEST_SUITE_P(Backends, DryHeap, testBackends(), ParamName());
 INSTANTIATE_TEST_SUITE_P(Backends, Column, testBackends(), ParamName());

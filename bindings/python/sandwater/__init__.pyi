@@ -162,8 +162,8 @@ class World:
         """backend: "auto", "cpu" or "gl"; model: None (the library's validated default), "static"
         (static friction, rolling resistance and capillary cohesion: sand holds a shape) or "paper"
         (the paper's equations only); info["model"] names the one in force. max_contacts: contact
-        history slots per grain for the static model, 1..64; a grain with more contacts raises
-        FLAG_CONTACT_CAPACITY. gl_context (gl backend): "own" (a headless EGL context of the
+        history slots per grain for the static model on gl (the cpu keeps every contact), 1..64; a
+        grain with more contacts raises FLAG_CONTACT_CAPACITY on either backend. gl_context (gl backend): "own" (a headless EGL context of the
         library's, made current for each call and the caller's put back) or "current" (the caller's
         context, current on the calling thread at creation and at every later call).
         gl_get_proc_address: with "current", the address of a C function void* (*)(const char*)

@@ -208,7 +208,8 @@ typedef struct swWorldDef {
     swVec3 gravity;           /**< m/s^2; default (0,-9.81,0) */
     uint32_t maxParticles;    /**< capacity, fluid + sand; default 200000 */
     uint32_t threadCount;     /**< worker threads for the cpu backend; 0 = all cores */
-    uint32_t maxContactsPerGrain; /**< contact history slots per grain (static model), 1-64; default 16 */
+    uint32_t maxContactsPerGrain; /**< static model: contact history slots per grain on gl (the cpu keeps every
+                                       contact), 1-64; more contacts raise SW_FLAG_CONTACT_CAPACITY; default 16 */
     uint64_t seed;            /**< seed for emitter jitter; same seed, same results */
     swModelParams params;     /**< default swDefaultModelParams(0.01) */
     swGLContext glContext;    /**< gl backend: whose context; default SW_GL_CONTEXT_OWN */

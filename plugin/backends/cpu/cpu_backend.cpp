@@ -9,35 +9,44 @@ namespace sw {
 CpuBackend::CpuBackend(uint32_t capacity, uint32_t threadCount, uint32_t maxContactsPerGrain)
     : pool_(threadCount), cap_(capacity), maxContacts_(maxContactsPerGrain) {
     pos_.resize(cap_); vel_.resize(cap_); acc_.resize(cap_); omega_.resize(cap_); spinAcc_.resize(cap_);
-    const size_t slots = size_t(cap_) * maxContacts_;
-    contactKey_.assign(slots, SW_NO_CONTACT);
-    contactKeyScratch_.resize(slots);
-    contactXi_.resize(slots);
-    contactXiScratch_.resize(slots);
-    contactRoll_.resize(slots);
-    contactRollScratch_.resize(slots);
     wet_.resize(cap_); radius_.resize(cap_); density_.resize(cap_); pressure_.resize(cap_);
     phase_.resize(cap_); id_.resize(cap_);
     cell_.resize(cap_); perm_.resize(cap_);
     listBlock_.resize(cap_); listBegin_.resize(cap_); listLen_.resize(cap_); listFrom_.resize(cap_);
     newIndex_.resize(cap_);
-    listBlocks_.resize((size_t(cap_) + kListBlock - 1) / kListBlock);
+    const size_t blocks = (size_t(cap_) + kListBlock - 1) / kListBlock;
+    listBlocks_.resize(blocks);
+    if (maxContacts_ > 0) {  // the static model
+        contacts_[0].resize(blocks);
+        contacts_[1].resize(blocks);
+        contactResults_.resize(blocks);
+        owners_.resize(blocks);
+        ownersBegin_.assign(cap_, 0);
+        ownersLen_.assign(cap_, 0);
+        contactBlock_.assign(cap_, 0);
+        contactBegin_.assign(cap_, 0);
+        contactLen_.assign(cap_, 0);
+    }
     water_.resize(cap_); role_.resize(cap_); dead_.resize(cap_); recvCount_.resize(cap_);
     firstReceiver_.resize(cap_); offerShare_.resize(cap_); offerRest_.resize(cap_); offered_.resize(cap_); room_.resize(cap_);
     scratch4_.resize(cap_); scratchF_.resize(cap_); scratchB_.resize(cap_); scratchU_.resize(cap_);
 }
 
 uint32_t CpuBackend::bytesPerParticle() const {
-    // Every per-particle array above, scratch included.
-    // The neighbour lists' entries are not here: their number varies (bytesAllocated counts them).
-    return uint32_t(7 * sizeof(F4) + 5 * sizeof(float) + 14 * sizeof(uint32_t) + sizeof(uint64_t) +
-                    4 * sizeof(uint8_t) + 2 * maxContacts_ * (sizeof(uint32_t) + 2 * sizeof(F4)));
+    // Every per-particle array above, scratch included. The neighbour lists' entries and the
+    // contact history are not here: their number varies (bytesAllocated counts them).
+    return uint32_t(7 * sizeof(F4) + 5 * sizeof(float) + (14 + (maxContacts_ > 0 ? 5 : 0)) * sizeof(uint32_t) +
+                    sizeof(uint64_t) + 4 * sizeof(uint8_t));
 }
 
 uint64_t CpuBackend::bytesAllocated() const {
     uint64_t lists = 0;
-    for (const std::vector<uint32_t>& b : listBlocks_) lists += b.capacity();
-    return uint64_t(bytesPerParticle()) * cap_ + uint64_t(cellStart_.capacity() + cellCursor_.capacity() + lists) * 4;
+    for (const std::vector<uint32_t>& b : listBlocks_) lists += b.capacity() * sizeof(uint32_t);
+    for (const auto& buffer : contacts_)
+        for (const std::vector<Contact>& b : buffer) lists += b.capacity() * sizeof(Contact);
+    for (const std::vector<PairResult>& b : contactResults_) lists += b.capacity() * sizeof(PairResult);
+    for (const std::vector<uint32_t>& b : owners_) lists += b.capacity() * sizeof(uint32_t);
+    return uint64_t(bytesPerParticle()) * cap_ + uint64_t(cellStart_.capacity() + cellCursor_.capacity()) * 4 + lists;
 }
 
 void CpuBackend::append(const NewParticles& in, const SimConstants& c) {
@@ -50,7 +59,7 @@ void CpuBackend::append(const NewParticles& in, const SimConstants& c) {
         acc_[i] = F4{0, 0, 0, 0};
         omega_[i] = F4{0, 0, 0, 0};
         spinAcc_[i] = F4{0, 0, 0, 0};
-        std::fill_n(&contactKey_[size_t(i) * maxContacts_], maxContacts_, SW_NO_CONTACT);
+        if (maxContacts_ > 0) contactLen_[i] = 0;
         setWater(i, toWaterUnits(in.wetness[a]));
         phase_[i] = in.phase[a];
         id_[i] = in.ids[a];

@@ -62,9 +62,9 @@ private:
     bool listsStillHold(const SimConstants& c);
     template <class T>
     void permute(std::vector<T>& data, std::vector<T>& scratch);
-    void permuteContacts();
     void neighbourLists(const SimConstants& c);
-    void grainForcesStatic(uint32_t i, const SimConstants& c, uint64_t* loadSums);
+    void grainContacts(const SimConstants& c);
+    void grainForcesStatic(uint32_t i, const SimConstants& c);
     template <class IsPair, class GiveUnits>
     void transferWater(const SimConstants& c, bool spreading, IsPair&& isPair, GiveUnits&& giveUnits);
 
@@ -108,13 +108,32 @@ private:
         water_[i] = units;
         wet_[i] = fromWaterUnits(units);
     }
-    // Static model: per grain, maxContacts_ slots of (partner key, tangential spring, rolling
-    // spring), kept across substeps and re-sorts; a partner key is the partner's stable id, or
-    // SW_WALL_KEY + wall index.
-    uint32_t maxContacts_ = 0;
-    std::vector<uint32_t> contactKey_, contactKeyScratch_;
-    std::vector<F4> contactXi_, contactXiScratch_;      // tangential spring displacement, m
-    std::vector<F4> contactRoll_, contactRollScratch_;  // rolling spring angle, rad
+    // Static model: the contact history. Each pair of touching grains is kept once, by its owner
+    // (the grain of the lower id), with the grain's walls: (partner key, tangential spring, rolling
+    // spring), a partner key being the partner's stable id or SW_WALL_KEY + wall index. Stored by
+    // blocks of kListBlock particles as the lists are, double-buffered (the front holds the last
+    // substep's): grain i's are contacts_[contactFront_][contactBlock_[i]][contactBegin_[i] .. +
+    // contactLen_[i]], its own pairs in the order of its list, then its walls; contactResults_ holds
+    // what each pair put on the partner this substep, at the same places (zero for a wall). The
+    // three indices travel with the particle in a re-sort or a compaction; the entries stay where
+    // they are. owners_ (same blocks, transient) lists for each grain the touching grains that own
+    // their pair with it, at ownersBegin_/ownersLen_.
+    using ContactForce = model::Physics::ContactForce;
+    struct PairResult {
+        model::vec3 force;   // on the partner, N
+        model::vec3 torque;  // on the partner, N m
+    };
+    struct Contact {
+        uint32_t key;
+        float spring[3];  // tangential spring displacement, m
+        float roll[3];    // rolling spring angle, rad
+    };
+    uint32_t maxContacts_ = 0;  // a grain touching more raises SW_FLAG_CONTACT_CAPACITY (no slots: no cap)
+    std::vector<std::vector<Contact>> contacts_[2];
+    std::vector<std::vector<PairResult>> contactResults_;
+    std::vector<std::vector<uint32_t>> owners_;
+    std::vector<uint32_t> contactBlock_, contactBegin_, contactLen_, ownersBegin_, ownersLen_;
+    uint32_t contactFront_ = 0;
     // Scratch for reordering.
     std::vector<F4> scratch4_;
     std::vector<float> scratchF_;

@@ -8,6 +8,7 @@ namespace sw {
 
 void CpuBackend::forces(const SimConstants& c) {
     reserveLoads(c.u.colliderCount);
+    if (c.model == SW_MODEL_STATIC) grainContacts(c);  // each touching pair once, before the sums
     pool_.parallelFor(n_, [&](uint32_t b, uint32_t e) {
         // A copy of the constants on this thread's stack: the compiler then knows the stores to the
         // particle arrays cannot change them, and keeps them in registers across the neighbour loop.
@@ -35,7 +36,7 @@ void CpuBackend::forces(const SimConstants& c) {
                 });
                 store(acc_[i], m.fluidAcceleration(f));
             } else if (c.model == SW_MODEL_STATIC) {
-                grainForcesStatic(i, c, loads.data());
+                grainForcesStatic(i, c);
             } else {
                 const float wi = wet_[i], ri = radius_[i];
                 const uint32_t idI = id_[i];

@@ -1,88 +1,159 @@
 // Pass forces for grains of the static model (forces_static.comp): the model's contact law
 // (plugin/model/static_contact.glsl) for every touching grain and wall, liquid bridges across
-// small gaps, the fluid's push; and the contact history. A grain reads its springs of the last
-// substep from its slots and keeps the ones it still has, in the order it meets its contacts.
+// small gaps, the fluid's push; and the contact history.
+//
+// Each pair of touching grains is evaluated once, by its owner, the grain of the lower id (ids are
+// stable, so the owner, and with it the pair's springs, survive every re-sort). grainContacts
+// visits each grain's neighbours once: the fluid's push, liquid bridges, its own pairs and its
+// walls go into its sums, and it notes the touching grains that own their pair with it;
+// grainForcesStatic then adds what those owners found for it (the law is exactly antisymmetric, so
+// that is the negated force and the torque the owner worked out for its partner). Every sum has a
+// fixed order: the same for any thread count.
 #include "backends/cpu/neighbours.h"
 #include "backends/cpu/wall_list.h"
 
 namespace sw {
 
-void CpuBackend::grainForcesStatic(uint32_t i, const SimConstants& c, uint64_t* loadSums) {
-    model::Physics m{c.u};
-    const uint32_t K = maxContacts_;
-    const model::vec3 xi = v3(pos_[i]), vi = v3(vel_[i]), wi3 = v3(omega_[i]);
-    const float wi = wet_[i], ri = radius_[i];
-    const float inertia = m.grainInertia();
-    uint32_t* keys = &contactKey_[size_t(i) * K];
-    F4* springs = &contactXi_[size_t(i) * K];
-    F4* rolls = &contactRoll_[size_t(i) * K];
-    uint32_t oldKeys[SW_MAX_CONTACTS_PER_GRAIN];
-    model::vec3 oldSprings[SW_MAX_CONTACTS_PER_GRAIN], oldRolls[SW_MAX_CONTACTS_PER_GRAIN];
-    uint32_t oldCount = 0;
-    for (; oldCount < K && keys[oldCount] != SW_NO_CONTACT; ++oldCount) {
-        oldKeys[oldCount] = keys[oldCount];
-        oldSprings[oldCount] = v3(springs[oldCount]);
-        oldRolls[oldCount] = v3(rolls[oldCount]);
-    }
-    uint32_t kept = 0;
-    bool overflow = false;
-    model::vec3 f(0.0f), torque(0.0f);
-    // One contact: the springs it had, the law, and the springs it keeps.
-    auto contact = [&](uint32_t key, const model::vec3& n, float overlap, const model::vec3& vj,
-                       const model::vec3& wj, float rj, float wetSum, float meanWet, float cohesion,
-                       float reducedInertia, model::vec3& f, model::vec3& torque) {
-        model::vec3 spring(0.0f), roll(0.0f);
-        for (uint32_t k = 0; k < oldCount; ++k)
-            if (oldKeys[k] == key) { spring = oldSprings[k]; roll = oldRolls[k]; break; }
-        m.staticContact(n, overlap, vi, wi3, ri, vj, wj, rj, wetSum, meanWet, cohesion, reducedInertia, spring, roll,
-                        f, torque);
-        if (kept == K) { overflow = true; return; }
-        keys[kept] = key;
-        store(springs[kept], spring);
-        store(rolls[kept], roll);
-        ++kept;
-    };
-    forNeighbours(i, c, [&](uint32_t j, const model::vec3& d, float r2) SW_VISIT {
-        const model::vec3 vj = v3(vel_[j]);
-        if (phase_[j] == SW_PHASE_FLUID) {
-            if (r2 < c.u.h2) {
-                const float r = std::sqrt(r2);
-                f -= m.couplingOnFluid(-d, r, vj, vi, pressure_[j], c.u.fluidMass / density_[j]);
+void CpuBackend::grainContacts(const SimConstants& c) {
+    const uint32_t blocks = (n_ + kListBlock - 1) / kListBlock;
+    const uint32_t back = contactFront_ ^ 1u;
+    // Blocks of kListBlock particles, one thread each, every block's contacts end to end in its
+    // own vector (as the neighbour lists): the same storage for any thread count.
+    pool_.parallelFor(blocks, [&](uint32_t bb, uint32_t be) {
+        const model::Uniforms u = c.u;
+        model::Physics m{u};
+        const float inertia = m.grainInertia();
+        std::vector<uint64_t> loads(size_t(u.colliderCount) * SW_LOAD_WORDS, 0u);  // this thread's
+        for (uint32_t block = bb; block < be; ++block) {
+            std::vector<Contact>& out = contacts_[back][block];
+            std::vector<PairResult>& results = contactResults_[block];
+            std::vector<uint32_t>& owners = owners_[block];
+            out.clear();
+            results.clear();
+            owners.clear();
+            const uint32_t end = std::min(n_, (block + 1) * kListBlock);
+            for (uint32_t i = block * kListBlock; i < end; ++i) {
+                const size_t begin = out.size(), ownersBegin = owners.size();
+                if (phase_[i] == SW_PHASE_SAND) {
+                    // The springs of the last substep: this grain's own pairs and walls.
+                    const Contact* old = contacts_[contactFront_][contactBlock_[i]].data() + contactBegin_[i];
+                    const uint32_t oldCount = contactLen_[i];
+                    const model::vec3 xi = v3(pos_[i]), vi = v3(vel_[i]), wi3 = v3(omega_[i]);
+                    const float wi = wet_[i], ri = radius_[i];
+                    const uint32_t idI = id_[i];
+                    model::vec3 f(0.0f), torque(0.0f);
+                    // One contact: the springs it had, the law, the springs it keeps.
+                    auto evaluate = [&](uint32_t key, const model::vec3& n, float overlap, const model::vec3& vj,
+                                        const model::vec3& wj, float rj, float wetSum, float meanWet, float cohesion,
+                                        float reducedInertia) SW_VISIT {
+                        Contact k{key, {0.0f, 0.0f, 0.0f}, {0.0f, 0.0f, 0.0f}};
+                        for (uint32_t q = 0; q < oldCount; ++q)
+                            if (old[q].key == key) { k = old[q]; break; }
+                        model::vec3 spring(k.spring[0], k.spring[1], k.spring[2]), roll(k.roll[0], k.roll[1], k.roll[2]);
+                        const ContactForce r = m.staticContactForce(n, overlap, vi, wi3, ri, vj, wj, rj, wetSum, meanWet,
+                                                                    cohesion, reducedInertia, spring, roll);
+                        out.push_back(Contact{key, {spring.x, spring.y, spring.z}, {roll.x, roll.y, roll.z}});
+                        return r;
+                    };
+                    forNeighbours(i, c, [&](uint32_t j, const model::vec3& d, float r2) SW_VISIT {
+                        if (phase_[j] == SW_PHASE_FLUID) {
+                            if (r2 < u.h2) {
+                                const float r = std::sqrt(r2);
+                                f -= m.couplingOnFluid(-d, r, v3(vel_[j]), vi, pressure_[j], u.fluidMass / density_[j]);
+                            }
+                            return;
+                        }
+                        const float rj = radius_[j], touch = ri + rj, reach = touch + u.d_rupture;
+                        if (!(r2 < reach * reach)) return;
+                        const float r = std::sqrt(r2);
+                        const float wj = wet_[j];
+                        const float strength = m.cohesionStrength(wi, wj);
+                        if (!(r < touch)) {
+                            if (strength > 0.0f && u.d_rupture > 0.0f)  // a liquid bridge across the gap
+                                f -= m.bridgePull(strength, r, touch, m.contactNormal(d, r, idI, id_[j]));
+                            return;
+                        }
+                        if (id_[j] < idI) {  // the partner owns the pair: grainForcesStatic adds it
+                            owners.push_back(j);
+                            return;
+                        }
+                        const model::vec3 n = m.contactNormal(d, r, idI, id_[j]);
+                        const ContactForce k = evaluate(id_[j], n, touch - r, v3(vel_[j]), v3(omega_[j]), rj, wi + wj,
+                                                        0.5f * (wi + wj), strength, 0.5f * inertia);
+                        torque += cross(-ri * n, k.ft);
+                        torque += k.moment;
+                        f += k.force;
+                        // The partner's share, exactly the law from its side: -force, and its torque.
+                        results.push_back(PairResult{-k.force, cross(rj * n, -k.ft) - k.moment});
+                    });
+                    forWalls(m, c, xi, ri, [&](const model::WallContact& s, uint32_t wall) SW_VISIT {
+                        const ContactForce k = evaluate(SW_WALL_KEY + wall, s.normal, ri - s.distance, s.velocity,
+                                                        model::vec3(0.0f), 0.0f, wi, wi, 0.0f, inertia);
+                        results.push_back(PairResult{model::vec3(0.0f), model::vec3(0.0f)});  // (no partner)
+                        const model::vec3 tq = cross(-ri * s.normal, k.ft);
+                        if (wall < SW_DOMAIN_WALLS) {
+                            torque += tq;
+                            torque += k.moment;
+                            f += k.force;
+                            return;
+                        }
+                        // A collider: its force and torque apart first, for the collider's load.
+                        const model::vec3 fw = k.force, tw = tq + k.moment;
+                        f += fw;
+                        torque += tw;
+                        addLoad(m, c, loads.data(), wall - SW_DOMAIN_WALLS, xi, fw, tw);
+                    });
+                    // The sums so far wait in the accelerations for grainForcesStatic.
+                    store(acc_[i], f);
+                    store(spinAcc_[i], torque);
+                }
+                contactBlock_[i] = block;
+                contactBegin_[i] = uint32_t(begin);
+                contactLen_[i] = uint32_t(out.size() - begin);
+                ownersBegin_[i] = uint32_t(ownersBegin);
+                ownersLen_[i] = uint32_t(owners.size() - ownersBegin);
             }
-            return;
         }
-        const float rj = radius_[j], touch = ri + rj;
-        const float wj = wet_[j];
-        const float reach = touch + c.u.d_rupture;
-        if (!(r2 < reach * reach)) return;
-        const float r = std::sqrt(r2);
-        const model::vec3 n = m.contactNormal(d, r, id_[i], id_[j]);
-        const float strength = m.cohesionStrength(wi, wj);
-        if (r < touch) {
-            contact(id_[j], n, touch - r, vj, v3(omega_[j]), rj, wi + wj, 0.5f * (wi + wj), strength, 0.5f * inertia, f,
-                    torque);
-        } else if (strength > 0.0f && c.u.d_rupture > 0.0f) {  // a liquid bridge across the gap
-            f -= m.bridgePull(strength, r, touch, n);
+        flushLoads(loads);
+    }, 2);
+    contactFront_ = back;
+}
+
+void CpuBackend::grainForcesStatic(uint32_t i, const SimConstants& c) {
+    model::Physics m{c.u};
+    model::vec3 f = v3(acc_[i]), torque = v3(spinAcc_[i]);
+    const uint32_t idI = id_[i];
+    const uint32_t* owners = owners_[contactBlock_[i]].data() + ownersBegin_[i];
+    const uint32_t ownerCount = ownersLen_[i];
+    for (uint32_t q = 0; q < ownerCount; ++q) {
+        const uint32_t j = owners[q];
+        const Contact* theirs = contacts_[contactFront_][contactBlock_[j]].data() + contactBegin_[j];
+        const uint32_t count = contactLen_[j];
+        uint32_t k = 0;
+        while (k < count && theirs[k].key != idI) ++k;
+        if (k < count) {
+            const PairResult& r = contactResults_[contactBlock_[j]][contactBegin_[j] + k];
+            f += r.force;
+            torque += r.torque;
+            continue;
         }
-    });
-    forWalls(m, c, xi, ri, [&](const model::WallContact& s, uint32_t wall) SW_VISIT {
-        if (wall < SW_DOMAIN_WALLS) {
-            contact(SW_WALL_KEY + wall, s.normal, ri - s.distance, s.velocity, model::vec3(0.0f), 0.0f, wi, wi, 0.0f,
-                    inertia, f, torque);
-            return;
-        }
-        // A collider: its force and torque apart first, for the collider's load.
-        model::vec3 fw(0.0f), tw(0.0f);
-        contact(SW_WALL_KEY + wall, s.normal, ri - s.distance, s.velocity, model::vec3(0.0f), 0.0f, wi, wi, 0.0f,
-                inertia, fw, tw);
-        f += fw;
-        torque += tw;
-        addLoad(m, c, loadSums, wall - SW_DOMAIN_WALLS, xi, fw, tw);
-    });
-    for (uint32_t k = kept; k < K; ++k) keys[k] = SW_NO_CONTACT;
-    if (overflow) flags_.fetch_or(SW_FLAG_CONTACT_CAPACITY, std::memory_order_relaxed);
+        // The owner did not list this grain (only next to a crowded cell, SW_FLAG_CROWDED_CELL,
+        // where each keeps its first SW_MAX_LISTED): this side pushes alone, springs from nothing.
+        const model::vec3 d = v3(pos_[i]) - v3(pos_[j]);
+        const float r = length(d), touch = radius_[i] + radius_[j];
+        const model::vec3 n = m.contactNormal(d, r, idI, id_[j]);
+        const float wi = wet_[i], wj = wet_[j];
+        model::vec3 spring(0.0f), roll(0.0f);
+        const ContactForce cf = m.staticContactForce(n, touch - r, v3(vel_[i]), v3(omega_[i]), radius_[i], v3(vel_[j]),
+                                                     v3(omega_[j]), radius_[j], wi + wj, 0.5f * (wi + wj),
+                                                     m.cohesionStrength(wi, wj), 0.5f * m.grainInertia(), spring, roll);
+        torque += cross(-radius_[i] * n, cf.ft);
+        torque += cf.moment;
+        f += cf.force;
+    }
+    if (contactLen_[i] + ownerCount > maxContacts_) flags_.fetch_or(SW_FLAG_CONTACT_CAPACITY, std::memory_order_relaxed);
     store(acc_[i], m.grainAcceleration(f));
-    store(spinAcc_[i], torque / inertia);
+    store(spinAcc_[i], torque / m.grainInertia());
 }
 
 }  // namespace sw

@@ -81,7 +81,9 @@ void CpuBackend::buildGrid(const SimConstants& c) {
     permute(cell_, scratchU_);
     if (c.model == SW_MODEL_STATIC) {
         permute(omega_, scratch4_);
-        permuteContacts();
+        permute(contactBlock_, scratchU_);
+        permute(contactBegin_, scratchU_);
+        permute(contactLen_, scratchU_);
     }
     neighbourLists(c);
     std::copy_n(pos_.begin(), n_, listFrom_.begin());

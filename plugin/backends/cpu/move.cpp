@@ -1,6 +1,5 @@
 // Moving particle state (move.comp in the gl backend): build_grid's reorder into the sorted
-// permutation, with each grain's contact slots, and compact, which removes absorbed fluid keeping
-// the order of the rest.
+// permutation, and compact, which removes absorbed fluid keeping the order of the rest.
 #include "backends/cpu/cpu_backend.h"
 
 #include <algorithm>
@@ -19,26 +18,6 @@ template void CpuBackend::permute(std::vector<F4>&, std::vector<F4>&);
 template void CpuBackend::permute(std::vector<float>&, std::vector<float>&);
 template void CpuBackend::permute(std::vector<uint32_t>&, std::vector<uint32_t>&);
 template void CpuBackend::permute(std::vector<uint8_t>&, std::vector<uint8_t>&);
-
-// Moves each grain's contact slots with it (phase_ is already in the new order). Only the slots in
-// use travel, plus the end marker; fluid particles have none.
-void CpuBackend::permuteContacts() {
-    const uint32_t K = maxContacts_;
-    pool_.parallelFor(n_, [&](uint32_t b, uint32_t e) {
-        for (uint32_t k = b; k < e; ++k) {
-            if (phase_[k] != SW_PHASE_SAND) continue;
-            const size_t from = size_t(perm_[k]) * K, to = size_t(k) * K;
-            uint32_t used = 0;
-            while (used < K && contactKey_[from + used] != SW_NO_CONTACT) ++used;
-            std::copy_n(&contactKey_[from], std::min(used + 1, K), &contactKeyScratch_[to]);
-            std::copy_n(&contactXi_[from], used, &contactXiScratch_[to]);
-            std::copy_n(&contactRoll_[from], used, &contactRollScratch_[to]);
-        }
-    });
-    contactKey_.swap(contactKeyScratch_);
-    contactXi_.swap(contactXiScratch_);
-    contactRoll_.swap(contactRollScratch_);
-}
 
 // ------------------------------------------------------------------ pass: compact
 
@@ -60,11 +39,10 @@ void CpuBackend::compact(const SimConstants&) {
             pos_[out] = pos_[i]; vel_[out] = vel_[i]; omega_[out] = omega_[i];
             wet_[out] = wet_[i]; water_[out] = water_[i]; radius_[out] = radius_[i];
             phase_[out] = phase_[i]; id_[out] = id_[i];
-            if (phase_[i] == SW_PHASE_SAND) {  // only grains have contact slots
-                const size_t from = size_t(i) * maxContacts_, to = size_t(out) * maxContacts_;
-                std::copy_n(&contactKey_[from], maxContacts_, &contactKey_[to]);
-                std::copy_n(&contactXi_[from], maxContacts_, &contactXi_[to]);
-                std::copy_n(&contactRoll_[from], maxContacts_, &contactRoll_[to]);
+            if (maxContacts_ > 0) {  // the contact history's place (fluid has none)
+                contactBlock_[out] = contactBlock_[i];
+                contactBegin_[out] = contactBegin_[i];
+                contactLen_[out] = contactLen_[i];
             }
         }
         dead_[out] = 0;
