@@ -9,7 +9,8 @@
 
 namespace sw {
 
-std::unique_ptr<Backend> createBackend(const BackendOptions& o, std::string& message) {
+std::unique_ptr<Backend> createBackend(const BackendOptions& o, std::string& message, bool& outOfMemory) {
+    outOfMemory = false;
     switch (o.backend) {
         case SW_BACKEND_CPU:
             try {
@@ -17,12 +18,13 @@ std::unique_ptr<Backend> createBackend(const BackendOptions& o, std::string& mes
             } catch (const std::bad_alloc&) {
                 message = "out of memory allocating the cpu backend's buffers for " + std::to_string(o.capacity) +
                           " particles";
+                outOfMemory = true;
                 return nullptr;
             }
         case SW_BACKEND_GL:
 #if SANDWATER_HAVE_GL
             // createGlBackend puts back what the thread had current once its own context is made.
-            return createGlBackend(o, message);
+            return createGlBackend(o, message, outOfMemory);
 #else
             message = "the gl backend is not built in this version of sandwater (no EGL headers at build time); "
                       "use SW_BACKEND_CPU or AUTO";

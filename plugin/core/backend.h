@@ -138,7 +138,8 @@ public:
 
 /// Creates the backend options.backend names (never AUTO here). Returns nullptr and fills `message`
 /// if that backend is not available.
-std::unique_ptr<Backend> createBackend(const BackendOptions& options, std::string& message);
+// On failure: null, the reason in message, and outOfMemory true where host memory ran out.
+std::unique_ptr<Backend> createBackend(const BackendOptions& options, std::string& message, bool& outOfMemory);
 
 /// What SW_BACKEND_AUTO means on this machine: GL on a hardware GPU, CPU where the only GL is a
 /// software rasteriser or there is none. Probed once per process (a headless context is created

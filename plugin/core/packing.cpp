@@ -41,7 +41,7 @@ bool relaxedPacking(const float lo[3], const uint32_t dims[3], float R, float am
         const int c = int(std::floor((x[3 * p + a] - lo[a]) / d));
         return uint32_t(std::clamp(c, 0, int(g[a]) - 1));
     };
-    std::vector<uint32_t> start(size_t(g[0]) * g[1] * g[2] + 1), order(n), cell(n);
+    std::vector<uint32_t> start(size_t(g[0]) * g[1] * g[2] + 1), cursor(start.size() - 1), order(n), cell(n);
     std::vector<float> push(3 * n);
     // Each grain of an overlapping pair moves by 0.9 of the overlap: a lone pair overshoots to 0.8
     // of it the other way and settles, and a packed box settles in far fewer rounds than at 0.5
@@ -55,10 +55,8 @@ bool relaxedPacking(const float lo[3], const uint32_t dims[3], float R, float am
             ++start[cell[p] + 1];
         }
         for (size_t c = 0; c + 1 < start.size(); ++c) start[c + 1] += start[c];
-        {
-            std::vector<uint32_t> cursor(start.begin(), start.end() - 1);
-            for (size_t p = 0; p < n; ++p) order[cursor[cell[p]]++] = uint32_t(p);
-        }
+        std::copy(start.begin(), start.end() - 1, cursor.begin());
+        for (size_t p = 0; p < n; ++p) order[cursor[cell[p]]++] = uint32_t(p);
         std::fill(push.begin(), push.end(), 0.0f);
         float worst = 0.0f;
         for (size_t p = 0; p < n; ++p) {

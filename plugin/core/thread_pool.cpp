@@ -34,7 +34,11 @@ bool spinUntil(Done&& done) {
     return done();
 }
 
+thread_local uint32_t tThreadIndex = 0;
+
 }  // namespace
+
+uint32_t ThreadPool::threadIndex() { return tThreadIndex; }
 
 ThreadPool::ThreadPool(uint32_t threadCount) {
     if (threadCount == 0) {
@@ -53,7 +57,7 @@ ThreadPool::~ThreadPool() {
     for (std::thread& t : workers_) t.join();
 }
 
-void ThreadPool::parallelFor(uint32_t count, const std::function<void(uint32_t, uint32_t)>& fn, uint32_t serialBelow) {
+void ThreadPool::parallelFor(uint32_t count, ChunkFn fn, uint32_t serialBelow) {
     const uint32_t parts = threadCount();
     if (parts == 1 || count < std::max(serialBelow, 2u)) {
         if (count) fn(0, count);
@@ -70,11 +74,25 @@ void ThreadPool::parallelFor(uint32_t count, const std::function<void(uint32_t, 
     wake_.notify_all();
     uint32_t b, e;
     chunk(count, parts, 0, b, e);
-    fn(b, e);
+    runChunk(b, e);
     auto done = [this] { return pending_.load(std::memory_order_acquire) == 0; };
     while (!spinUntil(done)) {
     }
     job_ = nullptr;
+    if (failure_) {  // every chunk has ended: nothing else touches failure_ now
+        std::exception_ptr failure = std::move(failure_);
+        failure_ = nullptr;
+        std::rethrow_exception(failure);
+    }
+}
+
+void ThreadPool::runChunk(uint32_t begin, uint32_t end) {
+    try {
+        (*job_)(begin, end);
+    } catch (...) {
+        std::lock_guard<std::mutex> lock(failureMutex_);
+        if (!failure_) failure_ = std::current_exception();
+    }
 }
 
 bool ThreadPool::waitForJob(uint64_t seen) {
@@ -87,12 +105,13 @@ bool ThreadPool::waitForJob(uint64_t seen) {
 }
 
 void ThreadPool::workerLoop(uint32_t index) {
+    tThreadIndex = index;
     uint64_t seen = 0;
     while (waitForJob(seen)) {
         seen = generation_.load(std::memory_order_acquire);
         uint32_t b, e;
         chunk(jobCount_, threadCount(), index, b, e);
-        if (b < e) (*job_)(b, e);
+        if (b < e) runChunk(b, e);
         pending_.fetch_sub(1, std::memory_order_acq_rel);
     }
 }

@@ -47,17 +47,18 @@ std::unique_ptr<World> World::create(const swWorldDef& def, swResult& code, std:
     options.maxContactsPerGrain = contactSlots;
     options.glContext = def.glContext;
     options.glGetProcAddress = def.glGetProcAddress;
-    w->backend_ = createBackend(options, message);
+    bool outOfMemory = false;
+    w->backend_ = createBackend(options, message, outOfMemory);
     if (!w->backend_ && byAuto && backend == SW_BACKEND_GL) {
         // auto does not fail where cpu works: a gl backend that cannot start here (GPU memory, a
         // shader the driver refuses) gives way to cpu, and the renderer string says why.
         autoWhy = "cpu: the gl backend failed: " + message;
         backend = options.backend = SW_BACKEND_CPU;
         message.clear();
-        w->backend_ = createBackend(options, message);
+        w->backend_ = createBackend(options, message, outOfMemory);
     }
     if (!w->backend_) {
-        code = SW_ERROR_BACKEND_UNAVAILABLE;
+        code = outOfMemory ? SW_ERROR_OUT_OF_MEMORY : SW_ERROR_BACKEND_UNAVAILABLE;
         return nullptr;
     }
     w->seed_ = def.seed;
@@ -164,6 +165,8 @@ void World::appendParticles(NewParticles& batch) {
     batch.clear();
 }
 
+// Adding particles changes nothing until the backend has taken them (it may run out of memory):
+// the ids, the water added and the box count are committed after.
 uint32_t World::addBox(swPhase phase, const swBoxDef& def) {
     const float spacing = phase == SW_PHASE_SAND ? 2.0f * constants_.R : constants_.R;
     const Vec3 lo = toVec(def.lo), hi = toVec(def.hi);
@@ -176,10 +179,12 @@ uint32_t World::addBox(swPhase phase, const swBoxDef& def) {
     if (random) {
         // Each box its own stream of the world's seed, in the order the boxes were added.
         Pcg32 rng;
-        rng.seed(seed_, 0x6a09e667f3bcc909ULL + sandBoxes_++);
+        rng.seed(seed_, 0x6a09e667f3bcc909ULL + sandBoxes_);
         const float from[3] = {lo.x(), lo.y(), lo.z()};
         randomPacking(from, dims, constants_.R, rng, batch.positions);
     }
+    uint32_t id = nextId_;
+    double added = 0.0;
     for (uint32_t k = 0; k < dims[2]; ++k)
         for (uint32_t j = 0; j < dims[1]; ++j)
             for (uint32_t i = 0; i < dims[0]; ++i) {
@@ -193,10 +198,13 @@ uint32_t World::addBox(swPhase phase, const swBoxDef& def) {
                 batch.velocities.push_back(def.velocity.z);
                 batch.wetness.push_back(water);
                 batch.phase.push_back(uint8_t(phase));
-                batch.ids.push_back(nextId_++);
-                waterAdded_ += toWaterUnits(water) * kWaterUnit;
+                batch.ids.push_back(id++);
+                added += toWaterUnits(water) * kWaterUnit;
             }
     appendParticles(batch);
+    nextId_ = id;
+    waterAdded_ += added;
+    if (random) ++sandBoxes_;
     refreshReduction();
     return n;
 }
@@ -211,11 +219,15 @@ uint32_t World::addParticles(const swParticlesDef& def) {
     if (def.wetness) batch.wetness.assign(def.wetness, def.wetness + n);
     else batch.wetness.assign(n, fallback);
     batch.phase.assign(n, uint8_t(def.phase));
+    batch.ids.resize(n);
+    double added = 0.0;
     for (uint32_t i = 0; i < n; ++i) {
-        batch.ids.push_back(nextId_++);
-        waterAdded_ += toWaterUnits(batch.wetness[i]) * kWaterUnit;
+        batch.ids[i] = nextId_ + i;
+        added += toWaterUnits(batch.wetness[i]) * kWaterUnit;
     }
     appendParticles(batch);
+    nextId_ += n;
+    waterAdded_ += added;
     refreshReduction();
     return n;
 }
@@ -260,23 +272,31 @@ SlotId World::createFaucet(const swFaucetDef& def) {
 // `sites` particles, that is every sites / rate seconds, speed * sites / rate apart along the stream:
 // at most sites * speed / R particles per second keep that spacing at R or more. A faucet asked for
 // more pours at that bound and raises SW_FLAG_EMITTER_SATURATED.
+// Nothing of it is committed (the faucets' counts, jitter streams and sites, the ids, the water
+// emitted, the flags) until the backend has taken the particles.
 void World::emit(float dt) {
+    emitBatch_.clear();  // what a failed emit left
+    emitting_.clear();
+    uint32_t flags = 0, id = nextId_;
+    double water = 0.0;
     const float R = constants_.R;
     const uint32_t cap = info_.maxParticles;
     const Vec3 g = constants_.gravity;
     const float maxSpeed = constants_.p.max_speed;
-    faucets_.forEachLive([&](SlotId, Faucet& f) {
-        if (!f.def.enabled || f.siteU.empty()) return;
-        Vec3 dir = toVec(f.def.direction).normalized();
+    faucets_.forEachLive([&](SlotId, Faucet& live) {
+        if (!live.def.enabled || live.siteU.empty()) return;
+        emitting_.push_back(FaucetState{&live, live.pending, live.emitted, live.cursor, live.rng});
+        FaucetState& f = emitting_.back();
+        Vec3 dir = toVec(live.def.direction).normalized();
         const Vec3 helper = std::abs(dir.y()) < 0.9f ? Vec3::UnitY() : Vec3::UnitX();
         const Vec3 u = dir.cross(helper).normalized();
         const Vec3 v = dir.cross(u);
-        const Vec3 origin = toVec(f.def.position);
-        const uint32_t sites = uint32_t(f.siteU.size());
-        const double bound = double(sites) * double(f.def.speed) / double(R);
-        double rate = double(f.def.rate);
+        const Vec3 origin = toVec(live.def.position);
+        const uint32_t sites = uint32_t(live.siteU.size());
+        const double bound = double(sites) * double(live.def.speed) / double(R);
+        double rate = double(live.def.rate);
         if (rate > bound * (1.0 + 1e-6)) {  // more than the lattice carries at this speed
-            flags_ |= SW_FLAG_EMITTER_SATURATED;
+            flags |= SW_FLAG_EMITTER_SATURATED;
             rate = bound;
         }
         if (!(rate > 0.0)) return;
@@ -288,18 +308,18 @@ void World::emit(float dt) {
         const uint32_t room = cap - std::min(cap, backend_->count() + emitBatch_.size());
         if (n > room) {
             n = room;
-            flags_ |= SW_FLAG_PARTICLE_CAPACITY;
+            flags |= SW_FLAG_PARTICLE_CAPACITY;
         }
-        const Vec3 v0 = dir * f.def.speed;
+        const Vec3 v0 = dir * live.def.speed;
         for (uint64_t k = 0; k < n; ++k) {
             // Emitted at t_e = (k + 1 - before) / rate into the substep; flown tau = dt - t_e.
             const double te = std::min(double(dt), (double(k) + 1.0 - before) / rate);
             const float tau = float(std::max(0.0, double(dt) - te));
-            const uint32_t site = f.order[f.cursor];
+            const uint32_t site = live.order[f.cursor];
             f.cursor = (f.cursor + 1) % sites;
             const float ju = (f.rng.uniform() - 0.5f) * 0.1f * R;
             const float jv = (f.rng.uniform() - 0.5f) * 0.1f * R;
-            Vec3 x = origin + u * (f.siteU[site] + ju) + v * (f.siteV[site] + jv) + v0 * tau + g * (0.5f * tau * tau);
+            Vec3 x = origin + u * (live.siteU[site] + ju) + v * (live.siteV[site] + jv) + v0 * tau + g * (0.5f * tau * tau);
             for (int a = 0; a < 3; ++a)
                 x[a] = std::clamp(x[a], constants_.domainMin[a] + constants_.fluidRadius,
                                   constants_.domainMax[a] - constants_.fluidRadius);
@@ -307,7 +327,7 @@ void World::emit(float dt) {
             const float speed = vel.norm();
             if (speed > maxSpeed) {  // as integrate would: the cap holds for every particle
                 vel *= maxSpeed / speed;
-                flags_ |= SW_FLAG_SPEED_CLAMPED;
+                flags |= SW_FLAG_SPEED_CLAMPED;
             }
             for (int a = 0; a < 3; ++a) {
                 emitBatch_.positions.push_back(x[a]);
@@ -315,12 +335,21 @@ void World::emit(float dt) {
             }
             emitBatch_.wetness.push_back(constants_.p.w_fluid);
             emitBatch_.phase.push_back(uint8_t(SW_PHASE_FLUID));
-            emitBatch_.ids.push_back(nextId_++);
-            waterEmitted_ += toWaterUnits(constants_.p.w_fluid) * kWaterUnit;
+            emitBatch_.ids.push_back(id++);
+            water += toWaterUnits(constants_.p.w_fluid) * kWaterUnit;
             ++f.emitted;
         }
     });
     appendParticles(emitBatch_);
+    for (const FaucetState& f : emitting_) {
+        f.faucet->pending = f.pending;
+        f.faucet->emitted = f.emitted;
+        f.faucet->cursor = f.cursor;
+        f.faucet->rng = f.rng;
+    }
+    nextId_ = id;
+    waterEmitted_ += water;
+    flags_ |= flags;
 }
 
 // ------------------------------------------------------------------ colliders
@@ -389,7 +418,25 @@ bool World::step(float dt, uint32_t substeps, std::string& message) {
     const uint32_t n = substeps ? substeps : std::max<uint32_t>(1, uint32_t(std::ceil(dt / stableSubstep() - 1e-4f)));
     std::fill(passMs_, passMs_ + SW_PASS_COUNT, 0.0f);
     const float sub = dt / float(n);
-    for (uint32_t i = 0; i < n; ++i) substep(sub);
+    const uint64_t before = substepsTotal_;
+    try {
+        for (uint32_t i = 0; i < n; ++i) substep(sub);
+    } catch (...) {
+        // Out of memory part-way (nothing else throws here). Each substep either completes or
+        // leaves the state as it found it (the backends allocate before they change anything, and
+        // a failed emit commits nothing: its particles come in the next substep), so the world
+        // stands after the substeps that completed, consistent, every unit of water accounted for;
+        // its time and stats say so, and the gl context is let go.
+        const uint64_t done = substepsTotal_ - before;
+        time_ += double(sub) * double(done);
+        lastSubsteps_ = uint32_t(done);
+        try {
+            refreshReduction();
+        } catch (...) {  // the stats of the last good reduction stand
+        }
+        backend_->unbind();
+        throw;
+    }
     time_ += double(dt);
     lastSubsteps_ = n;
     refreshReduction();
@@ -443,9 +490,9 @@ void World::substep(float dt) {
     gatherColliders(dt);
     backend_->integrate(c);   lap(SW_PASS_INTEGRATE);
     backend_->compact(c);     lap(SW_PASS_COMPACT);
+    ++substepsTotal_;  // the substep has happened; what it pours may still run out of memory
     // Emitters last: what they pour during this substep is placed where it is at its end.
     emit(dt);                 lap(SW_PASS_EMIT);
-    ++substepsTotal_;
 }
 
 void World::moveKinematicColliders(float dt) {

@@ -152,6 +152,15 @@ private:
     float lastStepMs_ = 0;
     float passMs_[SW_PASS_COUNT] = {};
     NewParticles emitBatch_;
+    // A faucet's state as emit advances it, committed once the particles are in (World::emit).
+    struct FaucetState {
+        Faucet* faucet;
+        double pending;
+        uint64_t emitted;
+        uint32_t cursor;
+        Pcg32 rng;
+    };
+    std::vector<FaucetState> emitting_;
     swGLContext glContext_ = SW_GL_CONTEXT_OWN;
     swGLGetProcAddress glGetProcAddress_ = nullptr;
     // Declared after backend_, so destroyed before it: it frees GL objects in the backend's context.

@@ -33,6 +33,15 @@ target_link_libraries(capi_id_pool PRIVATE sandwater_internal)
 add_test(NAME capi_id_pool COMMAND capi_id_pool)
 set_tests_properties(capi_id_pool PROPERTIES TIMEOUT 30)
 
+# Out of memory at every allocation of creating, adding and stepping (the program replaces operator
+# new; not under the sanitizers, which replace it themselves).
+add_executable(capi_out_of_memory out_of_memory_test.cpp)
+set_target_properties(capi_out_of_memory PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON CXX_EXTENSIONS OFF)
+target_compile_options(capi_out_of_memory PRIVATE -Wall -Wextra -Werror)
+target_link_libraries(capi_out_of_memory PRIVATE sandwater::sandwater)
+add_test(NAME capi_out_of_memory COMMAND capi_out_of_memory)
+set_tests_properties(capi_out_of_memory PROPERTIES TIMEOUT 600 FAIL_REGULAR_EXPRESSION "[1-9][0-9]* failed")
+
 add_test(NAME capi_conformance_c COMMAND capi_conformance_c)
 add_test(NAME capi_conformance_cpp COMMAND capi_conformance_cpp)
 # The backend is chosen by the test itself; an override from the caller's shell must not leak in.

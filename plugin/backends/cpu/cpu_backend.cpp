@@ -21,6 +21,9 @@ CpuBackend::CpuBackend(uint32_t capacity, uint32_t threadCount, uint32_t maxCont
         contacts_[1].resize(blocks);
         contactResults_.resize(blocks);
         owners_.resize(blocks);
+        nextContactBlock_.assign(cap_, 0);
+        nextContactBegin_.assign(cap_, 0);
+        nextContactLen_.assign(cap_, 0);
         ownersBegin_.assign(cap_, 0);
         ownersLen_.assign(cap_, 0);
         contactBlock_.assign(cap_, 0);
@@ -35,7 +38,7 @@ CpuBackend::CpuBackend(uint32_t capacity, uint32_t threadCount, uint32_t maxCont
 uint32_t CpuBackend::bytesPerParticle() const {
     // Every per-particle array above, scratch included. The neighbour lists' entries and the
     // contact history are not here: their number varies (bytesAllocated counts them).
-    return uint32_t(7 * sizeof(F4) + 5 * sizeof(float) + (14 + (maxContacts_ > 0 ? 5 : 0)) * sizeof(uint32_t) +
+    return uint32_t(7 * sizeof(F4) + 5 * sizeof(float) + (14 + (maxContacts_ > 0 ? 8 : 0)) * sizeof(uint32_t) +
                     sizeof(uint64_t) + 4 * sizeof(uint8_t));
 }
 
@@ -74,11 +77,19 @@ void CpuBackend::append(const NewParticles& in, const SimConstants& c) {
 
 void CpuBackend::reserveLoads(uint32_t colliders) {
     const size_t words = size_t(colliders) * SW_LOAD_WORDS;
+    if (loadScratch_.size() < words * threadCount()) loadScratch_.resize(words * threadCount());
     if (words <= loadWords_) return;
     auto grown = std::make_unique<std::atomic<uint64_t>[]>(words);
     for (size_t k = 0; k < words; ++k) grown[k].store(k < loadWords_ ? load_[k].load() : 0u);
     load_ = std::move(grown);
     loadWords_ = words;
+}
+
+uint64_t* CpuBackend::threadLoads(uint32_t colliders) {
+    const size_t words = size_t(colliders) * SW_LOAD_WORDS;
+    uint64_t* sums = loadScratch_.data() + words * ThreadPool::threadIndex();
+    std::fill_n(sums, words, 0u);
+    return sums;
 }
 
 void CpuBackend::addLoad(model::Physics m, const SimConstants& c, uint64_t* sums, uint32_t k, const model::vec3& x,
@@ -92,8 +103,8 @@ void CpuBackend::addLoad(model::Physics m, const SimConstants& c, uint64_t* sums
     }
 }
 
-void CpuBackend::flushLoads(const std::vector<uint64_t>& sums) {
-    for (size_t k = 0; k < sums.size(); ++k)
+void CpuBackend::flushLoads(const uint64_t* sums, uint32_t colliders) {
+    for (size_t k = 0; k < size_t(colliders) * SW_LOAD_WORDS; ++k)
         if (sums[k] != 0) load_[k].fetch_add(sums[k], std::memory_order_relaxed);
 }
 

@@ -133,6 +133,7 @@ private:
     std::vector<std::vector<PairResult>> contactResults_;
     std::vector<std::vector<uint32_t>> owners_;
     std::vector<uint32_t> contactBlock_, contactBegin_, contactLen_, ownersBegin_, ownersLen_;
+    std::vector<uint32_t> nextContactBlock_, nextContactBegin_, nextContactLen_;  // this substep's, until committed
     uint32_t contactFront_ = 0;
     // Scratch for reordering.
     std::vector<F4> scratch4_;
@@ -144,13 +145,17 @@ private:
     // (plugin/model/units.glsl), added by any thread in any order with the same result.
     std::unique_ptr<std::atomic<uint64_t>[]> load_;
     size_t loadWords_ = 0;
+    // Sizes the world's sums and each thread's scratch for `colliders` (before a pass's loop, so
+    // the loop allocates nothing); threadLoads gives the calling thread's scratch, zeroed.
     void reserveLoads(uint32_t colliders);
+    uint64_t* threadLoads(uint32_t colliders);
+    std::vector<uint64_t> loadScratch_;
     // Adds what a contact at x puts on the particle (force f, torque t about x) to collider k's
     // load in `sums`, a thread's own SW_LOAD_WORDS words per collider; flushLoads adds a thread's
     // sums to the world's (one atomic add per word, not per contact: the threads do not contend).
     static void addLoad(model::Physics m, const SimConstants& c, uint64_t* sums, uint32_t k, const model::vec3& x,
                         const model::vec3& f, const model::vec3& t);
-    void flushLoads(const std::vector<uint64_t>& sums);
+    void flushLoads(const uint64_t* sums, uint32_t colliders);
 };
 
 }  // namespace sw

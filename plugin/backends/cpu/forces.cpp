@@ -14,7 +14,7 @@ void CpuBackend::forces(const SimConstants& c) {
         // particle arrays cannot change them, and keeps them in registers across the neighbour loop.
         const model::Uniforms u = c.u;
         model::Physics m{u};
-        std::vector<uint64_t> loads(size_t(u.colliderCount) * SW_LOAD_WORDS, 0u);  // this thread's
+        uint64_t* loads = threadLoads(u.colliderCount);  // this thread's
         for (uint32_t i = b; i < e; ++i) {
             const model::vec3 xi = v3(pos_[i]), vi = v3(vel_[i]);
             model::vec3 f(0.0f);
@@ -55,12 +55,12 @@ void CpuBackend::forces(const SimConstants& c) {
                     const model::vec3 fw = m.grainWallForce(s.distance, s.normal, vi - s.velocity, ri, wi);
                     f += fw;
                     if (wall >= SW_DOMAIN_WALLS)
-                        addLoad(m, c, loads.data(), wall - SW_DOMAIN_WALLS, xi, fw, model::vec3(0.0f));
+                        addLoad(m, c, loads, wall - SW_DOMAIN_WALLS, xi, fw, model::vec3(0.0f));
                 });
                 store(acc_[i], m.grainAcceleration(f));
             }
         }
-        flushLoads(loads);
+        flushLoads(loads, u.colliderCount);
     });
 }
 

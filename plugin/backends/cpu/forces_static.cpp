@@ -23,7 +23,7 @@ void CpuBackend::grainContacts(const SimConstants& c) {
         const model::Uniforms u = c.u;
         model::Physics m{u};
         const float inertia = m.grainInertia();
-        std::vector<uint64_t> loads(size_t(u.colliderCount) * SW_LOAD_WORDS, 0u);  // this thread's
+        uint64_t* loads = threadLoads(u.colliderCount);  // this thread's
         for (uint32_t block = bb; block < be; ++block) {
             std::vector<Contact>& out = contacts_[back][block];
             std::vector<PairResult>& results = contactResults_[block];
@@ -101,21 +101,25 @@ void CpuBackend::grainContacts(const SimConstants& c) {
                         const model::vec3 fw = k.force, tw = tq + k.moment;
                         f += fw;
                         torque += tw;
-                        addLoad(m, c, loads.data(), wall - SW_DOMAIN_WALLS, xi, fw, tw);
+                        addLoad(m, c, loads, wall - SW_DOMAIN_WALLS, xi, fw, tw);
                     });
                     // The sums so far wait in the accelerations for grainForcesStatic.
                     store(acc_[i], f);
                     store(spinAcc_[i], torque);
                 }
-                contactBlock_[i] = block;
-                contactBegin_[i] = uint32_t(begin);
-                contactLen_[i] = uint32_t(out.size() - begin);
+                nextContactBlock_[i] = block;
+                nextContactBegin_[i] = uint32_t(begin);
+                nextContactLen_[i] = uint32_t(out.size() - begin);
                 ownersBegin_[i] = uint32_t(ownersBegin);
                 ownersLen_[i] = uint32_t(owners.size() - ownersBegin);
             }
         }
-        flushLoads(loads);
+        flushLoads(loads, u.colliderCount);
     }, 2);
+    // Committed only now: a pass that ran out of memory halfway leaves the last substep's history.
+    contactBlock_.swap(nextContactBlock_);
+    contactBegin_.swap(nextContactBegin_);
+    contactLen_.swap(nextContactLen_);
     contactFront_ = back;
 }
 

@@ -37,23 +37,30 @@ void CpuBackend::buildGrid(const SimConstants& c) {
         ++listLife_;
         return;
     }
+    // From here the particles move: the old lists no longer hold until new ones are built (an
+    // exception below, out of memory, leaves them invalid, and the next substep rebuilds).
+    listsValid_ = false;
     // The skin of this rebuild: none once lists with one served fewer than kSkinMinLife substeps,
     // until kSkinRetry rebuilds later (decided from the state alone: any thread count, same lists).
-    const bool skin = listSkin_ > 0.0f ? listLife_ >= kSkinMinLife : ++sinceSkinTry_ >= kSkinRetry;
-    if (skin) sinceSkinTry_ = 0;
-    listSkin_ = skin ? kSkin * c.u.R : 0.0f;
-    listLife_ = 1;
-    const float cellSize = c.u.cellSize + listSkin_;
+    const bool skin = listSkin_ > 0.0f ? listLife_ >= kSkinMinLife : sinceSkinTry_ + 1 >= kSkinRetry;
+    const float skinWidth = skin ? kSkin * c.u.R : 0.0f;
+    const float cellSize = c.u.cellSize + skinWidth;
     const float lo[3] = {c.u.domainMin.x, c.u.domainMin.y, c.u.domainMin.z};
     const float hi[3] = {c.u.domainMax.x, c.u.domainMax.y, c.u.domainMax.z};
-    for (int a = 0; a < 3; ++a)
-        gridDims_[a] = std::max<uint32_t>(1, uint32_t(std::ceil((hi[a] - lo[a]) / cellSize)));
-    const uint32_t nx = gridDims_[0], ny = gridDims_[1], nz = gridDims_[2];
+    uint32_t dims[3];
+    for (int a = 0; a < 3; ++a) dims[a] = std::max<uint32_t>(1, uint32_t(std::ceil((hi[a] - lo[a]) / cellSize)));
+    const uint32_t nx = dims[0], ny = dims[1], nz = dims[2];
     const size_t cells = size_t(nx) * ny * nz;
-    if (cellStart_.size() != cells + 1) {
-        cellStart_.assign(cells + 1, 0);
-        cellCursor_.assign(cells, 0);
+    if (cellStart_.size() != cells + 1) {  // both arrays or neither (a new grid can run out of memory)
+        std::vector<uint32_t> start(cells + 1, 0), cursor(cells, 0);
+        cellStart_.swap(start);
+        cellCursor_.swap(cursor);
     }
+    std::copy(dims, dims + 3, gridDims_);
+    if (skin) sinceSkinTry_ = 0;
+    else if (!(listSkin_ > 0.0f)) ++sinceSkinTry_;  // counted between rebuilds without a skin
+    listSkin_ = skinWidth;
+    listLife_ = 1;
     pool_.parallelFor(n_, [&](uint32_t b, uint32_t e) {
         for (uint32_t i = b; i < e; ++i) {
             const F4& x = pos_[i];

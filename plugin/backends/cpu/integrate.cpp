@@ -13,7 +13,7 @@ void CpuBackend::integrate(const SimConstants& c) {
     const float dt = c.u.dt;
     pool_.parallelFor(n_, [&](uint32_t b, uint32_t e) {
         bool clamped = false;
-        std::vector<uint64_t> loads(size_t(c.u.colliderCount) * SW_LOAD_WORDS, 0u);  // this thread's
+        uint64_t* loads = threadLoads(c.u.colliderCount);  // this thread's
         for (uint32_t i = b; i < e; ++i) {
             model::vec3 v = m.stepVelocity(v3(vel_[i]), v3(acc_[i]), clamped);
             model::vec3 x = v3(pos_[i]) + v * dt;
@@ -21,7 +21,7 @@ void CpuBackend::integrate(const SimConstants& c) {
                 forWalls(m, c, x, c.u.fluidRadius, [&](const model::WallContact& s, uint32_t wall) SW_VISIT {
                     const model::vec3 dv = m.projectOutOfWall(s, c.u.fluidRadius, x, v);
                     if (wall >= SW_DOMAIN_WALLS)
-                        addLoad(m, c, loads.data(), wall - SW_DOMAIN_WALLS, x, m.impulseForce(dv, c.u.fluidMass),
+                        addLoad(m, c, loads, wall - SW_DOMAIN_WALLS, x, m.impulseForce(dv, c.u.fluidMass),
                                 model::vec3(0.0f));
                 });
                 radius_[i] = c.u.fluidRadius;
@@ -35,14 +35,14 @@ void CpuBackend::integrate(const SimConstants& c) {
                     const model::WallContact s = m.colliderWall(c.modelColliders[k], x);
                     if (!(s.distance < clearance)) continue;
                     const model::vec3 dv = m.projectOutOfWall(s, clearance, x, v);
-                    addLoad(m, c, loads.data(), k, x, m.impulseForce(dv, c.u.grainMass), model::vec3(0.0f));
+                    addLoad(m, c, loads, k, x, m.impulseForce(dv, c.u.grainMass), model::vec3(0.0f));
                 }
             }
             store(pos_[i], m.clampToDomain(x));
             store(vel_[i], v);
         }
         if (clamped) flags_.fetch_or(SW_FLAG_SPEED_CLAMPED, std::memory_order_relaxed);
-        flushLoads(loads);
+        flushLoads(loads, c.u.colliderCount);
     });
 }
 

@@ -654,7 +654,7 @@ bool GlBackend::glBuffer(swBufferType type, swGLBufferView& out) {
 
 }  // namespace
 
-std::unique_ptr<Backend> createGlBackend(const BackendOptions& options, std::string& message) {
+std::unique_ptr<Backend> createGlBackend(const BackendOptions& options, std::string& message, bool& outOfMemory) {
     std::string error;
     std::unique_ptr<GlContext> context;
     if (options.glContext == SW_GL_CONTEXT_CURRENT) {
@@ -683,6 +683,7 @@ std::unique_ptr<Backend> createGlBackend(const BackendOptions& options, std::str
         return backend;
     } catch (const std::bad_alloc&) {
         message = "out of memory creating the gl backend for " + std::to_string(options.capacity) + " particles";
+        outOfMemory = true;
         return nullptr;
     }
 }

@@ -11,6 +11,6 @@ namespace sw {
 
 /// Creates a gl backend, or returns nullptr with `message` saying why (no EGL, no GL 4.3, a shader
 /// that does not compile, out of GPU memory). Never aborts.
-std::unique_ptr<Backend> createGlBackend(const BackendOptions& options, std::string& message);
+std::unique_ptr<Backend> createGlBackend(const BackendOptions& options, std::string& message, bool& outOfMemory);
 
 }  // namespace sw
