@@ -47,6 +47,29 @@ using sw::World;
 using sw::capi::fail;
 using sw::capi::guarded;
 
+// One call on a world: holds the world's call guard (World::enterCall) from the lookup to the
+// return, so that a call on another thread is refused rather than racing this one, and a world in
+// use cannot be destroyed under it.
+class WorldCall {
+public:
+    WorldCall() = default;
+    WorldCall(const WorldCall&) = delete;
+    WorldCall& operator=(const WorldCall&) = delete;
+    ~WorldCall() {
+        if (world_) world_->leaveCall();
+    }
+    World* get() const { return world_; }
+    void hold(World* w) { world_ = w; }
+
+private:
+    World* world_ = nullptr;
+};
+
+swResult busy(const char* fn, const char* other) {
+    return fail(SW_ERROR_BUSY, "%s: %s is running on this world on another thread; calls on one world must not overlap",
+                fn, other ? other : "another call");
+}
+
 // The table of live worlds (an id pool: index1 = slot + 1, the generation grows on every reuse).
 struct WorldRegistry {
     std::mutex mutex;
@@ -57,20 +80,37 @@ struct WorldRegistry {
         std::unique_ptr<World>* w = worlds.find(sw::slotOfIndex1(id.index1), id.generation);
         return w ? w->get() : nullptr;
     }
+    // The world of id for the call fn, its guard held by `call`; STALE_ID (naming `whose` world
+    // id) or BUSY otherwise.
+    swResult enter(swWorldId id, const char* fn, WorldCall& call, const char* whose = "world") {
+        std::lock_guard<std::mutex> lock(mutex);
+        std::unique_ptr<World>* w = worlds.find(sw::slotOfIndex1(id.index1), id.generation);
+        if (!w)
+            return fail(SW_ERROR_STALE_ID, "%s: %s id {%u, %u} is null, destroyed or stale", fn, whose, id.index1,
+                        id.generation);
+        const char* other = nullptr;
+        if (!(*w)->enterCall(fn, &other)) return busy(fn, other);
+        call.hold(w->get());
+        return SW_OK;
+    }
     swWorldId add(std::unique_ptr<World> world) {
         std::lock_guard<std::mutex> lock(mutex);
         const sw::SlotId id = worlds.acquire(std::move(world));
         return swWorldId{id.index1(), id.generation};
     }
-    bool remove(swWorldId id) {
+    // SW_OK, STALE_ID, or BUSY while a call on another thread uses the world.
+    swResult remove(swWorldId id, const char* fn) {
         std::unique_ptr<World> dead;
         {
             std::lock_guard<std::mutex> lock(mutex);
             const uint32_t slot = sw::slotOfIndex1(id.index1);
-            if (!worlds.find(slot, id.generation)) return false;
-            dead = worlds.release(slot);
+            std::unique_ptr<World>* w = worlds.find(slot, id.generation);
+            if (!w) return SW_ERROR_STALE_ID;
+            const char* other = nullptr;
+            if (!(*w)->enterCall(fn, &other)) return busy(fn, other);
+            dead = worlds.release(slot);  // no call can find it now
         }
-        return true;  // destroyed outside the lock
+        return SW_OK;  // destroyed outside the lock
     }
 };
 
@@ -112,10 +152,12 @@ bool insideDomain(const swWorldInfo& info, const swVec3& p) {
            p.y <= info.domainMax.y && p.z >= info.domainMin.z && p.z <= info.domainMax.z;
 }
 
+// The world of a call, its guard held until the call returns.
 #define SW_LOOKUP(var, id, fn)                                                                          \
-    World* var = registry().find(id);                                                                   \
-    if (!var) return fail(SW_ERROR_STALE_ID, "%s: world id {%u, %u} is null, destroyed or stale", fn,   \
-                          (id).index1, (id).generation)
+    WorldCall var##Call;                                                                                \
+    if (const swResult var##Found = registry().enter(id, fn, var##Call); var##Found != SW_OK)           \
+        return var##Found;                                                                              \
+    World* var = var##Call.get()
 
 #define SW_REQUIRE(ptr, fn)                                                                             \
     if (!(ptr)) return fail(SW_ERROR_NULL_POINTER, "%s: %s is NULL", fn, #ptr)
@@ -191,31 +233,36 @@ swResult addBox(swWorldId id, swPhase phase, const swBoxDef* def, uint32_t* outA
 }
 
 // Emitter and collider handles: index1 = slot + 1, plus the owning world's id.
+// Emitter and collider calls hold their world's call guard too (in `call`).
 struct EmitterRef {
-    World* world;
-    sw::Faucet* faucet;
+    World* world = nullptr;
+    sw::Faucet* faucet = nullptr;
+    WorldCall call;
 };
 
 swResult findFaucet(swEmitterId id, const char* fn, EmitterRef& out) {
-    World* w = registry().find(id.world);
-    if (!w) return fail(SW_ERROR_STALE_ID, "%s: the emitter's world is destroyed or stale", fn);
+    SW_CHECK(registry().enter(id.world, fn, out.call, "the emitter's world"));
+    World* w = out.call.get();
     sw::Faucet* f = w->faucet(sw::slotOfIndex1(id.index1), id.generation);
     if (!f) return fail(SW_ERROR_STALE_ID, "%s: emitter id {%u, %u} is null, destroyed or stale", fn, id.index1, id.generation);
-    out = {w, f};
+    out.world = w;
+    out.faucet = f;
     return SW_OK;
 }
 
 struct ColliderRef {
-    World* world;
-    sw::Collider* collider;
+    World* world = nullptr;
+    sw::Collider* collider = nullptr;
+    WorldCall call;
 };
 
 swResult findCollider(swColliderId id, const char* fn, ColliderRef& out) {
-    World* w = registry().find(id.world);
-    if (!w) return fail(SW_ERROR_STALE_ID, "%s: the collider's world is destroyed or stale", fn);
+    SW_CHECK(registry().enter(id.world, fn, out.call, "the collider's world"));
+    World* w = out.call.get();
     sw::Collider* c = w->collider(sw::slotOfIndex1(id.index1), id.generation);
     if (!c) return fail(SW_ERROR_STALE_ID, "%s: collider id {%u, %u} is null, destroyed or stale", fn, id.index1, id.generation);
-    out = {w, c};
+    out.world = w;
+    out.collider = c;
     return SW_OK;
 }
 
@@ -377,6 +424,7 @@ const char* swResultName(swResult result) {
         case SW_ERROR_UNKNOWN_NAME: return "SW_ERROR_UNKNOWN_NAME";
         case SW_ERROR_INTERNAL: return "SW_ERROR_INTERNAL";
         case SW_ERROR_NOT_READY: return "SW_ERROR_NOT_READY";
+        case SW_ERROR_BUSY: return "SW_ERROR_BUSY";
         default: return "SW_ERROR_UNKNOWN";
     }
 }
@@ -459,10 +507,11 @@ swResult swCreateWorld(const swWorldDef* def, swWorldId* outWorld) {
 
 swResult swDestroyWorld(swWorldId world) {
     return guarded("swDestroyWorld", [&]() -> swResult {
-        if (!registry().remove(world))
+        const swResult r = registry().remove(world, "swDestroyWorld");
+        if (r == SW_ERROR_STALE_ID)
             return fail(SW_ERROR_STALE_ID, "swDestroyWorld: world id {%u, %u} is null, destroyed or stale", world.index1,
                         world.generation);
-        return SW_OK;
+        return r;
     });
 }
 
@@ -606,9 +655,10 @@ swResult swDestroyEmitter(swEmitterId emitter) {
     return SW_OK;
 }
 
+// While a call on another thread uses the world this says 0 (and sets the last error to SW_ERROR_BUSY).
 int swEmitter_IsValid(swEmitterId emitter) {
-    World* w = registry().find(emitter.world);
-    return w && w->faucet(sw::slotOfIndex1(emitter.index1), emitter.generation) != nullptr;
+    EmitterRef ref;
+    return findFaucet(emitter, "swEmitter_IsValid", ref) == SW_OK;
 }
 
 swResult swEmitter_SetEnabled(swEmitterId emitter, int enabled) {
@@ -696,9 +746,10 @@ swResult swDestroyCollider(swColliderId collider) {
     return SW_OK;
 }
 
+// While a call on another thread uses the world this says 0 (and sets the last error to SW_ERROR_BUSY).
 int swCollider_IsValid(swColliderId collider) {
-    World* w = registry().find(collider.world);
-    return w && w->collider(sw::slotOfIndex1(collider.index1), collider.generation) != nullptr;
+    ColliderRef ref;
+    return findCollider(collider, "swCollider_IsValid", ref) == SW_OK;
 }
 
 swResult swCollider_SetTransform(swColliderId collider, swVec3 position, swQuat rotation) {

@@ -119,7 +119,11 @@ public:
     virtual void integrate(const SimConstants& c) = 0;  // symplectic Euler, fluid boundaries, radius
     virtual void compact(const SimConstants& c) = 0;    // remove absorbed fluid, order kept
 
-    virtual Reduction reduce(const SimConstants& c) = 0;
+    /// Fills r (every field; its colliderLoads keep their capacity). Allocates nothing once
+    /// reserveReduce has been called for at least this many particles and colliders, so that a
+    /// call that has changed the world can still refresh its stats when memory runs out.
+    virtual void reduce(const SimConstants& c, Reduction& r) = 0;
+    virtual void reserveReduce(uint32_t /*particles*/, uint32_t /*colliders*/) {}
     /// Host read view of a buffer; valid until unmap or the next change.
     virtual swBufferView map(swBufferType type) = 0;
     virtual void unmap(swBufferType type) = 0;

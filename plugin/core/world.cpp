@@ -84,6 +84,9 @@ std::unique_ptr<World> World::create(const swWorldDef& def, swResult& code, std:
     if (renderer.size() >= sizeof info.renderer)  // cut whole, marked, and the parenthesis closed
         renderer = renderer.substr(0, sizeof info.renderer - 5) + (byAuto ? "...)" : "...");
     std::snprintf(info.renderer, sizeof info.renderer, "%s", renderer.c_str());
+    // The stats' read-backs for a full world, so that refreshing them never runs out of memory
+    // after a call has changed the world (colliders reserve theirs as they come).
+    w->backend_->reserveReduce(def.maxParticles, 0);
     w->refreshReduction();
     code = SW_OK;
     return w;
@@ -386,6 +389,9 @@ void Collider::setVelocity(const swVec3& linearVelocity, const swVec3& angularVe
 }
 
 SlotId World::createCollider(const swColliderDef& def) {
+    const uint32_t colliders = uint32_t(colliderShapes().size()) + 1;
+    reduction_.colliderLoads.reserve(size_t(colliders) * SW_LOAD_WORDS);
+    backend_->reserveReduce(info_.maxParticles, colliders);
     Collider c;
     c.def = def;
     c.def.kinematic = def.kinematic ? 1 : 0;
@@ -511,7 +517,7 @@ void World::moveKinematicColliders(float dt) {
 }
 
 void World::refreshReduction() {
-    reduction_ = backend_->reduce(constants_);
+    backend_->reduce(constants_, reduction_);
     flags_ |= reduction_.flags;
 }
 

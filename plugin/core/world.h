@@ -8,6 +8,7 @@
 
 #include <sandwater/sandwater.h>
 
+#include <atomic>
 #include <memory>
 #include <string>
 #include <vector>
@@ -67,6 +68,17 @@ struct Collider {
 
 class World {
 public:
+    /// Calls on one world must not overlap (a world is not thread-safe): the ABI layer holds this
+    /// guard for the length of each call. enterCall takes it for the call named `fn` (a string
+    /// literal) or, if a call on another thread holds it, returns false with that call's name.
+    bool enterCall(const char* fn, const char** other) {
+        const char* expected = nullptr;
+        if (call_.compare_exchange_strong(expected, fn, std::memory_order_acquire)) return true;
+        *other = expected;
+        return false;
+    }
+    void leaveCall() { call_.store(nullptr, std::memory_order_release); }
+
     /// def is valid (checked by the ABI layer). On failure returns null with code and message.
     static std::unique_ptr<World> create(const swWorldDef& def, swResult& code, std::string& message);
 
@@ -151,6 +163,7 @@ private:
     uint32_t lastSubsteps_ = 0;
     float lastStepMs_ = 0;
     float passMs_[SW_PASS_COUNT] = {};
+    std::atomic<const char*> call_{nullptr};  // the ABI call running on this world, if any
     NewParticles emitBatch_;
     // A faucet's state as emit advances it, committed once the particles are in (World::emit).
     struct FaucetState {

@@ -42,6 +42,16 @@ target_link_libraries(capi_out_of_memory PRIVATE sandwater::sandwater)
 add_test(NAME capi_out_of_memory COMMAND capi_out_of_memory)
 set_tests_properties(capi_out_of_memory PROPERTIES TIMEOUT 600 FAIL_REGULAR_EXPRESSION "[1-9][0-9]* failed")
 
+# Calls on one world from two threads at once: refused with SW_ERROR_BUSY, nothing corrupted.
+if(CMAKE_USE_PTHREADS_INIT)
+  add_executable(capi_threads threads_test.cpp)
+  set_target_properties(capi_threads PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON CXX_EXTENSIONS OFF)
+  target_compile_options(capi_threads PRIVATE -Wall -Wextra -Werror)
+  target_link_libraries(capi_threads PRIVATE sandwater::sandwater Threads::Threads)
+  add_test(NAME capi_threads COMMAND capi_threads)
+  set_tests_properties(capi_threads PROPERTIES TIMEOUT 120 FAIL_REGULAR_EXPRESSION "[1-9][0-9]* failed")
+endif()
+
 add_test(NAME capi_conformance_c COMMAND capi_conformance_c)
 add_test(NAME capi_conformance_cpp COMMAND capi_conformance_cpp)
 # The backend is chosen by the test itself; an override from the caller's shell must not leak in.

@@ -14,6 +14,8 @@
 // gtest: gtest allocates too, between the arming and the call.
 #include <sandwater/sandwater.h>
 
+#include "capi_check.h"
+
 #include <link.h>
 
 #include <algorithm>
@@ -81,26 +83,8 @@ void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
 
 namespace {
 
-int gChecks = 0, gFailed = 0;
-#define CHECK(cond, ...)                                                   \
-    do {                                                                   \
-        ++gChecks;                                                         \
-        if (!(cond)) {                                                     \
-            ++gFailed;                                                     \
-            std::printf("FAILED %s:%d: %s: ", __FILE__, __LINE__, #cond);  \
-            std::printf(__VA_ARGS__);                                      \
-            std::printf("\n");                                             \
-        }                                                                  \
-    } while (0)
-
-swVec3 v3(float x, float y, float z) { return swVec3{x, y, z}; }
-
-swStats statsOf(swWorldId w) {
-    swStats s{};
-    s.structSize = sizeof s;
-    swWorld_GetStats(w, &s);
-    return s;
-}
+using swcheck::statsOf;
+using swcheck::v3;
 
 // A busy little world: a damp sand bed, a water block, a faucet pouring onto it, a kinematic box
 // moving through the sand; `warm` frames stepped.
@@ -194,7 +178,7 @@ int everyAllocation(const char* name, Setup&& setup, Call&& call, AfterFailure&&
             CHECK(r == SW_OK, "%s: returned %d with memory to spare: %s", name, int(r), swGetLastError());
             if (swWorld_IsValid(w)) swDestroyWorld(w);
             std::printf("%s: %ld allocations, each failed once: refused with SW_ERROR_OUT_OF_MEMORY or "
-                        "survived, checks so far %d, failed %d\n", name, k, gChecks, gFailed);
+                        "survived, checks so far %d, failed %d\n", name, k, swcheck::gChecks, swcheck::gFailed);
             return int(k);
         }
         if (r != SW_OK)
@@ -299,6 +283,5 @@ int main() {
     testBackend(SW_BACKEND_CPU);
     if (const char* gl = std::getenv("SANDWATER_TEST_BACKENDS"); !gl || std::string_view(gl).find("gl") != std::string_view::npos)
         testBackend(SW_BACKEND_GL);
-    std::printf("%d checks, %d failed\n", gChecks, gFailed);
-    return gFailed ? 1 : 0;
+    return swcheck::report();
 }

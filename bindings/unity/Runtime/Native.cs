@@ -34,6 +34,7 @@ namespace SandWater
         UnknownName = -13,
         Internal = -14,
         NotReady = -15,
+        Busy = -16,
     }
 
     public enum Backend : int { Auto = 0, Cpu = 1, Gl = 2 }

@@ -18,6 +18,8 @@
  *   any thread at any time.
  * - Calls on one world must not overlap: one thread at a time per world. Different worlds may be used
  *   from different threads at once. swWorld_Step runs the world's own worker threads internally.
+ *   An overlapping call is detected and refused with SW_ERROR_BUSY (it changes nothing); the
+ *   IsValid calls of an emitter or collider say 0 while their world is busy.
  * - A world on the gl backend makes GL calls. With its own context (SW_GL_CONTEXT_OWN, the default)
  *   it makes that context current for the length of each call and restores whatever was current
  *   before, so it may be used from any one thread at a time. With the caller's context
@@ -76,6 +78,7 @@ typedef enum swResult {
     SW_ERROR_UNKNOWN_NAME = -13,       /**< no parameter (or other named item) has that name */
     SW_ERROR_INTERNAL = -14,           /**< a bug in sandwater; please report it */
     SW_ERROR_NOT_READY = -15,          /**< not ready yet: e.g. a hosted world the render thread has not created */
+    SW_ERROR_BUSY = -16,               /**< another call on the same world is running on another thread */
     SW_RESULT_FORCE_I32 = 0x7FFFFFFF
 } swResult;
 

@@ -35,7 +35,7 @@ public:
     void integrate(const SimConstants& c) override;
     void compact(const SimConstants& c) override;
 
-    Reduction reduce(const SimConstants& c) override;
+    void reduce(const SimConstants& c, Reduction& r) override;
     swBufferView map(swBufferType type) override;
     void unmap(swBufferType) override {}
 

@@ -4,9 +4,11 @@
 
 namespace sw {
 
-Reduction CpuBackend::reduce(const SimConstants& c) {
+void CpuBackend::reduce(const SimConstants& c, Reduction& r) {
     model::Physics m{c.u};
-    Reduction r;
+    std::vector<int64_t> loads = std::move(r.colliderLoads);
+    r = Reduction{};
+    r.colliderLoads = std::move(loads);
     r.particles = n_;
     float maxSpeed2 = 0.0f;
     uint64_t total = 0, inSand = 0;
@@ -32,7 +34,6 @@ Reduction CpuBackend::reduce(const SimConstants& c) {
     r.colliderLoads.resize(std::min<size_t>(loadWords_, size_t(c.u.colliderCount) * SW_LOAD_WORDS));
     for (size_t k = 0; k < r.colliderLoads.size(); ++k) r.colliderLoads[k] = int64_t(load_[k].exchange(0));
     for (size_t k = r.colliderLoads.size(); k < loadWords_; ++k) load_[k].store(0);
-    return r;
 }
 
 }  // namespace sw

@@ -51,7 +51,12 @@ public:
     void spread(const SimConstants& c) override;
     void integrate(const SimConstants& c) override;
     void compact(const SimConstants& c) override;
-    Reduction reduce(const SimConstants& c) override;
+    void reduce(const SimConstants& c, Reduction& r) override;
+    void reserveReduce(uint32_t particles, uint32_t colliders) override {
+        const size_t groups = (size_t(particles) + SW_WG_SIZE - 1) / SW_WG_SIZE;
+        if (reduceRows_.size() < groups * SW_REDUCE_WORDS) reduceRows_.resize(groups * SW_REDUCE_WORDS);
+        if (reduceLoads_.size() < 2 * size_t(colliders) * SW_LOAD_WORDS) reduceLoads_.resize(2 * size_t(colliders) * SW_LOAD_WORDS);
+    }
     swBufferView map(swBufferType type) override;
     void unmap(swBufferType) override {}
     bool glBuffer(swBufferType type, swGLBufferView& out) override;
@@ -117,6 +122,7 @@ private:
     std::vector<float> mappedF_[SW_BUFFER_COUNT_];
     std::vector<uint8_t> mappedPhase_;
     std::vector<uint32_t> mappedIds_, scratchU_;
+    std::vector<uint32_t> reduceRows_, reduceLoads_;  // reduce's read-backs (reserveReduce)
 };
 
 bool GlBackend::build(Program& p, const char* name, const char* embedded, std::string& message) {
@@ -517,19 +523,22 @@ void GlBackend::removeAbsorbed() {
 
 // ------------------------------------------------------------------ reduction and views
 
-Reduction GlBackend::reduce(const SimConstants& c) {
-    Reduction r;
+void GlBackend::reduce(const SimConstants& c, Reduction& r) {
+    std::vector<int64_t> loads = std::move(r.colliderLoads);
+    r = Reduction{};
+    r.colliderLoads = std::move(loads);
     r.particles = n_;
+    reserveReduce(n_, c.u.colliderCount);  // a no-op where the world reserved it first
     GlBindScope bound(*ctx_, nullptr);
-    if (!bound.bound()) return r;
+    if (!bound.bound()) return;
     uploadConstants(c);  // w_threshold as of now (the colliders are not read here)
     // The colliders' loads since the last reduce (64-bit lo, hi words), cleared with the flags below.
     const size_t loadWords = std::min<size_t>(size_t(c.u.colliderCount) * SW_LOAD_WORDS,
                                               (flags_.size() / 4 - SW_FLAGS_LOAD_BASE) / 2);
     if (loadWords > 0) {
         gl_.MemoryBarrier(kReadBarrier);
-        std::vector<uint32_t> words(2 * loadWords);
-        flags_.download(SW_FLAGS_LOAD_BASE * 4, words.size() * 4, words.data());
+        uint32_t* words = reduceLoads_.data();
+        flags_.download(SW_FLAGS_LOAD_BASE * 4, 2 * loadWords * 4, words);
         r.colliderLoads.resize(loadWords);
         for (size_t k = 0; k < loadWords; ++k)
             r.colliderLoads[k] = int64_t(uint64_t(words[2 * k]) | (uint64_t(words[2 * k + 1]) << 32));
@@ -539,7 +548,7 @@ Reduction GlBackend::reduce(const SimConstants& c) {
         flags_.download(0, sizeof flags, flags);
         clearFlags();
         r.flags = flags[0];
-        return r;
+        return;
     }
     bindState(state_[cur_]);
     ssbo(SW_BIND_PARTIALS, partials_);
@@ -550,8 +559,8 @@ Reduction GlBackend::reduce(const SimConstants& c) {
     const uint32_t x = std::min<uint32_t>(groups, 65535), y = (groups + x - 1) / x;
     gl_.DispatchCompute(x, y, 1);
     gl_.MemoryBarrier(kReadBarrier);
-    std::vector<uint32_t> rows(size_t(groups) * SW_REDUCE_WORDS);
-    partials_.download(0, rows.size() * 4, rows.data());
+    const uint32_t* rows = reduceRows_.data();
+    partials_.download(0, size_t(groups) * SW_REDUCE_WORDS * 4, reduceRows_.data());
     uint64_t total = 0, inSand = 0, givers = 0;
     float maxSpeed2 = 0.0f;
     for (uint32_t g = 0; g < groups; ++g) {
@@ -576,7 +585,6 @@ Reduction GlBackend::reduce(const SimConstants& c) {
     r.waterTotal = double(total) * kWaterUnit;
     r.waterInSand = double(inSand) * kWaterUnit;
     r.maxSpeed = std::sqrt(maxSpeed2);
-    return r;
 }
 
 swBufferView GlBackend::map(swBufferType type) {
