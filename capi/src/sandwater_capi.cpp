@@ -541,6 +541,14 @@ swResult swWorld_SetParams(swWorldId world, const swModelParams* params) {
         std::string message;
         const swResult r = sw::validateParams(*params, w->info().particleRadius, message);
         if (r != SW_OK) return fail(r, "%s: %s", fn, message.c_str());
+        // A grain never holds more than w_max: lowering it below the wettest grain would leave
+        // that grain above the maximum (and no rule to move its water on).
+        const uint32_t wettest = w->wettestGrainUnits();
+        if (sw::toWaterUnits(params->w_max) < wettest)
+            return fail(SW_ERROR_OUT_OF_RANGE,
+                        "%s: w_max %g is below the wettest grain's %g; a grain cannot hold more than w_max "
+                        "(lower it before the sand takes on that much water)",
+                        fn, double(params->w_max), double(sw::fromWaterUnits(wettest)));
         w->setParams(*params);
         return SW_OK;
     });

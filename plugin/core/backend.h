@@ -81,6 +81,7 @@ struct Reduction {
     uint32_t particles = 0, fluid = 0, sand = 0, dry = 0, wet = 0, overwet = 0;
     double waterTotal = 0, waterInSand = 0;
     float maxSpeed = 0;
+    uint32_t wettestGrain = 0;  // the most water a grain holds, in water units
     uint32_t flags = 0;  // swFlags raised by passes (speed clamp)
     /// What the particles put on each collider since the last reduction, summed over the substeps:
     /// SW_LOAD_WORDS per collider in the substeps' order (force x, y, z, torque x, y, z about the

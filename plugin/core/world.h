@@ -79,6 +79,9 @@ public:
     }
     void leaveCall() { call_.store(nullptr, std::memory_order_release); }
 
+    /// The most water any grain holds now (as of the last step or add), in water units.
+    uint32_t wettestGrainUnits() const { return reduction_.wettestGrain; }
+
     /// def is valid (checked by the ABI layer). On failure returns null with code and message.
     static std::unique_ptr<World> create(const swWorldDef& def, swResult& code, std::string& message);
 

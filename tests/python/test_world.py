@@ -243,3 +243,20 @@ def test_two_worlds_are_independent(backend):
         a.step(0.01)
         assert a.particle_count == 125 and b.particle_count == 0
         assert b.stats()["time"] == 0
+
+
+def test_w_max_cannot_drop_below_the_wettest_grain(backend):
+    # A grain never holds more than w_max: lowering it under a grain that holds more is refused,
+    # and changes nothing (it used to leave the grain above the new maximum, silently).
+    with sw.World(backend=backend, max_particles=200) as w:
+        w.add_sand_box((0.1, 0.1, 0.1), (0.16, 0.16, 0.16), wetness=0.6)
+        w.add_sand_box((0.3, 0.1, 0.1), (0.36, 0.16, 0.16), wetness=0.2)
+        before = w.params
+        with raises_sw("SW_ERROR_OUT_OF_RANGE"):
+            w.set_params(w_max=0.5, w_threshold=0.45)
+        assert w.params == before
+        assert float(w.wetness.max()) == pytest.approx(0.6)
+        w.set_params(w_max=0.6, w_threshold=0.45)  # down to the wettest grain: allowed
+        assert w.params["w_max"] == pytest.approx(0.6)
+        w.step(0.02)
+        assert float(w.wetness.max()) <= w.params["w_max"] + 1e-6

@@ -1,5 +1,5 @@
 // The whole world's sums for the stats (reduce.comp): counts by phase and wetness, water totals in
-// integer units, the fastest particle, the flags the passes raised.
+// integer units, the wettest grain, the fastest particle, the flags the passes raised.
 #include "backends/cpu/neighbours.h"
 
 namespace sw {
@@ -19,6 +19,7 @@ void CpuBackend::reduce(const SimConstants& c, Reduction& r) {
         } else {
             ++r.sand;
             inSand += water_[i];
+            r.wettestGrain = std::max(r.wettestGrain, water_[i]);
             const uint32_t state = m.grainState(wet_[i]);
             r.dry += state == SW_GRAIN_DRY;
             r.wet += state == SW_GRAIN_WET;

@@ -576,6 +576,7 @@ void GlBackend::reduce(const SimConstants& c, Reduction& r) {
         std::memcpy(&s2, &w[9], 4);
         maxSpeed2 = std::max(maxSpeed2, s2);
         givers += w[10];
+        r.wettestGrain = std::max(r.wettestGrain, w[11]);
     }
     r.flags = rows[SW_REDUCE_WORDS - 1];  // group 0's last word
     clearFlags();

@@ -64,6 +64,6 @@
 
 // Reduction (reduce.comp): per work group, SW_REDUCE_WORDS uints.
 #define SW_BIND_PARTIALS 5
-#define SW_REDUCE_WORDS 12  // the last word of group 0's row: the flags
+#define SW_REDUCE_WORDS 13  // the last word of group 0's row: the flags
 
 #endif

@@ -1,8 +1,8 @@
 // Whole-world sums for the stats (the cpu backend's reduce.cpp), one row of SW_REDUCE_WORDS uints per work
 // group, summed by the host: fluid, sand, dry, wet, overwet counts; water total and water in sand
 // as 64-bit integers (lo, hi); the largest squared speed (float bits: max is order-free); grains
-// above w_threshold in water units (the givers of spread, exactly as transfer.comp decides); and
-// in group 0's row, the flags the passes raised.
+// above w_threshold in water units (the givers of spread, exactly as transfer.comp decides); the
+// most water a grain holds (units); and in group 0's row, the flags the passes raised.
 #include "grid.glsl"
 #include "units.glsl"
 #include "dem.glsl"
@@ -17,11 +17,12 @@ layout(std430, binding = SW_BIND_FLAGS) readonly buffer Flags { uint flags[]; };
 shared uint sCounts[6][SW_WG_SIZE];
 shared uvec2 sWater[2][SW_WG_SIZE];
 shared float sSpeed2[SW_WG_SIZE];
+shared uint sWettest[SW_WG_SIZE];
 
 void main() {
   uint i = globalIndex();
   uint t = gl_LocalInvocationID.x;
-  uint fluid = 0u, sand = 0u, dry = 0u, wet = 0u, overwet = 0u, givers = 0u;
+  uint fluid = 0u, sand = 0u, dry = 0u, wet = 0u, overwet = 0u, givers = 0u, wettest = 0u;
   uvec2 total = uvec2(0u), inSand = uvec2(0u);
   float speed2 = 0.0;
   if (i < uCount) {
@@ -38,6 +39,7 @@ void main() {
       wet = state == SW_GRAIN_WET ? 1u : 0u;
       overwet = state == SW_GRAIN_OVERWET ? 1u : 0u;
       givers = units > toWaterUnits(C.w_threshold) ? 1u : 0u;
+      wettest = units;
     }
     speed2 = dot(v.xyz, v.xyz);
   }
@@ -50,6 +52,7 @@ void main() {
   sWater[0][t] = total;
   sWater[1][t] = inSand;
   sSpeed2[t] = speed2;
+  sWettest[t] = wettest;
   memoryBarrierShared();
   barrier();
   for (uint s = uint(SW_WG_SIZE) / 2u; s > 0u; s >>= 1u) {
@@ -58,6 +61,7 @@ void main() {
       sWater[0][t] = add64(sWater[0][t], sWater[0][t + s]);
       sWater[1][t] = add64(sWater[1][t], sWater[1][t + s]);
       sSpeed2[t] = max(sSpeed2[t], sSpeed2[t + s]);
+      sWettest[t] = max(sWettest[t], sWettest[t + s]);
     }
     memoryBarrierShared();
     barrier();
@@ -72,6 +76,7 @@ void main() {
     partials[o + 8u] = sWater[1][0].y;
     partials[o + 9u] = floatBitsToUint(sSpeed2[0]);
     partials[o + 10u] = sCounts[5][0];
-    partials[o + 11u] = group == 0u ? flags[0] : 0u;  // the passes' swFlags, read back with the sums
+    partials[o + 11u] = sWettest[0];
+    partials[o + 12u] = group == 0u ? flags[0] : 0u;  // the passes' swFlags, read back with the sums
   }
 }
