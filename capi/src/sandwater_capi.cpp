@@ -105,7 +105,9 @@ struct WorldRegistry {
             std::lock_guard<std::mutex> lock(mutex);
             const uint32_t slot = sw::slotOfIndex1(id.index1);
             std::unique_ptr<World>* w = worlds.find(slot, id.generation);
-            if (!w) return SW_ERROR_STALE_ID;
+            if (!w)
+                return fail(SW_ERROR_STALE_ID, "%s: world id {%u, %u} is null, destroyed or stale", fn, id.index1,
+                            id.generation);
             const char* other = nullptr;
             if (!(*w)->enterCall(fn, &other)) return busy(fn, other);
             dead = worlds.release(slot);  // no call can find it now
@@ -506,13 +508,7 @@ swResult swCreateWorld(const swWorldDef* def, swWorldId* outWorld) {
 }
 
 swResult swDestroyWorld(swWorldId world) {
-    return guarded("swDestroyWorld", [&]() -> swResult {
-        const swResult r = registry().remove(world, "swDestroyWorld");
-        if (r == SW_ERROR_STALE_ID)
-            return fail(SW_ERROR_STALE_ID, "swDestroyWorld: world id {%u, %u} is null, destroyed or stale", world.index1,
-                        world.generation);
-        return r;
-    });
+    return guarded("swDestroyWorld", [&]() -> swResult { return registry().remove(world, "swDestroyWorld"); });
 }
 
 int swWorld_IsValid(swWorldId world) { return registry().find(world) != nullptr; }

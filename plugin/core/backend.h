@@ -87,6 +87,15 @@ struct Reduction {
     /// SW_LOAD_WORDS per collider in the substeps' order (force x, y, z, torque x, y, z about the
     /// collider's position), in units of 1 / SW_LOAD_UNITS N (N m). The accumulators are cleared.
     std::vector<int64_t> colliderLoads;
+
+    /// Every field back to zero, colliderLoads emptied but keeping its capacity (reduce refills a
+    /// reduction in place and must not allocate).
+    void clear() {
+        std::vector<int64_t> loads = std::move(colliderLoads);
+        loads.clear();
+        *this = Reduction{};
+        colliderLoads = std::move(loads);
+    }
 };
 
 /// What a backend is created with.

@@ -70,6 +70,13 @@ public:
             if (slots_[k].live) f(SlotId{k, slots_[k].generation}, static_cast<const T&>(slots_[k].value));
     }
 
+    /// How many slots are live.
+    uint32_t liveCount() const {
+        uint32_t n = 0;
+        for (const Slot& s : slots_) n += s.live ? 1u : 0u;
+        return n;
+    }
+
     /// True when no slot is live.
     bool empty() const {
         for (const Slot& s : slots_)

@@ -389,7 +389,7 @@ void Collider::setVelocity(const swVec3& linearVelocity, const swVec3& angularVe
 }
 
 SlotId World::createCollider(const swColliderDef& def) {
-    const uint32_t colliders = uint32_t(colliderShapes().size()) + 1;
+    const uint32_t colliders = colliders_.liveCount() + 1;
     reduction_.colliderLoads.reserve(size_t(colliders) * SW_LOAD_WORDS);
     backend_->reserveReduce(info_.maxParticles, colliders);
     Collider c;
@@ -428,11 +428,11 @@ bool World::step(float dt, uint32_t substeps, std::string& message) {
     try {
         for (uint32_t i = 0; i < n; ++i) substep(sub);
     } catch (...) {
-        // Out of memory part-way (nothing else throws here). Each substep either completes or
-        // leaves the state as it found it (the backends allocate before they change anything, and
-        // a failed emit commits nothing: its particles come in the next substep), so the world
-        // stands after the substeps that completed, consistent, every unit of water accounted for;
-        // its time and stats say so, and the gl context is let go.
+        // Out of memory part-way (nothing else throws here). The world stands after the substeps
+        // that completed, consistent, every unit of water accounted for (the cpu backend allocates
+        // before it changes anything in a substep, and a failed emit commits nothing: its
+        // particles come in the next substep); its time and stats say so, and the gl context is
+        // let go. tests/capi/out_of_memory_test.cpp checks this at every allocation.
         const uint64_t done = substepsTotal_ - before;
         time_ += double(sub) * double(done);
         lastSubsteps_ = uint32_t(done);

@@ -94,16 +94,21 @@ ContactForce staticContactForce(vec3 n, float overlap, vec3 vi, vec3 wi3, float 
   return result;
 }
 
-// The same contact added to grain i's force f and torque (each starts from zero, so adding a zero
-// moment changes nothing).
-void staticContact(vec3 n, float overlap, vec3 vi, vec3 wi3, float ri, vec3 vj, vec3 wj, float rj, float wetSum,
-                   float meanWet, float cohesion, float reducedInertia, SW_INOUT(vec3) spring, SW_INOUT(vec3) roll,
-                   SW_INOUT(vec3) f, SW_INOUT(vec3) torque) {
-  ContactForce k = staticContactForce(n, overlap, vi, wi3, ri, vj, wj, rj, wetSum, meanWet, cohesion,
-                                      reducedInertia, spring, roll);
+// A contact's force and torque added to grain i's sums (radius ri, n from the partner to i; the
+// sums start from zero, so adding a zero moment changes nothing).
+void addContact(ContactForce k, vec3 n, float ri, SW_INOUT(vec3) f, SW_INOUT(vec3) torque) {
   torque += cross(-ri * n, k.ft);
   torque += k.moment;
   f += k.force;
+}
+
+// staticContactForce added to grain i's force f and torque.
+void staticContact(vec3 n, float overlap, vec3 vi, vec3 wi3, float ri, vec3 vj, vec3 wj, float rj, float wetSum,
+                   float meanWet, float cohesion, float reducedInertia, SW_INOUT(vec3) spring, SW_INOUT(vec3) roll,
+                   SW_INOUT(vec3) f, SW_INOUT(vec3) torque) {
+  addContact(staticContactForce(n, overlap, vi, wi3, ri, vj, wj, rj, wetSum, meanWet, cohesion, reducedInertia,
+                                spring, roll),
+             n, ri, f, torque);
 }
 
 // The moment of inertia of a grain: a solid sphere of the base radius.

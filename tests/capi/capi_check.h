@@ -20,6 +20,18 @@ inline swStats statsOf(swWorldId w) {
     return s;
 }
 
+// A kinematic box collider, 2 x 10 x 10 cm, at `position` moving at `velocity`; its id in *out
+// (may be NULL).
+inline swResult addMovingBox(swWorldId w, swVec3 position, swVec3 velocity, swColliderId* out) {
+    swColliderDef c = swDefaultColliderDef();
+    c.shape = SW_SHAPE_BOX;
+    c.kinematic = 1;
+    c.halfExtents = v3(0.01f, 0.05f, 0.05f);
+    c.position = position;
+    c.linearVelocity = velocity;
+    return swWorld_CreateCollider(w, &c, out);
+}
+
 inline int report() {
     std::printf("%d checks, %d failed\n", gChecks, gFailed);
     return gFailed ? 1 : 0;

@@ -111,13 +111,7 @@ swWorldId busyWorld(swBackend backend, int warm) {
     swFaucetDef f = swDefaultFaucetDef();
     f.position = v3(0.2f, 0.25f, 0.2f);
     swWorld_CreateFaucet(w, &f, nullptr);
-    swColliderDef c = swDefaultColliderDef();
-    c.shape = SW_SHAPE_BOX;
-    c.kinematic = 1;
-    c.halfExtents = v3(0.01f, 0.05f, 0.05f);
-    c.position = v3(0.1f, 0.04f, 0.15f);
-    c.linearVelocity = v3(0.5f, 0.0f, 0.0f);
-    swWorld_CreateCollider(w, &c, nullptr);
+    swcheck::addMovingBox(w, v3(0.1f, 0.04f, 0.15f), v3(0.5f, 0.0f, 0.0f), nullptr);
     for (int k = 0; k < warm; ++k) swWorld_Step(w, 1.0f / 60.0f, 0);
     return w;
 }

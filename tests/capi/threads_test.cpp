@@ -52,13 +52,7 @@ Scene makeScene() {
     swFaucetDef f = swDefaultFaucetDef();
     f.position = v3(0.15f, 0.25f, 0.15f);
     swWorld_CreateFaucet(s.world, &f, &s.faucet);
-    swColliderDef c = swDefaultColliderDef();
-    c.shape = SW_SHAPE_BOX;
-    c.kinematic = 1;
-    c.halfExtents = v3(0.01f, 0.05f, 0.05f);
-    c.position = v3(0.05f, 0.05f, 0.15f);
-    c.linearVelocity = v3(0.1f, 0.0f, 0.0f);
-    swWorld_CreateCollider(s.world, &c, &s.box);
+    swcheck::addMovingBox(s.world, v3(0.05f, 0.05f, 0.15f), v3(0.1f, 0.0f, 0.0f), &s.box);
     return s;
 }
 

@@ -99,6 +99,23 @@ Outcome finish(swWorldId world) {
     return o;
 }
 
+// An agreement scene's world: the model and seed given, the domain from 0 to `size`.
+swWorldDef sceneDef(swBackend backend, swModel model, uint32_t seed, swVec3 size) {
+    swWorldDef def = worldDef(backend);
+    def.model = model;
+    def.seed = seed;
+    def.domainMin = vec3(0, 0, 0);
+    def.domainMax = size;
+    return def;
+}
+
+// Steps `substeps` substeps of kSubstep, twenty a step, and reads the outcome.
+Outcome stepAndFinish(swWorldId world, int substeps) {
+    for (int done = 0; done < substeps; done += 20)
+        EXPECT_EQ(swWorld_Step(world, 20 * kSubstep, 20), SW_OK) << swGetLastError();
+    return finish(world);
+}
+
 // The short scene, 0.2 x 0.3 x 0.2 m: a bed of 400 jittered dry grains (10 x 4 x 10) on the floor,
 // sliding at 0.2 m/s along x (floor friction shears it); a block of 10 x 6 x 10 = 600 fluid
 // particles on one side of it, moving down onto it at 0.3 m/s (its lowest layer is within h of the
@@ -107,21 +124,14 @@ Outcome finish(swWorldId world) {
 // 125 us: 5 ms in which every pass has work. (The faucet's emission is the core's, shared by every
 // backend; what the backends must agree on is what happens to the particles after.)
 Outcome runShortScene(swBackend backend, swModel model, int substeps) {
-    swWorldDef def = worldDef(backend);
-    def.model = model;
-    def.seed = 7;
-    def.domainMin = vec3(0, 0, 0);
-    def.domainMax = vec3(0.2f, 0.3f, 0.2f);
-    World world(def);
+    World world(sceneDef(backend, model, 7, vec3(0.2f, 0.3f, 0.2f)));
     EXPECT_TRUE(world.valid()) << swGetLastError();
     if (!world.valid()) return Outcome{};
     addJitteredSand(world.id(), vec3(0, 0, 0), vec3(0.2f, 8 * kR, 0.2f), vec3(0.2f, 0, 0), 0.0f);
     const swBoxDef water = boxDef(vec3(0, 8 * kR, 0), vec3(10 * kR, 14 * kR, 10 * kR), 0.0f, vec3(0, -0.3f, 0));
     EXPECT_EQ(swWorld_AddWaterBox(world.id(), &water, nullptr), SW_OK) << swGetLastError();
     addFaucet(world.id(), vec3(0.15f, 0.12f, 0.15f), vec3(0.2f, -1, 0.1f), 3.0f, 2 * kR, 3000.0f);
-    for (int done = 0; done < substeps; done += 20)
-        EXPECT_EQ(swWorld_Step(world.id(), 20 * kSubstep, 20), SW_OK) << swGetLastError();
-    return finish(world.id());
+    return stepAndFinish(world.id(), substeps);
 }
 
 // The lists scene, 0.2 x 0.3 x 0.2 m: the short scene's bed of 400 jittered dry grains at rest, a
@@ -132,21 +142,14 @@ Outcome runShortScene(swBackend backend, swModel model, int substeps) {
 // rebuilds its lists every substep. The layers pass each other by 1.25 R in 100 substeps, so
 // pairs keep coming into reach that were past the skin at the last rebuild.
 Outcome runListsScene(swBackend backend, swModel model, int substeps) {
-    swWorldDef def = worldDef(backend);
-    def.model = model;
-    def.seed = 5;
-    def.domainMin = vec3(0, 0, 0);
-    def.domainMax = vec3(0.2f, 0.3f, 0.2f);
-    World world(def);
+    World world(sceneDef(backend, model, 5, vec3(0.2f, 0.3f, 0.2f)));
     EXPECT_TRUE(world.valid()) << swGetLastError();
     if (!world.valid()) return Outcome{};
     addJitteredSand(world.id(), vec3(0, 0, 0), vec3(0.2f, 8 * kR, 0.2f), vec3(0, 0, 0), 0.0f);
     addJitteredSand(world.id(), vec3(0.05f, 8 * kR, 0.05f), vec3(0.15f, 12 * kR, 0.15f), vec3(1.0f, 0, 0), 0.0f);
     const swBoxDef water = boxDef(vec3(0.05f, 12 * kR, 0.05f), vec3(0.15f, 16 * kR, 0.15f), 0.0f, vec3(0, -1.0f, 0));
     EXPECT_EQ(swWorld_AddWaterBox(world.id(), &water, nullptr), SW_OK) << swGetLastError();
-    for (int done = 0; done < substeps; done += 20)
-        EXPECT_EQ(swWorld_Step(world.id(), 20 * kSubstep, 20), SW_OK) << swGetLastError();
-    return finish(world.id());
+    return stepAndFinish(world.id(), substeps);
 }
 
 // The long scene, 0.3 x 0.5 x 0.3 m: a column of 8 x 8 x 16 = 1024 jittered dry grains (16R
@@ -156,12 +159,7 @@ Outcome runListsScene(swBackend backend, swModel model, int substeps) {
 // grains' paths on two backends have long since diverged grain by grain (the collapse is chaotic),
 // so only statistics can agree.
 Outcome runLongScene(swBackend backend, swModel model) {
-    swWorldDef def = worldDef(backend);
-    def.model = model;
-    def.seed = 11;
-    def.domainMin = vec3(0, 0, 0);
-    def.domainMax = vec3(0.3f, 0.5f, 0.3f);
-    World world(def);
+    World world(sceneDef(backend, model, 11, vec3(0.3f, 0.5f, 0.3f)));
     EXPECT_TRUE(world.valid()) << swGetLastError();
     if (!world.valid()) return Outcome{};
     addJitteredSand(world.id(), vec3(0.07f, 0, 0.07f), vec3(0.23f, 32 * kR, 0.23f), vec3(0, 0, 0), 0.0f);

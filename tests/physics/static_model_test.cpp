@@ -362,7 +362,8 @@ TEST_P(StaticModel, ContactCapacityFlag) {
 // forces act (springs, friction, rolling resistance, cohesion, bridges), each the exact negation
 // of its partner's, so sum m v changes by float rounding alone. The cpu backend evaluates each pair
 // once and hands the partner the negation: a partner's share lost, added twice or taken from the
-// wrong pair shows here as a drift of order one. Two damp blocks of different sizes (cohesion
+// wrong pair shows here as a drift far above rounding (a 2% error in the share's tangential part
+// drifted 1.4e-2). Two damp blocks of different sizes (cohesion
 // holds them together and bridges form), offset from each other, collide: 8 x 8 x 8 grains at
 // (0.3, 0.1, -0.2) m/s and 4 x 4 x 4 against its +x face, off-centre, at (-0.4, 0, 0.1) m/s.
 TEST_P(StaticModel, SandInFreeFlightKeepsItsMomentum) {

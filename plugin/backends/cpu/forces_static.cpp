@@ -80,9 +80,7 @@ void CpuBackend::grainContacts(const SimConstants& c) {
                         const model::vec3 n = m.contactNormal(d, r, idI, id_[j]);
                         const ContactForce k = evaluate(id_[j], n, touch - r, v3(vel_[j]), v3(omega_[j]), rj, wi + wj,
                                                         0.5f * (wi + wj), strength, 0.5f * inertia);
-                        torque += cross(-ri * n, k.ft);
-                        torque += k.moment;
-                        f += k.force;
+                        m.addContact(k, n, ri, f, torque);
                         // The partner's share, exactly the law from its side: -force, and its torque.
                         results.push_back(PairResult{-k.force, cross(rj * n, -k.ft) - k.moment});
                     });
@@ -90,15 +88,12 @@ void CpuBackend::grainContacts(const SimConstants& c) {
                         const ContactForce k = evaluate(SW_WALL_KEY + wall, s.normal, ri - s.distance, s.velocity,
                                                         model::vec3(0.0f), 0.0f, wi, wi, 0.0f, inertia);
                         results.push_back(PairResult{model::vec3(0.0f), model::vec3(0.0f)});  // (no partner)
-                        const model::vec3 tq = cross(-ri * s.normal, k.ft);
                         if (wall < SW_DOMAIN_WALLS) {
-                            torque += tq;
-                            torque += k.moment;
-                            f += k.force;
+                            m.addContact(k, s.normal, ri, f, torque);
                             return;
                         }
                         // A collider: its force and torque apart first, for the collider's load.
-                        const model::vec3 fw = k.force, tw = tq + k.moment;
+                        const model::vec3 fw = k.force, tw = cross(-ri * s.normal, k.ft) + k.moment;
                         f += fw;
                         torque += tw;
                         addLoad(m, c, loads, wall - SW_DOMAIN_WALLS, xi, fw, tw);
@@ -148,12 +143,9 @@ void CpuBackend::grainForcesStatic(uint32_t i, const SimConstants& c) {
         const model::vec3 n = m.contactNormal(d, r, idI, id_[j]);
         const float wi = wet_[i], wj = wet_[j];
         model::vec3 spring(0.0f), roll(0.0f);
-        const ContactForce cf = m.staticContactForce(n, touch - r, v3(vel_[i]), v3(omega_[i]), radius_[i], v3(vel_[j]),
-                                                     v3(omega_[j]), radius_[j], wi + wj, 0.5f * (wi + wj),
-                                                     m.cohesionStrength(wi, wj), 0.5f * m.grainInertia(), spring, roll);
-        torque += cross(-radius_[i] * n, cf.ft);
-        torque += cf.moment;
-        f += cf.force;
+        m.staticContact(n, touch - r, v3(vel_[i]), v3(omega_[i]), radius_[i], v3(vel_[j]), v3(omega_[j]), radius_[j],
+                        wi + wj, 0.5f * (wi + wj), m.cohesionStrength(wi, wj), 0.5f * m.grainInertia(), spring, roll,
+                        f, torque);
     }
     if (contactLen_[i] + ownerCount > maxContacts_) flags_.fetch_or(SW_FLAG_CONTACT_CAPACITY, std::memory_order_relaxed);
     store(acc_[i], m.grainAcceleration(f));

@@ -6,9 +6,7 @@ namespace sw {
 
 void CpuBackend::reduce(const SimConstants& c, Reduction& r) {
     model::Physics m{c.u};
-    std::vector<int64_t> loads = std::move(r.colliderLoads);
-    r = Reduction{};
-    r.colliderLoads = std::move(loads);
+    r.clear();
     r.particles = n_;
     float maxSpeed2 = 0.0f;
     uint64_t total = 0, inSand = 0;

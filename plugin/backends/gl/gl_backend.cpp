@@ -524,9 +524,7 @@ void GlBackend::removeAbsorbed() {
 // ------------------------------------------------------------------ reduction and views
 
 void GlBackend::reduce(const SimConstants& c, Reduction& r) {
-    std::vector<int64_t> loads = std::move(r.colliderLoads);
-    r = Reduction{};
-    r.colliderLoads = std::move(loads);
+    r.clear();
     r.particles = n_;
     reserveReduce(n_, c.u.colliderCount);  // a no-op where the world reserved it first
     GlBindScope bound(*ctx_, nullptr);
