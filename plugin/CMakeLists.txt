@@ -3,6 +3,8 @@ add_library(sandwater SHARED
   core/packing.cpp
   core/params.cpp
   core/world.cpp
+  core/world_snapshot.cpp
+  core/snapshot.cpp
   core/thread_pool.cpp
   core/sim_constants.cpp
   backends/cpu/cpu_backend.cpp
@@ -15,6 +17,7 @@ add_library(sandwater SHARED
   backends/cpu/transfer.cpp
   backends/cpu/integrate.cpp
   backends/cpu/reduce.cpp
+  backends/cpu/state.cpp
   backends/backend_factory.cpp
   render/camera.cpp
   render/render_factory.cpp

@@ -5,6 +5,7 @@
 #include "capi_internal.h"
 #include "core/id_pool.h"
 #include "core/params.h"
+#include "core/snapshot.h"
 #include "core/world.h"
 #include "model/constants.h"
 
@@ -14,7 +15,9 @@ static_assert(SW_MAX_CONTACTS_PER_GRAIN == 64u, "sandwater.h documents maxContac
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <cerrno>
 #include <cstdarg>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -22,6 +25,7 @@ static_assert(SW_MAX_CONTACTS_PER_GRAIN == 64u, "sandwater.h documents maxContac
 #include <mutex>
 #include <new>
 #include <string>
+#include <vector>
 
 namespace {
 thread_local std::string t_lastError;
@@ -296,6 +300,38 @@ swResult checkRotation(const swQuat& q, const char* fn) {
 
 constexpr uint32_t kMaxRenderSize = 8192;
 
+swResult checkFaucetDef(World& w, const swFaucetDef* def, const char* fn) {
+    SW_STRUCT_SIZE(def, swFaucetDef, fn);
+    SW_CHECK(checkFaucetMotion(w, def->position, def->direction, fn));
+    SW_CHECK(checkFaucetFlow(w, def->speed, def->rate, fn));
+    if (!finite(def->radius)) return fail(SW_ERROR_NOT_FINITE, "%s: radius is not finite", fn);
+    const float R = w.info().particleRadius;
+    if (!(def->radius >= 0.5f * R) || def->radius > 200.0f * R)
+        return fail(SW_ERROR_OUT_OF_RANGE, "%s: nozzle radius %g m is outside [R/2, 200 R] = [%g, %g]", fn,
+                    double(def->radius), double(0.5f * R), double(200.0f * R));
+    return SW_OK;
+}
+
+swResult checkColliderDef(const swColliderDef* def, const char* fn) {
+    SW_STRUCT_SIZE(def, swColliderDef, fn);
+    if (def->shape < SW_SHAPE_PLANE || def->shape > SW_SHAPE_CAPSULE)
+        return fail(SW_ERROR_INVALID_ARGUMENT, "%s: shape %d is not a swShape", fn, int(def->shape));
+    SW_CHECK(checkVec(def->position, fn, "position"));
+    SW_CHECK(checkRotation(def->rotation, fn));
+    SW_CHECK(checkVec(def->halfExtents, fn, "halfExtents"));
+    SW_CHECK(checkVec(def->linearVelocity, fn, "linearVelocity"));
+    SW_CHECK(checkVec(def->angularVelocity, fn, "angularVelocity"));
+    if (!finite(def->radius) || !finite(def->halfHeight))
+        return fail(SW_ERROR_NOT_FINITE, "%s: radius or halfHeight is not finite", fn);
+    if (def->shape == SW_SHAPE_BOX && !(def->halfExtents.x > 0 && def->halfExtents.y > 0 && def->halfExtents.z > 0))
+        return fail(SW_ERROR_OUT_OF_RANGE, "%s: box halfExtents must be positive", fn);
+    if ((def->shape == SW_SHAPE_SPHERE || def->shape == SW_SHAPE_CAPSULE) && !(def->radius > 0))
+        return fail(SW_ERROR_OUT_OF_RANGE, "%s: radius %g must be positive", fn, double(def->radius));
+    if (def->shape == SW_SHAPE_CAPSULE && def->halfHeight < 0)
+        return fail(SW_ERROR_OUT_OF_RANGE, "%s: capsule halfHeight %g must not be negative", fn, double(def->halfHeight));
+    return SW_OK;
+}
+
 swResult checkRender(World& w, const swRenderDef* def, uint32_t width, uint32_t height, const char* fn) {
     SW_REQUIRE(def, fn);
     SW_STRUCT_SIZE(def, swRenderDef, fn);
@@ -427,6 +463,8 @@ const char* swResultName(swResult result) {
         case SW_ERROR_INTERNAL: return "SW_ERROR_INTERNAL";
         case SW_ERROR_NOT_READY: return "SW_ERROR_NOT_READY";
         case SW_ERROR_BUSY: return "SW_ERROR_BUSY";
+        case SW_ERROR_INVALID_SNAPSHOT: return "SW_ERROR_INVALID_SNAPSHOT";
+        case SW_ERROR_IO: return "SW_ERROR_IO";
         default: return "SW_ERROR_UNKNOWN";
     }
 }
@@ -638,14 +676,7 @@ swResult swWorld_CreateFaucet(swWorldId world, const swFaucetDef* def, swEmitter
         SW_LOOKUP(w, world, fn);
         SW_REQUIRE(def, fn);
         SW_REQUIRE(outEmitter, fn);
-        SW_STRUCT_SIZE(def, swFaucetDef, fn);
-        SW_CHECK(checkFaucetMotion(*w, def->position, def->direction, fn));
-        SW_CHECK(checkFaucetFlow(*w, def->speed, def->rate, fn));
-        if (!finite(def->radius)) return fail(SW_ERROR_NOT_FINITE, "%s: radius is not finite", fn);
-        const float R = w->info().particleRadius;
-        if (!(def->radius >= 0.5f * R) || def->radius > 200.0f * R)
-            return fail(SW_ERROR_OUT_OF_RANGE, "%s: nozzle radius %g m is outside [R/2, 200 R] = [%g, %g]", fn,
-                        double(def->radius), double(0.5f * R), double(200.0f * R));
+        SW_CHECK(checkFaucetDef(*w, def, fn));
         const sw::SlotId id = w->createFaucet(*def);
         *outEmitter = swEmitterId{id.index1(), id.generation, world};
         return SW_OK;
@@ -721,22 +752,7 @@ swResult swWorld_CreateCollider(swWorldId world, const swColliderDef* def, swCol
         SW_LOOKUP(w, world, fn);
         SW_REQUIRE(def, fn);
         SW_REQUIRE(outCollider, fn);
-        SW_STRUCT_SIZE(def, swColliderDef, fn);
-        if (def->shape < SW_SHAPE_PLANE || def->shape > SW_SHAPE_CAPSULE)
-            return fail(SW_ERROR_INVALID_ARGUMENT, "%s: shape %d is not a swShape", fn, int(def->shape));
-        SW_CHECK(checkVec(def->position, fn, "position"));
-        SW_CHECK(checkRotation(def->rotation, fn));
-        SW_CHECK(checkVec(def->halfExtents, fn, "halfExtents"));
-        SW_CHECK(checkVec(def->linearVelocity, fn, "linearVelocity"));
-        SW_CHECK(checkVec(def->angularVelocity, fn, "angularVelocity"));
-        if (!finite(def->radius) || !finite(def->halfHeight))
-            return fail(SW_ERROR_NOT_FINITE, "%s: radius or halfHeight is not finite", fn);
-        if (def->shape == SW_SHAPE_BOX && !(def->halfExtents.x > 0 && def->halfExtents.y > 0 && def->halfExtents.z > 0))
-            return fail(SW_ERROR_OUT_OF_RANGE, "%s: box halfExtents must be positive", fn);
-        if ((def->shape == SW_SHAPE_SPHERE || def->shape == SW_SHAPE_CAPSULE) && !(def->radius > 0))
-            return fail(SW_ERROR_OUT_OF_RANGE, "%s: radius %g must be positive", fn, double(def->radius));
-        if (def->shape == SW_SHAPE_CAPSULE && def->halfHeight < 0)
-            return fail(SW_ERROR_OUT_OF_RANGE, "%s: capsule halfHeight %g must not be negative", fn, double(def->halfHeight));
+        SW_CHECK(checkColliderDef(def, fn));
         const sw::SlotId id = w->createCollider(*def);
         *outCollider = swColliderId{id.index1(), id.generation, world};
         return SW_OK;
@@ -866,6 +882,191 @@ swResult swWorld_GetStats(swWorldId world, swStats* outStats) {
 swResult swWorld_ClearFlags(swWorldId world) {
     SW_LOOKUP(w, world, "swWorld_ClearFlags");
     w->clearFlags();
+    return SW_OK;
+}
+
+// ------------------------------------------------------------------ snapshots
+
+namespace {
+
+swResult saveSnapshot(swWorldId world, std::vector<uint8_t>& bytes, const char* fn) {
+    SW_LOOKUP(w, world, fn);
+    sw::Snapshot snapshot;
+    w->save(snapshot);
+    sw::encodeSnapshot(snapshot, bytes);
+    return SW_OK;
+}
+
+swResult loadSnapshot(const swLoadDef* def, const uint8_t* data, size_t size, swWorldId* outWorld, const char* fn) {
+    const swLoadDef load = def ? *def : swDefaultLoadDef();
+    SW_STRUCT_SIZE(&load, swLoadDef, fn);
+    if (load.backend != SW_BACKEND_AUTO && load.backend != SW_BACKEND_CPU && load.backend != SW_BACKEND_GL)
+        return fail(SW_ERROR_INVALID_ARGUMENT, "%s: backend %d is not a swBackend", fn, int(load.backend));
+    if (load.threadCount > 256) return fail(SW_ERROR_OUT_OF_RANGE, "%s: threadCount %u exceeds 256", fn, load.threadCount);
+    if (load.glContext != SW_GL_CONTEXT_OWN && load.glContext != SW_GL_CONTEXT_CURRENT)
+        return fail(SW_ERROR_INVALID_ARGUMENT, "%s: glContext %d is not a swGLContext", fn, int(load.glContext));
+    sw::Snapshot s;
+    std::string message;
+    if (!sw::decodeSnapshot(data, size, s, message))
+        return fail(SW_ERROR_INVALID_SNAPSHOT, "%s: the snapshot is %s", fn, message.c_str());
+    // The world as the saved one was created, with the load def's machine-dependent choices.
+    swWorldDef d = swDefaultWorldDef();
+    d.backend = load.backend != SW_BACKEND_AUTO ? load.backend : s.backendRequested;
+    d.model = s.model;
+    d.particleRadius = s.particleRadius;
+    d.domainMin = s.domainMin;
+    d.domainMax = s.domainMax;
+    d.gravity = s.gravity;
+    d.maxParticles = s.maxParticles;
+    d.threadCount = load.threadCount != 0 ? load.threadCount : s.threadCount;
+    d.maxContactsPerGrain = s.maxContactsPerGrain;
+    d.seed = s.seed;
+    d.params = s.params;
+    d.glContext = load.glContext;
+    d.glGetProcAddress = load.glGetProcAddress;
+    if (s.model != SW_MODEL_PAPER && s.model != SW_MODEL_STATIC)
+        return fail(SW_ERROR_INVALID_SNAPSHOT, "%s: the snapshot is damaged: model %d is not a resolved swModel", fn,
+                    int(s.model));
+    swWorldDef resolved;
+    if (sw::capi::validateWorldDef(&d, resolved, fn) != SW_OK)
+        return fail(SW_ERROR_INVALID_SNAPSHOT, "%s: the snapshot's world is not one this library makes: %s", fn,
+                    std::string(swGetLastError()).c_str());
+    swResult code = SW_OK;
+    std::unique_ptr<World> w = World::create(resolved, code, message);
+    if (!w) return fail(code, "%s: %s", fn, message.c_str());
+    for (size_t k = 0; k < s.faucets.size(); ++k)
+        if (s.faucets[k].live && checkFaucetDef(*w, &s.faucets[k].def, fn) != SW_OK)
+            return fail(SW_ERROR_INVALID_SNAPSHOT, "%s: the snapshot's faucet %zu: %s", fn, k + 1,
+                        std::string(swGetLastError()).c_str());
+    for (size_t k = 0; k < s.colliders.size(); ++k)
+        if (s.colliders[k].live && checkColliderDef(&s.colliders[k].def, fn) != SW_OK)
+            return fail(SW_ERROR_INVALID_SNAPSHOT, "%s: the snapshot's collider %zu: %s", fn, k + 1,
+                        std::string(swGetLastError()).c_str());
+    if (!w->restore(s, message))
+        return fail(SW_ERROR_INVALID_SNAPSHOT, "%s: the snapshot is damaged: %s", fn, message.c_str());
+    *outWorld = registry().add(std::move(w));
+    return SW_OK;
+}
+
+}  // namespace
+
+swResult swWorld_SaveToMemory(swWorldId world, void* buffer, uint64_t capacity, uint64_t* outSize) {
+    const char* fn = "swWorld_SaveToMemory";
+    return guarded(fn, [&]() -> swResult {
+        SW_REQUIRE(outSize, fn);
+        if (!buffer && capacity != 0) return fail(SW_ERROR_NULL_POINTER, "%s: buffer is NULL with capacity %llu", fn,
+                                                  (unsigned long long)capacity);
+        std::vector<uint8_t> bytes;
+        SW_CHECK(saveSnapshot(world, bytes, fn));
+        *outSize = bytes.size();
+        if (!buffer) return SW_OK;
+        if (capacity < bytes.size())
+            return fail(SW_ERROR_CAPACITY, "%s: the snapshot takes %zu bytes, the buffer holds %llu", fn, bytes.size(),
+                        (unsigned long long)capacity);
+        std::memcpy(buffer, bytes.data(), bytes.size());
+        return SW_OK;
+    });
+}
+
+swResult swWorld_Save(swWorldId world, const char* path) {
+    const char* fn = "swWorld_Save";
+    return guarded(fn, [&]() -> swResult {
+        SW_REQUIRE(path, fn);
+        if (!*path) return fail(SW_ERROR_INVALID_ARGUMENT, "%s: path is empty", fn);
+        std::vector<uint8_t> bytes;
+        SW_CHECK(saveSnapshot(world, bytes, fn));
+        // Written beside the file, then renamed over it: a failed save leaves any old file whole.
+        const std::string temp = std::string(path) + ".partial";
+        std::FILE* f = std::fopen(temp.c_str(), "wb");
+        if (!f) return fail(SW_ERROR_IO, "%s: cannot write '%s': %s", fn, temp.c_str(), std::strerror(errno));
+        const bool written = std::fwrite(bytes.data(), 1, bytes.size(), f) == bytes.size();
+        const bool closed = std::fclose(f) == 0;
+        if (!written || !closed) {
+            const int e = errno;
+            std::remove(temp.c_str());
+            return fail(SW_ERROR_IO, "%s: writing '%s' failed: %s", fn, temp.c_str(), std::strerror(e));
+        }
+        if (std::rename(temp.c_str(), path) != 0) {
+            const int e = errno;
+            std::remove(temp.c_str());
+            return fail(SW_ERROR_IO, "%s: cannot replace '%s': %s", fn, path, std::strerror(e));
+        }
+        return SW_OK;
+    });
+}
+
+swLoadDef swDefaultLoadDef(void) {
+    swLoadDef def;
+    std::memset(&def, 0, sizeof def);
+    def.structSize = sizeof(swLoadDef);
+    def.backend = SW_BACKEND_AUTO;
+    def.threadCount = 0;
+    def.glContext = SW_GL_CONTEXT_OWN;
+    def.glGetProcAddress = nullptr;
+    return def;
+}
+
+swResult swLoadWorldFromMemory(const swLoadDef* def, const void* data, uint64_t size, swWorldId* outWorld) {
+    const char* fn = "swLoadWorldFromMemory";
+    return guarded(fn, [&]() -> swResult {
+        SW_REQUIRE(outWorld, fn);
+        *outWorld = swWorldId{0, 0};
+        if (!data && size != 0) return fail(SW_ERROR_NULL_POINTER, "%s: data is NULL", fn);
+        if (size > SIZE_MAX) return fail(SW_ERROR_OUT_OF_RANGE, "%s: size %llu is more than this machine addresses", fn,
+                                         (unsigned long long)size);
+        return loadSnapshot(def, static_cast<const uint8_t*>(data), size_t(size), outWorld, fn);
+    });
+}
+
+swResult swLoadWorld(const swLoadDef* def, const char* path, swWorldId* outWorld) {
+    const char* fn = "swLoadWorld";
+    return guarded(fn, [&]() -> swResult {
+        SW_REQUIRE(outWorld, fn);
+        *outWorld = swWorldId{0, 0};
+        SW_REQUIRE(path, fn);
+        std::FILE* f = std::fopen(path, "rb");
+        if (!f) return fail(SW_ERROR_IO, "%s: cannot open '%s': %s", fn, path, std::strerror(errno));
+        std::vector<uint8_t> bytes;
+        uint8_t chunk[1 << 16];
+        size_t got = 0;
+        try {
+            while ((got = std::fread(chunk, 1, sizeof chunk, f)) > 0) bytes.insert(bytes.end(), chunk, chunk + got);
+        } catch (...) {
+            std::fclose(f);
+            throw;
+        }
+        const bool failed = std::ferror(f) != 0;
+        std::fclose(f);
+        if (failed) return fail(SW_ERROR_IO, "%s: reading '%s' failed", fn, path);
+        return loadSnapshot(def, bytes.data(), bytes.size(), outWorld, fn);
+    });
+}
+
+swResult swWorld_GetEmitters(swWorldId world, swEmitterId* outIds, uint32_t capacity, uint32_t* outCount) {
+    const char* fn = "swWorld_GetEmitters";
+    SW_LOOKUP(w, world, fn);
+    SW_REQUIRE(outCount, fn);
+    if (!outIds && capacity != 0) return fail(SW_ERROR_NULL_POINTER, "%s: outIds is NULL with capacity %u", fn, capacity);
+    uint32_t k = 0;
+    w->forEachFaucet([&](sw::SlotId id) {
+        if (k < capacity) outIds[k] = swEmitterId{id.index1(), id.generation, world};
+        ++k;
+    });
+    *outCount = k;
+    return SW_OK;
+}
+
+swResult swWorld_GetColliders(swWorldId world, swColliderId* outIds, uint32_t capacity, uint32_t* outCount) {
+    const char* fn = "swWorld_GetColliders";
+    SW_LOOKUP(w, world, fn);
+    SW_REQUIRE(outCount, fn);
+    if (!outIds && capacity != 0) return fail(SW_ERROR_NULL_POINTER, "%s: outIds is NULL with capacity %u", fn, capacity);
+    uint32_t k = 0;
+    w->forEachCollider([&](sw::SlotId id) {
+        if (k < capacity) outIds[k] = swColliderId{id.index1(), id.generation, world};
+        ++k;
+    });
+    *outCount = k;
     return SW_OK;
 }
 

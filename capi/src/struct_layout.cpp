@@ -52,6 +52,9 @@ constexpr Field kWorldDef[] = {
     SW_FIELD(swWorldDef, gravity), SW_FIELD(swWorldDef, maxParticles), SW_FIELD(swWorldDef, threadCount),
     SW_FIELD(swWorldDef, maxContactsPerGrain), SW_FIELD(swWorldDef, seed), SW_FIELD(swWorldDef, params),
     SW_FIELD(swWorldDef, glContext), SW_FIELD(swWorldDef, glGetProcAddress)};
+constexpr Field kLoadDef[] = {
+    SW_FIELD(swLoadDef, structSize), SW_FIELD(swLoadDef, backend), SW_FIELD(swLoadDef, threadCount),
+    SW_FIELD(swLoadDef, glContext), SW_FIELD(swLoadDef, glGetProcAddress)};
 constexpr Field kWorldInfo[] = {
     SW_FIELD(swWorldInfo, structSize), SW_FIELD(swWorldInfo, backend), SW_FIELD(swWorldInfo, model),
     SW_FIELD(swWorldInfo, particleRadius), SW_FIELD(swWorldInfo, h), SW_FIELD(swWorldInfo, grainMass),
@@ -125,6 +128,7 @@ constexpr StructLayout kStructs[] = {
     SW_STRUCT(swVec3, kVec3), SW_STRUCT(swQuat, kQuat), SW_STRUCT(swWorldId, kWorldId),
     SW_STRUCT(swEmitterId, kEmitterId), SW_STRUCT(swColliderId, kColliderId),
     SW_STRUCT(swModelParams, kModelParams), SW_STRUCT(swParamInfo, kParamInfo), SW_STRUCT(swWorldDef, kWorldDef),
+    SW_STRUCT(swLoadDef, kLoadDef),
     SW_STRUCT(swWorldInfo, kWorldInfo), SW_STRUCT(swBoxDef, kBoxDef), SW_STRUCT(swParticlesDef, kParticlesDef),
     SW_STRUCT(swFaucetDef, kFaucetDef), SW_STRUCT(swColliderDef, kColliderDef), SW_STRUCT(swBufferView, kBufferView),
     SW_STRUCT(swGLBufferView, kGLBufferView), SW_STRUCT(swStats, kStats), SW_STRUCT(swCamera, kCamera),

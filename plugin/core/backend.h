@@ -98,6 +98,38 @@ struct Reduction {
     }
 };
 
+/// One contact of a grain's history (static model), as a snapshot holds it: the partner key (the
+/// partner's id, or SW_WALL_KEY + wall index) and the springs from this grain's side.
+struct ContactRecord {
+    uint32_t key = 0;
+    float spring[3] = {0, 0, 0};  // tangential spring displacement, m
+    float roll[3] = {0, 0, 0};    // rolling spring angle, rad
+};
+
+/// Everything a backend holds between steps, in its current particle order, in a form every
+/// backend reads (a snapshot's particles: plugin/core/snapshot.h). Accelerations, densities, cells
+/// and the like are recomputed by the next substep and are not here.
+struct ParticleState {
+    std::vector<float> position, velocity, omega;  // 3 per particle
+    std::vector<float> radius;                     // 1 per particle
+    std::vector<uint32_t> water, id;               // water in water units
+    std::vector<uint8_t> phase;
+    /// Static model: each grain's contact history from its own side, both sides of every pair
+    /// (swapping the sides negates the springs exactly: static_contact.glsl). contactCount per
+    /// particle (0 for fluid); the records end to end in particle order.
+    std::vector<uint32_t> contactCount;
+    std::vector<ContactRecord> contacts;
+    /// The cpu backend's neighbour lists: whether the lists of its last rebuild still serve, their
+    /// reach and skin, the substeps served, rebuilds since a skin was tried, and each particle's
+    /// position at that rebuild (3 per particle). From these it rebuilds the same lists; a backend
+    /// without lists between substeps saves listsValid false and ignores them.
+    bool listsValid = false;
+    float listReach = 0, listSkin = 0;
+    uint32_t listLife = 0, sinceSkinTry = 0;
+    std::vector<float> listFrom;
+    uint32_t size() const { return uint32_t(phase.size()); }
+};
+
 /// What a backend is created with.
 struct BackendOptions {
     swBackend backend = SW_BACKEND_CPU;  // CPU or GL, never AUTO
@@ -134,6 +166,13 @@ public:
     /// call that has changed the world can still refresh its stats when memory runs out.
     virtual void reduce(const SimConstants& c, Reduction& r) = 0;
     virtual void reserveReduce(uint32_t /*particles*/, uint32_t /*colliders*/) {}
+    /// The whole state between steps (ParticleState), for a snapshot.
+    virtual void saveState(ParticleState& out) = 0;
+    /// Replaces every particle with `state` (checked: plugin/core/world.cpp), as if the world
+    /// had been stepped to it: the next substep continues bit for bit as the saved world's would on
+    /// the same backend. A contact list longer than this backend keeps is cut, raising
+    /// SW_FLAG_CONTACT_CAPACITY at the next reduce.
+    virtual void loadState(const ParticleState& state, const SimConstants& c) = 0;
     /// Host read view of a buffer; valid until unmap or the next change.
     virtual swBufferView map(swBufferType type) = 0;
     virtual void unmap(swBufferType type) = 0;

@@ -84,6 +84,21 @@ public:
         return true;
     }
 
+    /// Every slot, free ones too, in slot order: f(generation, live, const T&) (a free slot's T is
+    /// a default one). With appendSlot, what a snapshot keeps of a pool.
+    template <class F>
+    void forEachSlot(F&& f) const {
+        for (const Slot& s : slots_) f(s.generation, s.live, static_cast<const T&>(s.value));
+    }
+    /// Appends a slot as forEachSlot saw it; its next acquire bumps `generation`.
+    void appendSlot(uint32_t generation, bool live, T value) {
+        slots_.emplace_back();
+        Slot& s = slots_.back();
+        s.generation = generation;
+        s.live = live;
+        s.value = std::move(value);
+    }
+
     /// Forgets every slot and generation.
     void clear() { slots_.clear(); }
 

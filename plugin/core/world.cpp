@@ -62,6 +62,9 @@ std::unique_ptr<World> World::create(const swWorldDef& def, swResult& code, std:
         return nullptr;
     }
     w->seed_ = def.seed;
+    w->backendRequested_ = def.backend;
+    w->threadsRequested_ = def.threadCount;
+    w->maxContactsPerGrain_ = def.maxContactsPerGrain;
     w->glContext_ = def.glContext;
     w->glGetProcAddress_ = def.glGetProcAddress;
 
@@ -238,6 +241,14 @@ uint32_t World::addParticles(const swParticlesDef& def) {
 // ------------------------------------------------------------------ emitters
 
 void World::configureFaucet(Faucet& f) {
+    layOutSites(f);
+    f.order.resize(f.siteU.size());
+    for (uint32_t i = 0; i < f.order.size(); ++i) f.order[i] = i;
+    for (uint32_t i = uint32_t(f.order.size()); i > 1; --i) std::swap(f.order[i - 1], f.order[f.rng.next() % i]);
+    f.cursor = 0;
+}
+
+void World::layOutSites(Faucet& f) const {
     const float R = constants_.R;
     const int reach = int(std::floor(f.def.radius / R + 1e-4f));
     f.siteU.clear();
@@ -248,10 +259,6 @@ void World::configureFaucet(Faucet& f) {
                 f.siteU.push_back(float(a) * R);
                 f.siteV.push_back(float(b) * R);
             }
-    f.order.resize(f.siteU.size());
-    for (uint32_t i = 0; i < f.order.size(); ++i) f.order[i] = i;
-    for (uint32_t i = uint32_t(f.order.size()); i > 1; --i) std::swap(f.order[i - 1], f.order[f.rng.next() % i]);
-    f.cursor = 0;
 }
 
 SlotId World::createFaucet(const swFaucetDef& def) {

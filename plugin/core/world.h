@@ -15,6 +15,8 @@
 
 namespace sw {
 
+struct Snapshot;
+
 /// A PCG32 generator: small, seedable, the same on every platform.
 struct Pcg32 {
     uint64_t state = 0x853c49e6748fea9bULL, inc = 0xda3e39cb94b95bdbULL;
@@ -106,6 +108,11 @@ public:
     SlotId createCollider(const swColliderDef& def);
     Collider* collider(uint32_t slot, uint32_t generation) { return colliders_.find(slot, generation); }
     void destroyCollider(uint32_t slot) { colliders_.release(slot); }
+    /// f(SlotId) for each live faucet (collider), in slot order.
+    template <class F>
+    void forEachFaucet(F&& f) const { faucets_.forEachLive([&](SlotId id, const Faucet&) { f(id); }); }
+    template <class F>
+    void forEachCollider(F&& f) const { colliders_.forEachLive([&](SlotId id, const Collider&) { f(id); }); }
 
     /// Substep length from the CFL, viscosity and contact-duration rules, and the colliders' speeds.
     float stableSubstep() const;
@@ -114,6 +121,14 @@ public:
 
     swStats stats() const;
     void clearFlags() { flags_ = 0; }
+
+    /// The whole world as a snapshot (core/snapshot.h). Changes nothing.
+    void save(Snapshot& out);
+    /// Puts a snapshot's state into this world, just created (World::create) from the snapshot's
+    /// def: its counters, faucets, colliders and particles. Checks every value that the def's and
+    /// the ABI layer's checks do not cover (the ABI layer checks each faucet's and collider's def);
+    /// on failure returns false with the reason, and the world must be discarded.
+    bool restore(const Snapshot& s, std::string& message);
 
     /// Host read views of the particle arrays. While any is mapped the ABI layer refuses to step or
     /// change the world; it maps a buffer only when unmapped, and unmaps only a mapped one.
@@ -145,6 +160,7 @@ private:
     void moveKinematicColliders(float dt);
     void gatherColliders(float dt);  // modelColliders_ from the live colliders; the substep's constants
     void configureFaucet(Faucet& f);  // lays out the nozzle lattice and its shuffled order
+    void layOutSites(Faucet& f) const;  // the nozzle lattice alone
     void emit(float dt);
     void refreshReduction();
     void appendParticles(NewParticles& batch);
@@ -156,6 +172,9 @@ private:
     IdPool<Collider> colliders_;
     std::vector<model::Collider> modelColliders_;  // the live colliders in the model's layout, in slot order
     uint64_t seed_ = 0;
+    // The def's choices that info_ does not keep, for a snapshot.
+    swBackend backendRequested_ = SW_BACKEND_AUTO;
+    uint32_t threadsRequested_ = 0, maxContactsPerGrain_ = 0;
     uint32_t nextId_ = 0;
     uint32_t sandBoxes_ = 0;  // random packings made so far: each box's stream of the world's seed
     uint32_t flags_ = 0;

@@ -42,6 +42,15 @@ target_link_libraries(capi_out_of_memory PRIVATE sandwater::sandwater)
 add_test(NAME capi_out_of_memory COMMAND capi_out_of_memory)
 set_tests_properties(capi_out_of_memory PROPERTIES TIMEOUT 600 FAIL_REGULAR_EXPRESSION "[1-9][0-9]* failed")
 
+# Snapshots: bitwise continuation on each backend, loading across backends, damaged files refused.
+add_executable(capi_snapshot snapshot_test.cpp)
+set_target_properties(capi_snapshot PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON CXX_EXTENSIONS OFF)
+target_compile_options(capi_snapshot PRIVATE -Wall -Wextra -Werror)
+target_link_libraries(capi_snapshot PRIVATE sandwater::sandwater)
+add_test(NAME capi_snapshot COMMAND capi_snapshot)
+set_tests_properties(capi_snapshot PROPERTIES TIMEOUT 300 FAIL_REGULAR_EXPRESSION "[1-9][0-9]* failed"
+  ENVIRONMENT_MODIFICATION "SANDWATER_BACKEND=unset:")
+
 # Calls on one world from two threads at once: refused with SW_ERROR_BUSY, nothing corrupted.
 if(CMAKE_USE_PTHREADS_INIT)
   add_executable(capi_threads threads_test.cpp)

@@ -433,7 +433,8 @@ static void test_result_names(void)
         SW_OK, SW_ERROR_NULL_POINTER, SW_ERROR_INVALID_ARGUMENT, SW_ERROR_NOT_FINITE, SW_ERROR_OUT_OF_RANGE,
         SW_ERROR_INVALID_BOX, SW_ERROR_STALE_ID, SW_ERROR_CAPACITY, SW_ERROR_ALREADY_MAPPED,
         SW_ERROR_NOT_MAPPED, SW_ERROR_BUFFER_MAPPED, SW_ERROR_BACKEND_UNAVAILABLE, SW_ERROR_OUT_OF_MEMORY,
-        SW_ERROR_UNKNOWN_NAME, SW_ERROR_INTERNAL, SW_ERROR_NOT_READY, SW_ERROR_BUSY,
+        SW_ERROR_UNKNOWN_NAME, SW_ERROR_INTERNAL, SW_ERROR_NOT_READY, SW_ERROR_BUSY, SW_ERROR_INVALID_SNAPSHOT,
+        SW_ERROR_IO,
     };
     int i, j;
     const int n = (int)(sizeof codes / sizeof codes[0]);
@@ -1876,7 +1877,8 @@ typedef struct LayoutField {
 static const LayoutField kLayoutFields[] = {
     LAYOUT_FIELD(swVec3, z), LAYOUT_FIELD(swRenderDef, layers), LAYOUT_FIELD(swRenderDef, glGetProcAddress), LAYOUT_FIELD(swCamera, fovYDegrees), LAYOUT_FIELD(swQuat, w), LAYOUT_FIELD(swEmitterId, world),
     LAYOUT_FIELD(swModelParams, k_s), LAYOUT_FIELD(swModelParams, lubrication), LAYOUT_FIELD(swWorldDef, seed),
-    LAYOUT_FIELD(swWorldDef, params), LAYOUT_FIELD(swWorldDef, glGetProcAddress), LAYOUT_FIELD(swWorldInfo, gridCells),
+    LAYOUT_FIELD(swWorldDef, params), LAYOUT_FIELD(swWorldDef, glGetProcAddress), LAYOUT_FIELD(swLoadDef, threadCount),
+    LAYOUT_FIELD(swLoadDef, glGetProcAddress), LAYOUT_FIELD(swWorldInfo, gridCells),
     LAYOUT_FIELD(swWorldInfo, bytesAllocated), LAYOUT_FIELD(swWorldInfo, renderer), LAYOUT_FIELD(swBoxDef, wetness),
     LAYOUT_FIELD(swParticlesDef, positions), LAYOUT_FIELD(swParticlesDef, wetness), LAYOUT_FIELD(swFaucetDef, enabled),
     LAYOUT_FIELD(swColliderDef, angularVelocity), LAYOUT_FIELD(swBufferView, stride), LAYOUT_FIELD(swGLBufferView, stride),
@@ -1892,7 +1894,7 @@ static void test_struct_layouts(void)
         {"swVec3", sizeof(swVec3)}, {"swQuat", sizeof(swQuat)}, {"swWorldId", sizeof(swWorldId)},
         {"swEmitterId", sizeof(swEmitterId)}, {"swColliderId", sizeof(swColliderId)},
         {"swModelParams", sizeof(swModelParams)}, {"swParamInfo", sizeof(swParamInfo)},
-        {"swWorldDef", sizeof(swWorldDef)}, {"swWorldInfo", sizeof(swWorldInfo)}, {"swBoxDef", sizeof(swBoxDef)},
+        {"swWorldDef", sizeof(swWorldDef)}, {"swLoadDef", sizeof(swLoadDef)}, {"swWorldInfo", sizeof(swWorldInfo)}, {"swBoxDef", sizeof(swBoxDef)},
         {"swParticlesDef", sizeof(swParticlesDef)}, {"swFaucetDef", sizeof(swFaucetDef)},
         {"swColliderDef", sizeof(swColliderDef)}, {"swBufferView", sizeof(swBufferView)},
         {"swGLBufferView", sizeof(swGLBufferView)}, {"swStats", sizeof(swStats)},

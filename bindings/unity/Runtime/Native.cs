@@ -35,6 +35,8 @@ namespace SandWater
         Internal = -14,
         NotReady = -15,
         Busy = -16,
+        InvalidSnapshot = -17,
+        IO = -18,
     }
 
     public enum Backend : int { Auto = 0, Cpu = 1, Gl = 2 }
@@ -133,6 +135,19 @@ namespace SandWater
 
         /// <summary>The library's physical defaults (R = 1 cm, a 1 m box, auto backend).</summary>
         public static WorldDef Default() { return Native.swDefaultWorldDef(); }
+    }
+
+    [NativeStruct("swLoadDef"), StructLayout(LayoutKind.Sequential)]
+    public struct LoadDef
+    {
+        public uint structSize;
+        public Backend backend;
+        public uint threadCount;
+        public GLContextMode glContext;
+        public IntPtr glGetProcAddress;  // void* (*)(const char*)
+
+        /// <summary>The saved world's backend and threads, the library's own GL context.</summary>
+        public static LoadDef Default() { return Native.swDefaultLoadDef(); }
     }
 
     [NativeStruct("swWorldInfo"), StructLayout(LayoutKind.Sequential, CharSet = CharSet.Ansi)]
@@ -297,6 +312,19 @@ namespace SandWater
         [DllImport(Library, CallingConvention = C)] public static extern IntPtr swPassName(uint pass);
         [DllImport(Library, CallingConvention = C)] public static extern Result swWorld_GetStats(WorldId world, out Stats outStats);
         [DllImport(Library, CallingConvention = C)] public static extern Result swWorld_ClearFlags(WorldId world);
+        [DllImport(Library, CallingConvention = C)]
+        public static extern Result swWorld_SaveToMemory(WorldId world, [Out] byte[] buffer, ulong capacity, out ulong outSize);
+        [DllImport(Library, CallingConvention = C, CharSet = CharSet.Ansi)]
+        public static extern Result swWorld_Save(WorldId world, string path);
+        [DllImport(Library, CallingConvention = C)] public static extern LoadDef swDefaultLoadDef();
+        [DllImport(Library, CallingConvention = C)]
+        public static extern Result swLoadWorldFromMemory(ref LoadDef def, byte[] data, ulong size, out WorldId outWorld);
+        [DllImport(Library, CallingConvention = C, CharSet = CharSet.Ansi)]
+        public static extern Result swLoadWorld(ref LoadDef def, string path, out WorldId outWorld);
+        [DllImport(Library, CallingConvention = C)]
+        public static extern Result swWorld_GetEmitters(WorldId world, [Out] EmitterId[] outIds, uint capacity, out uint outCount);
+        [DllImport(Library, CallingConvention = C)]
+        public static extern Result swWorld_GetColliders(WorldId world, [Out] ColliderId[] outIds, uint capacity, out uint outCount);
 
         [DllImport(Library, CallingConvention = C, CharSet = CharSet.Ansi)]
         public static extern Result swGetStructLayout(string structName, out uint outSize);

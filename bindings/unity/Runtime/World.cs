@@ -76,6 +76,67 @@ namespace SandWater
             return def;
         }
 
+        World(WorldId loaded) { id = loaded; }
+
+        /// <summary>A world from a snapshot file (Save): it continues as the saved world would
+        /// have. A damaged or foreign file throws with Result.InvalidSnapshot.</summary>
+        public static World Load(string path) { return Load(path, LoadDef.Default()); }
+
+        public static World Load(string path, LoadDef def)
+        {
+            WorldId loaded;
+            SandWaterException.Check(Native.swLoadWorld(ref def, path, out loaded));
+            return new World(loaded);
+        }
+
+        /// <summary>A world from a snapshot in memory (SaveToBytes).</summary>
+        public static World FromBytes(byte[] snapshot) { return FromBytes(snapshot, LoadDef.Default()); }
+
+        public static World FromBytes(byte[] snapshot, LoadDef def)
+        {
+            WorldId loaded;
+            SandWaterException.Check(Native.swLoadWorldFromMemory(ref def, snapshot, snapshot == null ? 0ul : (ulong)snapshot.Length,
+                                                                  out loaded));
+            return new World(loaded);
+        }
+
+        /// <summary>Writes the whole world to a snapshot file (replaced whole).</summary>
+        public void Save(string path) { SandWaterException.Check(Native.swWorld_Save(id, path)); }
+
+        /// <summary>The whole world as a snapshot's bytes.</summary>
+        public byte[] SaveToBytes()
+        {
+            ulong size;
+            SandWaterException.Check(Native.swWorld_SaveToMemory(id, null, 0, out size));
+            var bytes = new byte[size];
+            SandWaterException.Check(Native.swWorld_SaveToMemory(id, bytes, size, out size));
+            return bytes;
+        }
+
+        /// <summary>The world's live faucets (after Load, the saved world's), in slot order.</summary>
+        public Faucet[] Faucets()
+        {
+            uint count;
+            SandWaterException.Check(Native.swWorld_GetEmitters(id, null, 0, out count));
+            var ids = new EmitterId[count];
+            SandWaterException.Check(Native.swWorld_GetEmitters(id, ids, count, out count));
+            var all = new Faucet[Math.Min(count, (uint)ids.Length)];
+            for (int k = 0; k < all.Length; ++k) all[k] = new Faucet(ids[k]);
+            return all;
+        }
+
+        /// <summary>The world's live colliders, in slot order.</summary>
+        public Collider[] Colliders()
+        {
+            uint count;
+            SandWaterException.Check(Native.swWorld_GetColliders(id, null, 0, out count));
+            var ids = new ColliderId[count];
+            SandWaterException.Check(Native.swWorld_GetColliders(id, ids, count, out count));
+            var all = new Collider[Math.Min(count, (uint)ids.Length)];
+            for (int k = 0; k < all.Length; ++k) all[k] = new Collider(ids[k]);
+            return all;
+        }
+
         public WorldId Id { get { return id; } }
         public bool IsValid { get { return Native.swWorld_IsValid(id) != 0; } }
 

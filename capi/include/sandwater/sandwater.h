@@ -79,6 +79,8 @@ typedef enum swResult {
     SW_ERROR_INTERNAL = -14,           /**< a bug in sandwater; please report it */
     SW_ERROR_NOT_READY = -15,          /**< not ready yet: e.g. a hosted world the render thread has not created */
     SW_ERROR_BUSY = -16,               /**< another call on the same world is running on another thread */
+    SW_ERROR_INVALID_SNAPSHOT = -17,   /**< a snapshot is damaged, truncated, not a snapshot, or from a newer version */
+    SW_ERROR_IO = -18,                 /**< a file could not be opened, read or written */
     SW_RESULT_FORCE_I32 = 0x7FFFFFFF
 } swResult;
 
@@ -487,6 +489,49 @@ typedef struct swStats {
 
 SW_API swResult swWorld_GetStats(swWorldId world, swStats* outStats);
 SW_API swResult swWorld_ClearFlags(swWorldId world);
+
+/* ---------------------------------------------------------------- snapshots */
+/* A snapshot is the whole world: its def and parameters, time and counters, flags, seed, every
+ * faucet and collider (with their ids: slots and generations), and every particle with its water in
+ * integer units, its angular velocity and its contact history. A world loaded from it continues
+ * bit for bit as the saved one would have, on the same backend; it loads on the other backend too
+ * (the order of float sums differs there, so it continues within the backends' agreement, not
+ * bitwise). The format is versioned and checksummed: a damaged, truncated, foreign or newer file is
+ * refused with SW_ERROR_INVALID_SNAPSHOT and a message, and nothing is created. Saving changes
+ * nothing in the world. */
+
+/** Writes the world's snapshot into buffer. *outSize gets the snapshot's size in bytes; a NULL
+ *  buffer (capacity 0) asks for the size alone. A buffer too small: SW_ERROR_CAPACITY, nothing
+ *  written. */
+SW_API swResult swWorld_SaveToMemory(swWorldId world, void* buffer, uint64_t capacity, uint64_t* outSize);
+/** Writes the world's snapshot to a file (replaced whole: written beside it, then renamed over it).
+ *  A file that cannot be written: SW_ERROR_IO. */
+SW_API swResult swWorld_Save(swWorldId world, const char* path);
+
+/** How a snapshot is loaded: the machine-dependent choices a world def makes. */
+typedef struct swLoadDef {
+    uint32_t structSize;
+    swBackend backend;        /**< default SW_BACKEND_AUTO: the backend the saved world's def asked for (AUTO
+                                   resolves again here; SANDWATER_BACKEND applies as at swCreateWorld) */
+    uint32_t threadCount;     /**< cpu worker threads; default 0: the saved world's (0 = all cores) */
+    swGLContext glContext;    /**< gl backend: whose context; default SW_GL_CONTEXT_OWN */
+    swGLGetProcAddress glGetProcAddress; /**< SW_GL_CONTEXT_CURRENT: entry point loader; NULL = eglGetProcAddress */
+} swLoadDef;
+
+SW_API swLoadDef swDefaultLoadDef(void);
+/** Makes a new world from a snapshot in memory (def NULL: swDefaultLoadDef()). Its faucets and
+ *  colliders keep their slots: swWorld_GetEmitters and swWorld_GetColliders give their new ids. */
+SW_API swResult swLoadWorldFromMemory(const swLoadDef* def, const void* data, uint64_t size, swWorldId* outWorld);
+/** Makes a new world from a snapshot file (swWorld_Save). A file that cannot be read: SW_ERROR_IO. */
+SW_API swResult swLoadWorld(const swLoadDef* def, const char* path, swWorldId* outWorld);
+
+/** The ids of the world's live faucets in slot order (the order they were made in, except that a
+ *  new one takes the lowest freed slot), up to
+ *  capacity of them into outIds (NULL with capacity 0 asks for the count); *outCount gets how many
+ *  are live. */
+SW_API swResult swWorld_GetEmitters(swWorldId world, swEmitterId* outIds, uint32_t capacity, uint32_t* outCount);
+/** The ids of the world's live colliders, as swWorld_GetEmitters. */
+SW_API swResult swWorld_GetColliders(swWorldId world, swColliderId* outIds, uint32_t capacity, uint32_t* outCount);
 
 /* ---------------------------------------------------------------- rendering */
 /* Sand as lit sphere impostors shaded by wetness (dry light brown, wet brown, overwet dark brown)

@@ -36,6 +36,8 @@ public:
     void compact(const SimConstants& c) override;
 
     void reduce(const SimConstants& c, Reduction& r) override;
+    void saveState(ParticleState& out) override;
+    void loadState(const ParticleState& state, const SimConstants& c) override;
     swBufferView map(swBufferType type) override;
     void unmap(swBufferType) override {}
 
@@ -60,6 +62,15 @@ private:
     // True when the lists of the last rebuild still hold every pair within the reach: nothing was
     // added since, the reach is the same, and no particle has moved half the skin.
     bool listsStillHold(const SimConstants& c);
+    // The grid of cells cellSize wide over the domain: its cell count, its dimensions, its arrays
+    // sized (allocateGrid), and each particle's cell and the cells' starts from the positions now
+    // (countCells, true where a cell holds more than SW_MAX_PER_CELL).
+    size_t gridCells(const SimConstants& c, float cellSize) const;
+    void gridDimsFor(const SimConstants& c, float cellSize, uint32_t dims[3]) const;
+    void allocateGrid(const SimConstants& c, float cellSize);
+    bool countCells(const SimConstants& c, float cellSize);
+    // A loaded state's lists: those its last rebuild made, rebuilt from the positions then.
+    void restoreLists(const SimConstants& c);
     template <class T>
     void permute(std::vector<T>& data, std::vector<T>& scratch);
     void neighbourLists(const SimConstants& c);

@@ -32,6 +32,48 @@ bool CpuBackend::listsStillHold(const SimConstants& c) {
     return moved2 < half * half;  // false for NaN
 }
 
+size_t CpuBackend::gridCells(const SimConstants& c, float cellSize) const {
+    uint32_t dims[3];
+    gridDimsFor(c, cellSize, dims);
+    return size_t(dims[0]) * dims[1] * dims[2];
+}
+
+void CpuBackend::gridDimsFor(const SimConstants& c, float cellSize, uint32_t dims[3]) const {
+    const float lo[3] = {c.u.domainMin.x, c.u.domainMin.y, c.u.domainMin.z};
+    const float hi[3] = {c.u.domainMax.x, c.u.domainMax.y, c.u.domainMax.z};
+    for (int a = 0; a < 3; ++a) dims[a] = std::max<uint32_t>(1, uint32_t(std::ceil((hi[a] - lo[a]) / cellSize)));
+}
+
+void CpuBackend::allocateGrid(const SimConstants& c, float cellSize) {
+    const size_t cells = gridCells(c, cellSize);
+    if (cellStart_.size() == cells + 1) return;
+    std::vector<uint32_t> start(cells + 1, 0), cursor(cells, 0);  // both or neither (this can run out of memory)
+    cellStart_.swap(start);
+    cellCursor_.swap(cursor);
+}
+
+bool CpuBackend::countCells(const SimConstants& c, float cellSize) {
+    gridDimsFor(c, cellSize, gridDims_);
+    const uint32_t nx = gridDims_[0], ny = gridDims_[1], nz = gridDims_[2];
+    const size_t cells = size_t(nx) * ny * nz;
+    const float lo[3] = {c.u.domainMin.x, c.u.domainMin.y, c.u.domainMin.z};
+    pool_.parallelFor(n_, [&](uint32_t b, uint32_t e) {
+        for (uint32_t i = b; i < e; ++i) {
+            const F4& x = pos_[i];
+            const uint32_t cx = model::axisCell(x.x, lo[0], cellSize, nx);
+            const uint32_t cy = model::axisCell(x.y, lo[1], cellSize, ny);
+            const uint32_t cz = model::axisCell(x.z, lo[2], cellSize, nz);
+            cell_[i] = model::cellIndex(cx, cy, cz, nx, ny);
+        }
+    });
+    // Count per cell, then the exclusive prefix sum: cellStart_[k] is where cell k begins.
+    std::fill(cellStart_.begin(), cellStart_.end(), 0u);
+    bool crowded = false;
+    for (uint32_t i = 0; i < n_; ++i) crowded |= ++cellStart_[cell_[i] + 1] > SW_MAX_PER_CELL;
+    for (size_t k = 0; k < cells; ++k) cellStart_[k + 1] += cellStart_[k];
+    return crowded;
+}
+
 void CpuBackend::buildGrid(const SimConstants& c) {
     if (listsStillHold(c)) {
         ++listLife_;
@@ -45,37 +87,12 @@ void CpuBackend::buildGrid(const SimConstants& c) {
     const bool skin = listSkin_ > 0.0f ? listLife_ >= kSkinMinLife : sinceSkinTry_ + 1 >= kSkinRetry;
     const float skinWidth = skin ? kSkin * c.u.R : 0.0f;
     const float cellSize = c.u.cellSize + skinWidth;
-    const float lo[3] = {c.u.domainMin.x, c.u.domainMin.y, c.u.domainMin.z};
-    const float hi[3] = {c.u.domainMax.x, c.u.domainMax.y, c.u.domainMax.z};
-    uint32_t dims[3];
-    for (int a = 0; a < 3; ++a) dims[a] = std::max<uint32_t>(1, uint32_t(std::ceil((hi[a] - lo[a]) / cellSize)));
-    const uint32_t nx = dims[0], ny = dims[1], nz = dims[2];
-    const size_t cells = size_t(nx) * ny * nz;
-    if (cellStart_.size() != cells + 1) {  // both arrays or neither (a new grid can run out of memory)
-        std::vector<uint32_t> start(cells + 1, 0), cursor(cells, 0);
-        cellStart_.swap(start);
-        cellCursor_.swap(cursor);
-    }
-    std::copy(dims, dims + 3, gridDims_);
+    allocateGrid(c, cellSize);
     if (skin) sinceSkinTry_ = 0;
     else if (!(listSkin_ > 0.0f)) ++sinceSkinTry_;  // counted between rebuilds without a skin
     listSkin_ = skinWidth;
     listLife_ = 1;
-    pool_.parallelFor(n_, [&](uint32_t b, uint32_t e) {
-        for (uint32_t i = b; i < e; ++i) {
-            const F4& x = pos_[i];
-            const uint32_t cx = model::axisCell(x.x, lo[0], cellSize, nx);
-            const uint32_t cy = model::axisCell(x.y, lo[1], cellSize, ny);
-            const uint32_t cz = model::axisCell(x.z, lo[2], cellSize, nz);
-            cell_[i] = model::cellIndex(cx, cy, cz, nx, ny);
-        }
-    });
-    // Counting sort, stable: count per cell, exclusive prefix sum, scatter in particle order.
-    std::fill(cellStart_.begin(), cellStart_.end(), 0u);
-    bool crowded = false;
-    for (uint32_t i = 0; i < n_; ++i) crowded |= ++cellStart_[cell_[i] + 1] > SW_MAX_PER_CELL;
-    if (crowded) flags_.fetch_or(SW_FLAG_CROWDED_CELL, std::memory_order_relaxed);
-    for (size_t k = 0; k < cells; ++k) cellStart_[k + 1] += cellStart_[k];
+    if (countCells(c, cellSize)) flags_.fetch_or(SW_FLAG_CROWDED_CELL, std::memory_order_relaxed);
     std::copy(cellStart_.begin(), cellStart_.end() - 1, cellCursor_.begin());
     for (uint32_t i = 0; i < n_; ++i) perm_[cellCursor_[cell_[i]]++] = i;
     permute(pos_, scratch4_);

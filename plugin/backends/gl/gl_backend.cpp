@@ -52,6 +52,8 @@ public:
     void integrate(const SimConstants& c) override;
     void compact(const SimConstants& c) override;
     void reduce(const SimConstants& c, Reduction& r) override;
+    void saveState(ParticleState& out) override;
+    void loadState(const ParticleState& state, const SimConstants& c) override;
     void reserveReduce(uint32_t particles, uint32_t colliders) override {
         const size_t groups = (size_t(particles) + SW_WG_SIZE - 1) / SW_WG_SIZE;
         if (reduceRows_.size() < groups * SW_REDUCE_WORDS) reduceRows_.resize(groups * SW_REDUCE_WORDS);
@@ -519,6 +521,132 @@ void GlBackend::removeAbsorbed() {
     curC_ = 1 - curC_;  // the moved slots are in the history buffers: they become current
     fluid_ -= n_ - kept;
     n_ = kept;
+}
+
+// ------------------------------------------------------------------ snapshots
+
+// The particles in their order now, and the contact slots of the last substep (the current ones),
+// each grain's in the order it met its contacts. No lists live between substeps here.
+void GlBackend::saveState(ParticleState& s) {
+    s = ParticleState{};
+    const uint32_t n = n_;
+    GlBindScope bound(*ctx_, nullptr);
+    gl_.MemoryBarrier(kReadBarrier);
+    const StateSet& st = state_[cur_];
+    std::vector<float> pos(4 * size_t(n) + 4), vel(4 * size_t(n) + 4), omega(4 * size_t(n) + 4);
+    std::vector<uint32_t> info(2 * size_t(n) + 2);
+    s.water.resize(n);
+    if (n > 0) {
+        st.pos.download(0, size_t(n) * 16, pos.data());
+        st.vel.download(0, size_t(n) * 16, vel.data());
+        st.omega.download(0, size_t(n) * 16, omega.data());
+        st.water.download(0, size_t(n) * 4, s.water.data());
+        st.info.download(0, size_t(n) * 8, info.data());
+    }
+    s.position.resize(3 * size_t(n));
+    s.velocity.resize(3 * size_t(n));
+    s.omega.resize(3 * size_t(n));
+    s.radius.resize(n);
+    s.id.resize(n);
+    s.phase.resize(n);
+    for (uint32_t i = 0; i < n; ++i) {
+        for (int a = 0; a < 3; ++a) {
+            s.position[3 * size_t(i) + a] = pos[4 * size_t(i) + a];
+            s.velocity[3 * size_t(i) + a] = vel[4 * size_t(i) + a];
+            s.omega[3 * size_t(i) + a] = omega[4 * size_t(i) + a];
+        }
+        s.radius[i] = pos[4 * size_t(i) + 3];
+        s.phase[i] = uint8_t(info[2 * size_t(i)]);
+        s.id[i] = info[2 * size_t(i) + 1];
+    }
+    s.contactCount.assign(n, 0u);
+    if (!isStatic() || n == 0) return;
+    const size_t slots = size_t(n) * maxContacts_;
+    std::vector<uint32_t> xi(4 * slots);
+    std::vector<float> roll(4 * slots);
+    xi_[curC_].download(0, slots * 16, xi.data());
+    roll_[curC_].download(0, slots * 16, roll.data());
+    for (uint32_t i = 0; i < n; ++i) {
+        if (s.phase[i] != SW_PHASE_SAND) continue;
+        for (uint32_t k = 0; k < maxContacts_; ++k) {
+            const size_t q = size_t(i) * maxContacts_ + k;
+            if (xi[4 * q + 3] == SW_NO_CONTACT) break;
+            ContactRecord r;
+            r.key = xi[4 * q + 3];
+            std::memcpy(r.spring, &xi[4 * q], sizeof r.spring);
+            std::copy(&roll[4 * q], &roll[4 * q] + 3, r.roll);
+            s.contacts.push_back(r);
+            ++s.contactCount[i];
+        }
+    }
+}
+
+void GlBackend::loadState(const ParticleState& s, const SimConstants&) {
+    const uint32_t n = s.size();
+    GlBindScope bound(*ctx_, nullptr);
+    std::vector<float> pos(4 * size_t(n)), vel(4 * size_t(n)), omega(4 * size_t(n), 0.0f);
+    std::vector<uint32_t> info(2 * size_t(n));
+    fluid_ = 0;
+    for (uint32_t i = 0; i < n; ++i) {
+        for (int a = 0; a < 3; ++a) {
+            pos[4 * size_t(i) + a] = s.position[3 * size_t(i) + a];
+            vel[4 * size_t(i) + a] = s.velocity[3 * size_t(i) + a];
+            omega[4 * size_t(i) + a] = s.omega[3 * size_t(i) + a];
+        }
+        pos[4 * size_t(i) + 3] = s.radius[i];
+        vel[4 * size_t(i) + 3] = fromWaterUnits(s.water[i]);
+        info[2 * size_t(i)] = s.phase[i];
+        info[2 * size_t(i) + 1] = s.id[i];
+        fluid_ += s.phase[i] == SW_PHASE_FLUID ? 1u : 0u;
+    }
+    StateSet& st = state_[cur_];
+    if (n > 0) {
+        st.pos.upload(0, pos.size() * 4, pos.data());
+        st.vel.upload(0, vel.size() * 4, vel.data());
+        st.omega.upload(0, omega.size() * 4, omega.data());
+        st.water.upload(0, size_t(n) * 4, s.water.data());
+        st.info.upload(0, info.size() * 4, info.data());
+    }
+    n_ = n;
+    maybeOverwet_ = true;
+    absorbed_ = false;
+    if (isStatic() && n > 0) {
+        // Each grain's contacts into its slots, in the snapshot's order, as many as fit.
+        const size_t slots = size_t(n) * maxContacts_;
+        std::vector<uint32_t> xi(4 * slots, 0u);
+        std::vector<float> roll(4 * slots, 0.0f);
+        for (size_t q = 0; q < slots; ++q) xi[4 * q + 3] = SW_NO_CONTACT;
+        bool cut = false;
+        size_t at = 0;
+        for (uint32_t i = 0; i < n; ++i) {
+            const uint32_t count = s.contactCount.empty() ? 0u : s.contactCount[i];
+            uint32_t kept = 0;
+            for (uint32_t k = 0; k < count; ++k) {
+                if (s.phase[i] != SW_PHASE_SAND) break;
+                if (kept == maxContacts_) {
+                    cut = true;
+                    break;
+                }
+                const ContactRecord& r = s.contacts[at + k];
+                const size_t q = size_t(i) * maxContacts_ + kept++;
+                std::memcpy(&xi[4 * q], r.spring, sizeof r.spring);
+                xi[4 * q + 3] = r.key;
+                std::copy(r.roll, r.roll + 3, &roll[4 * q]);
+            }
+            at += count;
+        }
+        xi_[curC_].upload(0, xi.size() * 4, xi.data());
+        roll_[curC_].upload(0, roll.size() * 4, roll.data());
+        clearFlags();
+        if (cut) {
+            const uint32_t flag = SW_FLAG_CONTACT_CAPACITY;
+            gl_.BindBuffer(GL_SHADER_STORAGE_BUFFER, flags_.id());
+            gl_.BufferSubData(GL_SHADER_STORAGE_BUFFER, 0, 4, &flag);
+            gl_.BindBuffer(GL_SHADER_STORAGE_BUFFER, 0);
+        }
+    } else {
+        clearFlags();
+    }
 }
 
 // ------------------------------------------------------------------ reduction and views

@@ -244,6 +244,41 @@ static class SandWaterTests
         }
     }
 
+    // A snapshot through the bindings: bytes and a file, the faucet found again, the loaded world
+    // stepping as the saved one does, a damaged snapshot refused.
+    static void Snapshots()
+    {
+        using (var world = new World(SmallWorld()))
+        {
+            world.AddSandBox(new Vec3(0.1f, 0f, 0.1f), new Vec3(0.2f, 0.06f, 0.2f), 0.1f);
+            world.AddFaucet(new Vec3(0.15f, 0.2f, 0.15f), new Vec3(0, -1, 0), 1f, 0.02f, 500f);
+            for (int frame = 0; frame < 5; ++frame) world.Step(1f / 240f);
+            byte[] snapshot = world.SaveToBytes();
+            string path = System.IO.Path.Combine(System.IO.Path.GetTempPath(), "sandwater_cs_test.swsnap");
+            world.Save(path);
+            using (var fromBytes = World.FromBytes(snapshot))
+            using (var fromFile = World.Load(path))
+            {
+                Check(fromBytes.Faucets().Length == 1 && fromFile.Faucets().Length == 1, "the loaded worlds have the faucet");
+                Check(fromBytes.Faucets()[0].Emitted == world.Faucets()[0].Emitted, "the faucet's count is the saved one's");
+                for (int frame = 0; frame < 5; ++frame)
+                {
+                    world.Step(1f / 240f);
+                    fromBytes.Step(1f / 240f);
+                    fromFile.Step(1f / 240f);
+                }
+                float[] a = world.CopyPositions(), b = fromBytes.CopyPositions(), c = fromFile.CopyPositions();
+                bool same = a.Length == b.Length && a.Length == c.Length;
+                for (int k = 0; same && k < a.Length; ++k) same = a[k] == b[k] && a[k] == c[k];
+                Check(same, "the loaded worlds step as the saved one, bit for bit (" + a.Length / 3 + " particles)");
+            }
+            System.IO.File.Delete(path);
+            snapshot[snapshot.Length / 2] ^= 0xFF;
+            Throws(Result.InvalidSnapshot, "snapshot", () => World.FromBytes(snapshot), "a damaged snapshot");
+            Throws(Result.IO, "cannot open", () => World.Load("no/such/file.swsnap"), "a missing file");
+        }
+    }
+
     static int Main()
     {
         try
@@ -251,6 +286,7 @@ static class SandWaterTests
             StructLayouts();
             WorldRoundTrip();
             ColliderForce();
+            Snapshots();
             UnityParts();
         }
         catch (Exception e)
