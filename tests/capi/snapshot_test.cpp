@@ -48,6 +48,18 @@ swWorldId makeWorld(swBackend backend, swModel model, uint32_t capacity, swResul
     return w;
 }
 
+// A faucet pouring down (nozzle radius, particles per second) and a kinematic box moving along x.
+void addFaucetAndBox(swWorldId w, swVec3 nozzle, float radius, float rate, swVec3 boxAt, float boxSpeed) {
+    swFaucetDef f = swDefaultFaucetDef();
+    f.position = nozzle;
+    f.radius = radius;
+    f.rate = rate;
+    swEmitterId faucet;
+    swColliderId box;
+    CHECK(swWorld_CreateFaucet(w, &f, &faucet) == SW_OK, "the faucet: %s", swGetLastError());
+    CHECK(swcheck::addMovingBox(w, boxAt, v3(boxSpeed, 0.0f, 0.0f), &box) == SW_OK, "the box: %s", swGetLastError());
+}
+
 // Damp sand beside overwet sand, a faucet over them, a kinematic box moving through; or (resting)
 // the sand alone, so that the cpu's neighbour lists last many substeps across the save.
 swWorldId busyScene(swBackend backend, swModel model, swResult* code, bool resting = false) {
@@ -63,16 +75,7 @@ swWorldId busyScene(swBackend backend, swModel model, swResult* code, bool resti
     wet.hi = v3(0.28f, 0.06f, 0.25f);
     wet.wetness = 0.9f;
     swWorld_AddSandBox(w, &wet, nullptr);
-    if (resting) return w;
-    swFaucetDef f = swDefaultFaucetDef();
-    f.position = v3(0.1f, 0.22f, 0.15f);
-    f.radius = 0.02f;
-    f.rate = 1500.0f;
-    swEmitterId faucet;
-    swColliderId box;
-    CHECK(swWorld_CreateFaucet(w, &f, &faucet) == SW_OK, "the faucet: %s", swGetLastError());
-    CHECK(swcheck::addMovingBox(w, v3(0.02f, 0.06f, 0.15f), v3(0.3f, 0.0f, 0.0f), &box) == SW_OK, "the box: %s",
-          swGetLastError());
+    if (!resting) addFaucetAndBox(w, v3(0.1f, 0.22f, 0.15f), 0.02f, 1500.0f, v3(0.02f, 0.06f, 0.15f), 0.3f);
     return w;
 }
 
@@ -376,15 +379,7 @@ void testDamage() {
     box.hi = v3(0.16f, 0.04f, 0.16f);
     box.wetness = 0.3f;
     swWorld_AddSandBox(w, &box, nullptr);
-    swFaucetDef f = swDefaultFaucetDef();
-    f.position = v3(0.13f, 0.2f, 0.13f);
-    f.radius = 0.01f;
-    f.rate = 400.0f;
-    swEmitterId faucet;
-    swColliderId mover;
-    CHECK(swWorld_CreateFaucet(w, &f, &faucet) == SW_OK, "the faucet: %s", swGetLastError());
-    CHECK(swcheck::addMovingBox(w, v3(0.05f, 0.05f, 0.13f), v3(0.2f, 0.0f, 0.0f), &mover) == SW_OK, "the box: %s",
-          swGetLastError());
+    addFaucetAndBox(w, v3(0.13f, 0.2f, 0.13f), 0.01f, 400.0f, v3(0.05f, 0.05f, 0.13f), 0.2f);
     run(w, 12);
     const std::vector<uint8_t> good = save(w);
     const swStats s = statsOf(w);

@@ -247,6 +247,26 @@ class World:
         water_emitted, water_added), time, substeps, last_substeps, substep_dt, max_speed, flags,
         flag_names, step_ms and pass_ms {pass: ms}, backend and renderer (as in info)."""
     def clear_flags(self) -> None: ...
+    def save(self, path: Union[str, os.PathLike[str]]) -> None:
+        """Writes the whole world (particles with their water, spins and contact history, faucets,
+        colliders, time, counters, flags, parameters, seed) to a snapshot file, replaced whole.
+        World.load continues it bit for bit on the same backend."""
+    def to_bytes(self) -> bytes:
+        """The whole world as a snapshot's bytes (as save writes them)."""
+    @staticmethod
+    def load(path: Union[str, os.PathLike[str]], backend: Optional[str] = None, threads: Optional[int] = None) -> World:
+        """A new world from a snapshot file. backend ("cpu", "gl", "auto") and threads default to
+        the saved world's. A damaged, truncated, foreign or newer file raises Error
+        (SW_ERROR_INVALID_SNAPSHOT); a file that cannot be read, Error (SW_ERROR_IO)."""
+    @staticmethod
+    def from_bytes(data: bytes, backend: Optional[str] = None, threads: Optional[int] = None) -> World:
+        """A new world from a snapshot's bytes (to_bytes)."""
+    @property
+    def faucets(self) -> list[Emitter]:
+        """The live faucets in the order they were made (a loaded world's: the saved world's)."""
+    @property
+    def colliders(self) -> list[Collider]:
+        """The live colliders in the order they were made."""
     def gl_buffer(self, name: str) -> _GLBuffer:
         """The GL buffer that holds a particle array now (name as the array properties:
         "positions", "velocities", "angular_velocities", "wetness", "radius", "phase", "ids"):

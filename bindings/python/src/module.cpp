@@ -567,6 +567,65 @@ Emitter add_faucet(const WorldPtr& world, py::handle position, py::handle direct
 // Emitter and collider calls take the world's lock but leave a closed world's stale ids to the
 // library to refuse (SW_ERROR_STALE_ID): that is part of the contract under test.
 
+// ------------------------------------------------------------------ snapshots
+
+std::string to_path(py::handle path, const char* name) {
+    py::object fspath = py::module_::import("os").attr("fspath");
+    py::object p;
+    try {
+        p = fspath(path);
+    } catch (py::error_already_set&) {
+        throw py::type_error(std::string(name) + " must be a str or os.PathLike, not " +
+                             std::string(py::str(py::type::handle_of(path).attr("__name__"))));
+    }
+    if (!PyUnicode_Check(p.ptr()))
+        throw py::type_error(std::string(name) + " must be a str path (bytes paths are not supported)");
+    return p.cast<std::string>();
+}
+
+swLoadDef load_def(py::handle backend, py::handle threads) {
+    swLoadDef def = swDefaultLoadDef();
+    if (!backend.is_none()) def.backend = swBackend(lookup(kBackends, to_text(backend, "backend"), "backend"));
+    if (!threads.is_none()) def.threadCount = uint32_t(to_int(threads, "threads", 0, UINT32_MAX));
+    return def;
+}
+
+void save_world(World& world, py::handle path) {
+    const std::string p = to_path(path, "path");
+    WorldLock lock(world);
+    check(swWorld_Save(world.id, p.c_str()));
+}
+
+py::bytes world_bytes(World& world) {
+    WorldLock lock(world);
+    uint64_t size = 0;
+    check(swWorld_SaveToMemory(world.id, nullptr, 0, &size));
+    std::string bytes(size_t(size), '\0');
+    check(swWorld_SaveToMemory(world.id, bytes.data(), bytes.size(), &size));
+    return py::bytes(bytes);
+}
+
+WorldPtr load_world(py::handle path, py::handle backend, py::handle threads) {
+    const std::string p = to_path(path, "path");
+    const swLoadDef def = load_def(backend, threads);
+    auto world = std::make_shared<World>();
+    check(swLoadWorld(&def, p.c_str(), &world->id));
+    return world;
+}
+
+WorldPtr world_from_bytes(py::handle data, py::handle backend, py::handle threads) {
+    if (!PyObject_CheckBuffer(data.ptr()) || PyUnicode_Check(data.ptr()))
+        throw py::type_error("data must be bytes (World.to_bytes()), not " +
+                             std::string(py::str(py::type::handle_of(data).attr("__name__"))));
+    py::buffer_info buffer = py::reinterpret_borrow<py::buffer>(data).request();
+    if (buffer.ndim > 1 && !(buffer.strides.back() == buffer.itemsize))
+        throw py::type_error("data must be a contiguous buffer");
+    const swLoadDef def = load_def(backend, threads);
+    auto world = std::make_shared<World>();
+    check(swLoadWorldFromMemory(&def, buffer.ptr, uint64_t(buffer.size * buffer.itemsize), &world->id));
+    return world;
+}
+
 // ------------------------------------------------------------------ colliders
 
 struct Collider {
@@ -620,6 +679,23 @@ Collider add_collider(const WorldPtr& world, py::handle shapeName, py::handle po
     check(swWorld_CreateCollider(world->id, &def, &c.id));
     return c;
 }
+
+// The world's live faucets (Emitter, swWorld_GetEmitters) or colliders, in slot order; a loaded
+// world's are the saved world's.
+template <class Object, class Id>
+py::list live_objects(const WorldPtr& world, swResult (*list)(swWorldId, Id*, uint32_t, uint32_t*)) {
+    WorldLock lock(*world);
+    uint32_t count = 0;
+    check(list(world->id, nullptr, 0, &count));
+    std::vector<Id> ids(count);
+    check(list(world->id, ids.data(), count, &count));
+    py::list out;
+    for (uint32_t k = 0; k < count && k < ids.size(); ++k) out.append(py::cast(Object{world, ids[k]}));
+    return out;
+}
+
+py::list world_faucets(const WorldPtr& world) { return live_objects<Emitter>(world, swWorld_GetEmitters); }
+py::list world_colliders(const WorldPtr& world) { return live_objects<Collider>(world, swWorld_GetColliders); }
 
 // ------------------------------------------------------------------ rendering
 
@@ -816,6 +892,16 @@ PYBIND11_MODULE(_core, m) {
              "half_height"_a = py::none(), "normal"_a = py::none(), "kinematic"_a = false,
              "velocity"_a = py::make_tuple(0.0, 0.0, 0.0), "angular_velocity"_a = py::make_tuple(0.0, 0.0, 0.0))
         .def("step", &step, "dt"_a, "substeps"_a = py::none())
+        .def("save", &save_world, "path"_a,
+             "Writes the whole world to a snapshot file (replaced whole); World.load continues it bit for bit.")
+        .def("to_bytes", &world_bytes, "The whole world as a snapshot (bytes); World.from_bytes loads it.")
+        .def_static("load", &load_world, "path"_a, "backend"_a = py::none(), "threads"_a = py::none(),
+                    "A new world from a snapshot file. backend (cpu, gl, auto) and threads default to the saved "
+                    "world's; a damaged, truncated or foreign file raises sandwater.Error.")
+        .def_static("from_bytes", &world_from_bytes, "data"_a, "backend"_a = py::none(), "threads"_a = py::none(),
+                    "A new world from a snapshot's bytes (World.to_bytes).")
+        .def_property_readonly("faucets", &world_faucets, "The live faucets, in the order they were made.")
+        .def_property_readonly("colliders", &world_colliders, "The live colliders, in the order they were made.")
         .def("stats", &stats_of)
         .def("gl_buffer", &gl_buffer, "name"_a,
              "The GL buffer holding a particle array (gl backend): {'name', 'offset', 'count', 'stride'}.")
