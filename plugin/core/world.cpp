@@ -171,6 +171,22 @@ void World::appendParticles(NewParticles& batch) {
     batch.clear();
 }
 
+// The speed cap holds from the first moment (as integrate and emit hold it): a velocity past
+// max_speed comes in at max_speed, its direction kept (worked out in double: the square of a
+// float past 1.8e19 is no float). True if any was capped.
+bool World::capSpeeds(NewParticles& batch) const {
+    const double cap = constants_.p.max_speed;
+    bool capped = false;
+    for (size_t i = 0; i < batch.size(); ++i) {
+        float* v = &batch.velocities[3 * i];
+        const double speed = std::sqrt(double(v[0]) * v[0] + double(v[1]) * v[1] + double(v[2]) * v[2]);
+        if (!(speed > cap)) continue;
+        for (int a = 0; a < 3; ++a) v[a] = float(double(v[a]) * (cap / speed));
+        capped = true;
+    }
+    return capped;
+}
+
 // Adding particles changes nothing until the backend has taken them (it may run out of memory):
 // the ids, the water added and the box count are committed after.
 uint32_t World::addBox(swPhase phase, const swBoxDef& def) {
@@ -207,10 +223,12 @@ uint32_t World::addBox(swPhase phase, const swBoxDef& def) {
                 batch.ids.push_back(id++);
                 added += toWaterUnits(water) * kWaterUnit;
             }
+    const bool capped = capSpeeds(batch);
     appendParticles(batch);
     nextId_ = id;
     waterAdded_ += added;
     if (random) ++sandBoxes_;
+    if (capped) flags_ |= SW_FLAG_SPEED_CLAMPED;
     refreshReduction();
     return n;
 }
@@ -231,9 +249,11 @@ uint32_t World::addParticles(const swParticlesDef& def) {
         batch.ids[i] = nextId_ + i;
         added += toWaterUnits(batch.wetness[i]) * kWaterUnit;
     }
+    const bool capped = capSpeeds(batch);
     appendParticles(batch);
     nextId_ += n;
     waterAdded_ += added;
+    if (capped) flags_ |= SW_FLAG_SPEED_CLAMPED;
     refreshReduction();
     return n;
 }

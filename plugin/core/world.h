@@ -164,6 +164,7 @@ private:
     void emit(float dt);
     void refreshReduction();
     void appendParticles(NewParticles& batch);
+    bool capSpeeds(NewParticles& batch) const;
 
     swWorldInfo info_{};
     SimConstants constants_{};

@@ -4,15 +4,23 @@
 vec3 grainAcceleration(vec3 force) { return force / C.grainMass + xyz(C.gravity); }
 vec3 fluidAcceleration(vec3 force) { return force / C.fluidMass + xyz(C.gravity); }
 
-// v + a dt, capped at max_speed; `clamped` becomes true if the cap acted.
-vec3 stepVelocity(vec3 v, vec3 a, SW_INOUT(bool) clamped) {
-  vec3 next = v + a * C.dt;
-  float speed = length(next);
+// v capped at max_speed; `clamped` becomes true if the cap acted.
+vec3 capSpeed(vec3 v, SW_INOUT(bool) clamped) {
+  float speed = length(v);
   if (speed > C.max_speed) {
-    next *= C.max_speed / speed;
+    v *= C.max_speed / speed;
     clamped = true;
   }
-  return next;
+  return v;
+}
+
+// v + a dt, capped at max_speed.
+vec3 stepVelocity(vec3 v, vec3 a, SW_INOUT(bool) clamped) { return capSpeed(v + a * C.dt, clamped); }
+
+// True when every component is a finite number (false for NaN and infinities: NaN fails every
+// comparison).
+bool isFinite3(vec3 v) {
+  return abs(v.x) <= 3.4028234e38f && abs(v.y) <= 3.4028234e38f && abs(v.z) <= 3.4028234e38f;
 }
 
 // A particle whose centre is closer to a wall than `clearance` (or inside it): moved out along the

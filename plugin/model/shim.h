@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 
 namespace sw::model {
 
@@ -55,6 +56,12 @@ inline float dot(const vec3& a, const vec3& b) { return a.x * b.x + (a.y * b.y +
 inline float length(const vec3& a) { return std::sqrt(dot(a, a)); }
 inline vec3 cross(const vec3& a, const vec3& b) {
     return vec3(a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x);
+}
+inline float abs(float a) { return std::fabs(a); }
+inline float uintBitsToFloat(uint bits) {
+    float f;
+    std::memcpy(&f, &bits, sizeof f);
+    return f;
 }
 inline vec3 abs(const vec3& a) { return vec3(std::fabs(a.x), std::fabs(a.y), std::fabs(a.z)); }
 inline vec3 max(const vec3& a, const vec3& b) { return vec3(std::max(a.x, b.x), std::max(a.y, b.y), std::max(a.z, b.z)); }

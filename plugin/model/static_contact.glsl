@@ -68,6 +68,10 @@ ContactForce staticContactForce(vec3 n, float overlap, vec3 vi, vec3 wi3, float 
     ft *= limit / ftn;
     spring = C.k_st > 0.0f ? -ft / C.k_st : vec3(0.0f);
   }
+  // A spring is kept no longer than the grain radius: a displacement past that is no contact's
+  // (and with a tiny k_st, -ft / k_st would grow past float's range).
+  float springLength = length(spring);
+  if (springLength > C.R) spring *= C.R / springLength;
   result.force = force + ft;
   result.ft = ft;
   result.moment = vec3(0.0f);
@@ -85,7 +89,7 @@ ContactForce staticContactForce(vec3 n, float overlap, vec3 vi, vec3 wi3, float 
     float mn = length(moment);
     if (mn > cap) {
       moment *= cap / mn;
-      roll = -moment / kRoll;
+      roll = kRoll > 0.0f ? -moment / kRoll : vec3(0.0f);  // kRoll underflows for a tiny mu_r
     }
     result.moment = moment;
   } else {

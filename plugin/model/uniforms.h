@@ -82,7 +82,7 @@ inline std::string glslPrelude(unsigned uniformBinding) {
     SW_MODEL_DEFINE(SW_SHAPE_PLANE) SW_MODEL_DEFINE(SW_SHAPE_BOX) SW_MODEL_DEFINE(SW_SHAPE_SPHERE)
     SW_MODEL_DEFINE(SW_SHAPE_CAPSULE)
     SW_MODEL_DEFINE(SW_FLAG_SPEED_CLAMPED) SW_MODEL_DEFINE(SW_FLAG_CONTACT_CAPACITY)
-    SW_MODEL_DEFINE(SW_FLAG_CROWDED_CELL)
+    SW_MODEL_DEFINE(SW_FLAG_CROWDED_CELL) SW_MODEL_DEFINE(SW_FLAG_NON_FINITE)
 #undef SW_MODEL_DEFINE
     s += "#define SW_OUT(T) out T\n#define SW_INOUT(T) inout T\n";
     s += "layout(std140, binding = " + std::to_string(uniformBinding) + ") uniform Constants {\n";

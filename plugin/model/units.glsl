@@ -64,9 +64,10 @@ uint div64(uvec2 n, uvec2 d) {
 // ---- collider loads: what the particles put on each collider (force and torque), summed over a
 // step in signed 64-bit fixed point, SW_LOAD_UNITS to the newton (newton metre), so that the sum is
 // the same whatever the order of the adds (the gpu's atomics, the cpu's threads). A value becomes
-// floor(value * SW_LOAD_UNITS), its size clamped to 1e11, as a two's complement u64v.
+// floor(value * SW_LOAD_UNITS), its size clamped to 1e11 (NaN counts 0), as a two's complement u64v.
 double loadScaled(float value) {
-  return floor(double(clamp(value, -1.0e11f, 1.0e11f)) * double(SW_LOAD_UNITS));
+  float v = abs(value) <= 1.0e11f ? value : (value > 0.0f ? 1.0e11f : (value < 0.0f ? -1.0e11f : 0.0f));
+  return floor(double(v) * double(SW_LOAD_UNITS));
 }
 #ifdef __cplusplus
 inline u64v loadUnits(float value) { return u64v(int64_t(loadScaled(value))); }

@@ -189,6 +189,12 @@ TEST_F(ModelAgreementTest, EveryFormulaGivesTheSameOnTheCpuAndInTheShader) {
         }
     }
     EXPECT_LT(capped, int(9 * n / 10)) << "the speed cap acted almost always";
+    // integrate's guard: NaN and infinity are not finite, the largest float is; a NaN load is 0.
+    for (uint32_t i = 0; i < n; ++i) {
+        const uint32_t kind = cases[i].u.y % 4u;
+        ASSERT_EQ(cpu[i].u[5].x, kind <= 1u ? 0u : 1u) << "case " << i << ": isFinite3, kind " << kind;
+        ASSERT_EQ(cpu[i].u[5].z, 0u) << "case " << i << ": a NaN load";
+    }
     std::printf("[ model    ] %u cases, %d outputs more than 1e-5 apart (relative), %d divided shares, %d speed caps\n",
                 n, loose, divided, capped);
 }

@@ -18,7 +18,8 @@ add_executable(sandwater_physics
   static_model_test.cpp
   backend_agreement_test.cpp
   collider_test.cpp
-  packing_test.cpp)
+  packing_test.cpp
+  finite_test.cpp)
 target_link_libraries(sandwater_physics PRIVATE sandwater sandwater_internal GTest::gtest_main)
 
 foreach(target sandwater_physics_kernels sandwater_physics)

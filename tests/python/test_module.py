@@ -20,10 +20,11 @@ def test_phase_constants_are_the_c_values():
 
 def test_flag_constants_are_distinct_bits():
     flags = [sw.FLAG_PARTICLE_CAPACITY, sw.FLAG_EMITTER_SATURATED, sw.FLAG_SPEED_CLAMPED,
-             sw.FLAG_CONTACT_CAPACITY, sw.FLAG_CROWDED_CELL]
+             sw.FLAG_CONTACT_CAPACITY, sw.FLAG_CROWDED_CELL, sw.FLAG_NON_FINITE]
     assert all(f > 0 and f & (f - 1) == 0 for f in flags)
-    assert len(set(flags)) == 5
+    assert len(set(flags)) == 6
     assert sw.FLAG_CROWDED_CELL == 16 and "FLAG_CROWDED_CELL" in sw.__all__
+    assert sw.FLAG_NON_FINITE == 32 and "FLAG_NON_FINITE" in sw.__all__
 
 
 def test_passes_are_named_in_order():

@@ -18,6 +18,7 @@ C API only. Bad arguments raise :class:`Error` (a ``ValueError``) with the libra
 from ._core import (
     FLAG_CONTACT_CAPACITY,
     FLAG_CROWDED_CELL,
+    FLAG_NON_FINITE,
     FLAG_EMITTER_SATURATED,
     FLAG_PARTICLE_CAPACITY,
     FLAG_SPEED_CLAMPED,
@@ -42,6 +43,7 @@ __version__ = version
 __all__ = [
     "FLAG_CONTACT_CAPACITY",
     "FLAG_CROWDED_CELL",
+    "FLAG_NON_FINITE",
     "FLAG_EMITTER_SATURATED",
     "FLAG_PARTICLE_CAPACITY",
     "FLAG_SPEED_CLAMPED",

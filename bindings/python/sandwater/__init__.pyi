@@ -10,6 +10,7 @@ import numpy.typing as npt
 __all__ = [
     "FLAG_CONTACT_CAPACITY",
     "FLAG_CROWDED_CELL",
+    "FLAG_NON_FINITE",
     "FLAG_EMITTER_SATURATED",
     "FLAG_PARTICLE_CAPACITY",
     "FLAG_SPEED_CLAMPED",
@@ -40,6 +41,7 @@ FLAG_EMITTER_SATURATED: int
 FLAG_SPEED_CLAMPED: int
 FLAG_CONTACT_CAPACITY: int
 FLAG_CROWDED_CELL: int
+FLAG_NON_FINITE: int
 PASSES: Tuple[str, ...]
 
 _Vec3 = Union[Sequence[float], npt.NDArray[np.floating[Any]]]

@@ -161,7 +161,7 @@ const Named kFlags[] = {{"particle_capacity", SW_FLAG_PARTICLE_CAPACITY},
                         {"emitter_saturated", SW_FLAG_EMITTER_SATURATED},
                         {"speed_clamped", SW_FLAG_SPEED_CLAMPED},
                         {"contact_capacity", SW_FLAG_CONTACT_CAPACITY},
-                        {"crowded_cell", SW_FLAG_CROWDED_CELL}};
+                        {"crowded_cell", SW_FLAG_CROWDED_CELL}, {"non_finite", SW_FLAG_NON_FINITE}};
 
 template <size_t N>
 int lookup(const Named (&table)[N], const std::string& text, const char* what) {
@@ -827,6 +827,7 @@ PYBIND11_MODULE(_core, m) {
     m.attr("FLAG_SPEED_CLAMPED") = int(SW_FLAG_SPEED_CLAMPED);
     m.attr("FLAG_CONTACT_CAPACITY") = int(SW_FLAG_CONTACT_CAPACITY);
     m.attr("FLAG_CROWDED_CELL") = int(SW_FLAG_CROWDED_CELL);
+    m.attr("FLAG_NON_FINITE") = int(SW_FLAG_NON_FINITE);
     py::list passNames;
     for (uint32_t pass = 0; pass < SW_PASS_COUNT; ++pass) passNames.append(swPassName(pass));
     m.attr("PASSES") = py::tuple(passNames);

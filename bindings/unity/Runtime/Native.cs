@@ -66,6 +66,7 @@ namespace SandWater
         SpeedClamped = 1u << 2,
         ContactCapacity = 1u << 3,
         CrowdedCell = 1u << 4,
+        NonFinite = 1u << 5,
     }
 
     public enum Pass : int { Emit = 0, BuildGrid = 1, Density = 2, Forces = 3, Absorb = 4, Spread = 5, Integrate = 6, Compact = 7 }

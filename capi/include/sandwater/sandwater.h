@@ -438,12 +438,16 @@ SW_API swResult swWorld_GetGLBuffer(swWorldId world, swBufferType type, swGLBuff
 typedef enum swFlags {
     SW_FLAG_PARTICLE_CAPACITY = 1u << 0,  /**< an emitter stopped because the world was full */
     SW_FLAG_EMITTER_SATURATED = 1u << 1,  /**< an emitter was asked for more than its nozzle can pour */
-    SW_FLAG_SPEED_CLAMPED = 1u << 2,      /**< a particle hit max_speed and was slowed */
+    SW_FLAG_SPEED_CLAMPED = 1u << 2,      /**< a particle hit max_speed and was slowed (added or emitted faster: it came in at max_speed) */
     SW_FLAG_CONTACT_CAPACITY = 1u << 3,   /**< a grain had more contacts than maxContactsPerGrain */
     /** a grid cell (cell size about h) held more than 64 particles (SW_MAX_PER_CELL): a neighbour
      *  search sees only the first 64 of a cell, in grid order, so the work per particle stays bounded
      *  (particles added at one point, or squeezed far past rest density); the rest still see them */
     SW_FLAG_CROWDED_CELL = 1u << 4,
+    /** a particle's new position, velocity or spin was not a finite number (a force beyond float's
+     *  range, from extreme parameters or colliders): it was kept where it was, at rest and without
+     *  spin, with its water, instead of carrying NaN or infinity into the world */
+    SW_FLAG_NON_FINITE = 1u << 5,
     SW_FLAGS_FORCE_U32 = 0x7FFFFFFF
 } swFlags;
 

@@ -12,17 +12,19 @@ void CpuBackend::integrate(const SimConstants& c) {
     model::Physics m{c.u};
     const float dt = c.u.dt;
     pool_.parallelFor(n_, [&](uint32_t b, uint32_t e) {
-        bool clamped = false;
+        bool clamped = false, nonFinite = false;
         uint64_t* loads = threadLoads(c.u.colliderCount);  // this thread's
         for (uint32_t i = b; i < e; ++i) {
+            const model::vec3 x0 = v3(pos_[i]);
             model::vec3 v = m.stepVelocity(v3(vel_[i]), v3(acc_[i]), clamped);
-            model::vec3 x = v3(pos_[i]) + v * dt;
+            model::vec3 x = x0 + v * dt;
+            bool pushed = false;  // by a collider, which may move faster than the cap
             if (phase_[i] == SW_PHASE_FLUID) {
                 forWalls(m, c, x, c.u.fluidRadius, [&](const model::WallContact& s, uint32_t wall) SW_VISIT {
                     const model::vec3 dv = m.projectOutOfWall(s, c.u.fluidRadius, x, v);
-                    if (wall >= SW_DOMAIN_WALLS)
-                        addLoad(m, c, loads, wall - SW_DOMAIN_WALLS, x, m.impulseForce(dv, c.u.fluidMass),
-                                model::vec3(0.0f));
+                    if (wall < SW_DOMAIN_WALLS) return;
+                    addLoad(m, c, loads, wall - SW_DOMAIN_WALLS, x, m.impulseForce(dv, c.u.fluidMass), model::vec3(0.0f));
+                    pushed = true;
                 });
                 radius_[i] = c.u.fluidRadius;
             } else {
@@ -36,12 +38,22 @@ void CpuBackend::integrate(const SimConstants& c) {
                     if (!(s.distance < clearance)) continue;
                     const model::vec3 dv = m.projectOutOfWall(s, clearance, x, v);
                     addLoad(m, c, loads, k, x, m.impulseForce(dv, c.u.grainMass), model::vec3(0.0f));
+                    pushed = true;
                 }
+            }
+            if (pushed) v = m.capSpeed(v, clamped);  // a collider's push may not pass the cap either
+            if (!m.isFinite3(x) || !m.isFinite3(v) || !m.isFinite3(v3(omega_[i]))) {
+                // Never into the world: kept where it was, at rest, without spin (SW_FLAG_NON_FINITE).
+                x = x0;
+                v = model::vec3(0.0f);
+                store(omega_[i], model::vec3(0.0f));
+                nonFinite = true;
             }
             store(pos_[i], m.clampToDomain(x));
             store(vel_[i], v);
         }
         if (clamped) flags_.fetch_or(SW_FLAG_SPEED_CLAMPED, std::memory_order_relaxed);
+        if (nonFinite) flags_.fetch_or(SW_FLAG_NON_FINITE, std::memory_order_relaxed);
         flushLoads(loads, c.u.colliderCount);
     });
 }

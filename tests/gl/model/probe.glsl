@@ -63,5 +63,14 @@ ProbeOut probe(ProbeIn p) {
   o.u[4] = uvec4(low32(c), high32(c), low32(e), high32(e));
   o.o[19] = vec4(coincidentDirection(p.u.y, p.u.z), 0.0f);
   o.o[20] = vec4(coincidentPressureForce(p.v[4].x, p.v[4].y, p.v[4].z, p.v[4].w, p.u.y, p.u.z), 0.0f);
+  // Non-finite numbers (the bits of NaN, infinity, the largest float) are told from finite ones the
+  // same way on both sides (integrate's guard), and a NaN load counts nothing.
+  float nan = uintBitsToFloat(0x7fc00000u), inf = uintBitsToFloat(0x7f800000u), big = uintBitsToFloat(0x7f7fffffu);
+  vec3 probeV = p.u.y % 4u == 0u ? vec3(va.x, nan, va.z) : (p.u.y % 4u == 1u ? vec3(-inf, va.y, va.z) : va);
+  if (p.u.y % 4u == 3u) probeV.z = big;
+  bool capped = false;
+  u64v nanLoad = loadUnits(nan);
+  o.u[5] = uvec4(isFinite3(probeV) ? 1u : 0u, isFinite3(capSpeed(probeV * 1.0e30f, capped)) ? 1u : 0u,
+                 low32(nanLoad) | high32(nanLoad), capped ? 1u : 0u);
   return o;
 }

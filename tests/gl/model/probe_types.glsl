@@ -7,5 +7,5 @@ struct ProbeIn {
 };
 struct ProbeOut {
   vec4 o[21];
-  uvec4 u[5];
+  uvec4 u[6];
 };

@@ -27,9 +27,10 @@ void main() {
   if (i >= uCount) return;
   vec4 vi = vel[i];
   bool clamped = false;
+  vec3 x0 = pos[i].xyz;
   vec3 v = stepVelocity(vi.xyz, acc[i].xyz, clamped);
-  if (clamped) atomicOr(flags[0], SW_FLAG_SPEED_CLAMPED);
-  vec3 x = pos[i].xyz + v * C.dt;
+  vec3 x = x0 + v * C.dt;
+  bool pushed = false;  // by a collider, which may move faster than the cap
   float radius;
   if (info[i].x == SW_PHASE_FLUID) {
     uint walls = wallCount();
@@ -37,7 +38,9 @@ void main() {
       WallContact s = wallAt(w, x);
       if (!(s.distance < C.fluidRadius)) continue;
       vec3 dv = projectOutOfWall(s, C.fluidRadius, x, v);
-      if (w >= SW_DOMAIN_WALLS) addLoad(w - SW_DOMAIN_WALLS, x, impulseForce(dv, C.fluidMass), vec3(0.0f));
+      if (w < SW_DOMAIN_WALLS) continue;
+      addLoad(w - SW_DOMAIN_WALLS, x, impulseForce(dv, C.fluidMass), vec3(0.0f));
+      pushed = true;
     }
     radius = C.fluidRadius;
   } else {
@@ -51,7 +54,17 @@ void main() {
       if (!(s.distance < clearance)) continue;
       vec3 dv = projectOutOfWall(s, clearance, x, v);
       addLoad(k, x, impulseForce(dv, C.grainMass), vec3(0.0f));
+      pushed = true;
     }
+  }
+  if (pushed) v = capSpeed(v, clamped);  // a collider's push may not pass the cap either
+  if (clamped) atomicOr(flags[0], SW_FLAG_SPEED_CLAMPED);
+  if (!isFinite3(x) || !isFinite3(v) || !isFinite3(omega[i].xyz)) {
+    // Never into the world: kept where it was, at rest, without spin (SW_FLAG_NON_FINITE).
+    x = x0;
+    v = vec3(0.0f);
+    omega[i] = vec4(0.0f);
+    atomicOr(flags[0], SW_FLAG_NON_FINITE);
   }
   pos[i] = vec4(clampToDomain(x), radius);
   vel[i] = vec4(v, vi.w);
