@@ -282,11 +282,14 @@ swResult checkFaucetMotion(World& w, const swVec3& position, const swVec3& direc
     return SW_OK;
 }
 
-swResult checkFaucetFlow(World& w, float speed, float rate, const char* fn) {
+// speedCap: the world's max_speed for a new setting; a loaded faucet may have been set below a
+// max_speed lowered since (emit caps what it pours), so a load passes max_speed's own upper bound.
+swResult checkFaucetFlow(World& w, float speed, float rate, const char* fn, float speedCap = 0.0f) {
     if (!finite(speed) || !finite(rate)) return fail(SW_ERROR_NOT_FINITE, "%s: speed or rate is not finite", fn);
-    if (!(speed > 0.0f) || speed > w.params().max_speed)
+    const float cap = speedCap > 0.0f ? speedCap : w.params().max_speed;
+    if (!(speed > 0.0f) || speed > cap)
         return fail(SW_ERROR_OUT_OF_RANGE, "%s: speed %g m/s is outside (0, max_speed = %g]", fn, double(speed),
-                    double(w.params().max_speed));
+                    double(cap));
     if (rate < 0.0f || rate > 1e9f) return fail(SW_ERROR_OUT_OF_RANGE, "%s: rate %g is outside [0, 1e9] particles/s", fn, double(rate));
     return SW_OK;
 }
@@ -300,10 +303,10 @@ swResult checkRotation(const swQuat& q, const char* fn) {
 
 constexpr uint32_t kMaxRenderSize = 8192;
 
-swResult checkFaucetDef(World& w, const swFaucetDef* def, const char* fn) {
+swResult checkFaucetDef(World& w, const swFaucetDef* def, const char* fn, float speedCap = 0.0f) {
     SW_STRUCT_SIZE(def, swFaucetDef, fn);
     SW_CHECK(checkFaucetMotion(w, def->position, def->direction, fn));
-    SW_CHECK(checkFaucetFlow(w, def->speed, def->rate, fn));
+    SW_CHECK(checkFaucetFlow(w, def->speed, def->rate, fn, speedCap));
     if (!finite(def->radius)) return fail(SW_ERROR_NOT_FINITE, "%s: radius is not finite", fn);
     const float R = w.info().particleRadius;
     if (!(def->radius >= 0.5f * R) || def->radius > 200.0f * R)
@@ -935,7 +938,8 @@ swResult loadSnapshot(const swLoadDef* def, const uint8_t* data, size_t size, sw
     std::unique_ptr<World> w = World::create(resolved, code, message);
     if (!w) return fail(code, "%s: %s", fn, message.c_str());
     for (size_t k = 0; k < s.faucets.size(); ++k)
-        if (s.faucets[k].live && checkFaucetDef(*w, &s.faucets[k].def, fn) != SW_OK)
+        if (s.faucets[k].live &&
+            checkFaucetDef(*w, &s.faucets[k].def, fn, sw::findParam("max_speed")->maxValue) != SW_OK)
             return fail(SW_ERROR_INVALID_SNAPSHOT, "%s: the snapshot's faucet %zu: %s", fn, k + 1,
                         std::string(swGetLastError()).c_str());
     for (size_t k = 0; k < s.colliders.size(); ++k)

@@ -386,11 +386,22 @@ void World::emit(float dt) {
 
 namespace {
 
+// q at unit length. Any finite non-zero q: where its squared length is no float (a component past
+// 1.8e19, or all below 1e-19) the length is taken in double, where float's normalized() would give
+// zero or leave q as it is.
+Quat unitQuat(const Quat& q) {
+    const float n2 = q.squaredNorm();
+    if (std::isfinite(n2) && n2 > 1e-30f) return q.normalized();
+    const double x = q.x(), y = q.y(), z = q.z(), w = q.w(), n = std::sqrt(x * x + y * y + z * z + w * w);
+    if (!(n > 0.0) || !std::isfinite(n)) return Quat::Identity();
+    return Quat(float(w / n), float(x / n), float(y / n), float(z / n));
+}
+
 ColliderShape shapeFromDef(const swColliderDef& def) {
     ColliderShape s;
     s.shape = def.shape;
     s.position = toVec(def.position);
-    s.rotation = Quat(def.rotation.w, def.rotation.x, def.rotation.y, def.rotation.z).normalized();
+    s.rotation = unitQuat(Quat(def.rotation.w, def.rotation.x, def.rotation.y, def.rotation.z));
     s.halfExtents = toVec(def.halfExtents);
     s.radius = def.radius;
     s.halfHeight = def.halfHeight;
@@ -537,7 +548,7 @@ void World::moveKinematicColliders(float dt) {
         const Quat spin(0.0f, wdt.x(), wdt.y(), wdt.z());
         Quat q = s.rotation;
         q.coeffs() += (spin * s.rotation).coeffs();
-        s.rotation = q.normalized();
+        s.rotation = unitQuat(q);
         col.def.position = {s.position.x(), s.position.y(), s.position.z()};
         col.def.rotation = {s.rotation.x(), s.rotation.y(), s.rotation.z(), s.rotation.w()};
     });

@@ -17,12 +17,6 @@ vec3 capSpeed(vec3 v, SW_INOUT(bool) clamped) {
 // v + a dt, capped at max_speed.
 vec3 stepVelocity(vec3 v, vec3 a, SW_INOUT(bool) clamped) { return capSpeed(v + a * C.dt, clamped); }
 
-// True when every component is a finite number (false for NaN and infinities: NaN fails every
-// comparison).
-bool isFinite3(vec3 v) {
-  return abs(v.x) <= 3.4028234e38f && abs(v.y) <= 3.4028234e38f && abs(v.z) <= 3.4028234e38f;
-}
-
 // A particle whose centre is closer to a wall than `clearance` (or inside it): moved out along the
 // wall's normal to `clearance`, its velocity into the wall removed (its normal velocity becomes the
 // wall's). Returns the change of velocity (the wall's impulse per unit mass).

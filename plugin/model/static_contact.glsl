@@ -72,6 +72,7 @@ ContactForce staticContactForce(vec3 n, float overlap, vec3 vi, vec3 wi3, float 
   // (and with a tiny k_st, -ft / k_st would grow past float's range).
   float springLength = length(spring);
   if (springLength > C.R) spring *= C.R / springLength;
+  if (!isFinite3(spring)) spring = vec3(0.0f);  // a force past float's range: the contact starts afresh
   result.force = force + ft;
   result.ft = ft;
   result.moment = vec3(0.0f);
@@ -91,6 +92,7 @@ ContactForce staticContactForce(vec3 n, float overlap, vec3 vi, vec3 wi3, float 
       moment *= cap / mn;
       roll = kRoll > 0.0f ? -moment / kRoll : vec3(0.0f);  // kRoll underflows for a tiny mu_r
     }
+    if (!isFinite3(roll)) roll = vec3(0.0f);
     result.moment = moment;
   } else {
     roll = vec3(0.0f);

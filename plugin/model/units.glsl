@@ -61,6 +61,12 @@ uint div64(uvec2 n, uvec2 d) {
 }
 #endif
 
+// True when every component is a finite number (false for NaN and infinities: NaN fails every
+// comparison).
+bool isFinite3(vec3 v) {
+  return abs(v.x) <= 3.4028234e38f && abs(v.y) <= 3.4028234e38f && abs(v.z) <= 3.4028234e38f;
+}
+
 // ---- collider loads: what the particles put on each collider (force and torque), summed over a
 // step in signed 64-bit fixed point, SW_LOAD_UNITS to the newton (newton metre), so that the sum is
 // the same whatever the order of the adds (the gpu's atomics, the cpu's threads). A value becomes

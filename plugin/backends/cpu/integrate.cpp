@@ -42,7 +42,7 @@ void CpuBackend::integrate(const SimConstants& c) {
                 }
             }
             if (pushed) v = m.capSpeed(v, clamped);  // a collider's push may not pass the cap either
-            if (!m.isFinite3(x) || !m.isFinite3(v) || !m.isFinite3(v3(omega_[i]))) {
+            if (!model::isFinite3(x) || !model::isFinite3(v) || !model::isFinite3(v3(omega_[i]))) {
                 // Never into the world: kept where it was, at rest, without spin (SW_FLAG_NON_FINITE).
                 x = x0;
                 v = model::vec3(0.0f);

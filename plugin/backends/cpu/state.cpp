@@ -131,9 +131,11 @@ void CpuBackend::loadState(const ParticleState& s, const SimConstants& c) {
     listSkin_ = s.listSkin;
     listLife_ = s.listLife;
     sinceSkinTry_ = s.sinceSkinTry;
-    listsValid_ = false;
-    if (s.listsValid && listReach_ == c.u.cellSize && s.listFrom.size() == 3 * size_t(n))
-        restoreLists(c);
+    // Lists of another reach (the parameters changed since their rebuild) are rebuilt at the next
+    // substep whatever the flag says (listsStillHold), so the flag is kept as saved; lists of this
+    // reach are made again.
+    listsValid_ = s.listsValid && s.listFrom.size() == 3 * size_t(n);
+    if (listsValid_ && listReach_ == c.u.cellSize) restoreLists(c);
     flags_.store(0);
     for (size_t k = 0; k < loadWords_; ++k) load_[k].store(0);
 }
