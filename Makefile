@@ -4,7 +4,7 @@ VENV ?= build/venv
 PY := $(VENV)/bin/python
 JOBS ?= $(shell nproc)
 
-.PHONY: all deps build run capture test test-c test-long test-python bench bench-peers clean
+.PHONY: all deps build run capture test test-c test-long test-python test-sanitize bench bench-peers fuzz clean
 
 all: build
 
@@ -54,6 +54,26 @@ bench: build
 SIZE ?= 64k
 bench-peers: build
 	./samples/bench/peers.sh $(SIZE)
+
+# The debug-asan preset (AddressSanitizer + UBSan, gcc): the C API conformance, snapshot, fuzz replay
+# and Unity host tests, and the cpu physics tests. Minutes: not part of make test.
+test-sanitize: deps
+	cmake --preset debug-asan
+	cmake --build --preset debug-asan -j $(JOBS) --target capi_conformance_c capi_conformance_cpp capi_snapshot \
+	  fuzz_capi_replay fuzz_snapshot_replay sandwater_unity_host_test sandwater_physics
+	SANDWATER_TEST_BACKENDS=cpu UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 ASAN_OPTIONS=detect_leaks=1 \
+	  ctest --preset debug-asan -j $(JOBS) -R 'capi_conformance|capi_snapshot|fuzz_|unity_host\.|/cpu' -LE long
+
+# The libFuzzer harnesses of tests/fuzz (the C API, the snapshot loader) with AddressSanitizer and
+# UBSan, each for FUZZ_SECONDS from the committed corpus (copied to build/fuzz/corpus, where the
+# inputs libFuzzer finds are kept between runs): make fuzz FUZZ_SECONDS=600. Installs clang if
+# missing. A crash leaves its input in build/fuzz/crash-*.
+FUZZ_SECONDS ?= 60
+fuzz:
+	@command -v clang++ >/dev/null || (apt-get update -q && apt-get install -y -q clang)
+	cmake --preset fuzz
+	cmake --build --preset fuzz -j $(JOBS)
+	FUZZ_SECONDS=$(FUZZ_SECONDS) bash tests/fuzz/run_fuzzers.sh
 
 clean:
 	rm -rf build

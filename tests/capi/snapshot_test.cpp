@@ -406,10 +406,11 @@ void testDamage() {
           swGetLastError());
     std::printf("damage: %zu of %zu flipped bytes and %zu of %zu truncations refused\n", flips, good.size(), cuts,
                 good.size());
-    // A hostile file: each payload byte flipped with the checksum made to match. Refused, or a
-    // world that steps with its water conserved and its stats finite.
+    // A hostile file: every third payload byte flipped with the checksum made to match (the
+    // snapshot fuzzer, tests/fuzz, does this at every byte and more). Refused, or a world that
+    // steps with its water conserved and its stats finite.
     size_t hostileRefused = 0, hostileLoaded = 0;
-    for (size_t k = 32; k < good.size(); ++k) {
+    for (size_t k = 32; k < good.size(); k += 3) {
         std::vector<uint8_t> bad = good;
         bad[k] ^= 0xFF;
         sealChecksum(bad);
@@ -431,7 +432,7 @@ void testDamage() {
         swDestroyWorld(h);
     }
     std::printf("hostile: of %zu payload bytes flipped with a matching checksum, %zu refused, %zu loaded and stepped\n",
-                good.size() - 32, hostileRefused, hostileLoaded);
+                hostileRefused + hostileLoaded, hostileRefused, hostileLoaded);
     swDestroyWorld(w);
 }
 

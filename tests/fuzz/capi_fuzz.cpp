@@ -112,6 +112,12 @@ std::vector<uint8_t> snapshot(swWorldId w) {
 
 constexpr uint32_t kCapacity = 300;
 
+// Calls made over the whole run, printed at exit (libFuzzer counts inputs, not calls).
+uint64_t g_calls = 0;
+struct CallCount {
+    ~CallCount() { std::fprintf(stderr, "capi_fuzz: %llu calls\n", (unsigned long long)g_calls); }
+} g_callCount;
+
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
@@ -133,6 +139,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
         const char* call = "";
         swResult r = SW_OK;
         const uint8_t which = in.u8() % 14;
+        ++g_calls;
         switch (which) {
             case 0:
             case 1: {  // a box of sand or water, perhaps inverted, outside, or too big
