@@ -5,7 +5,9 @@
 
 #include <sandwater/sandwater.h>
 
+#include <cstdint>
 #include <cstdio>
+#include <vector>
 
 namespace swcheck {
 
@@ -30,6 +32,21 @@ inline swResult addMovingBox(swWorldId w, swVec3 position, swVec3 velocity, swCo
     c.position = position;
     c.linearVelocity = velocity;
     return swWorld_CreateCollider(w, &c, out);
+}
+
+// A snapshot's header made to match its payload (plugin/core/snapshot.h: the payload's size at
+// byte 16, its FNV-1a checksum at byte 24), as a hostile file would be. bytes holds at least 32.
+inline void sealSnapshot(std::vector<uint8_t>& bytes) {
+    const uint64_t payload = bytes.size() - 32;
+    uint64_t h = 0xcbf29ce484222325ULL;
+    for (size_t i = 32; i < bytes.size(); ++i) {
+        h ^= bytes[i];
+        h *= 0x100000001b3ULL;
+    }
+    for (int k = 0; k < 8; ++k) {
+        bytes[16 + k] = uint8_t(payload >> (8 * k));
+        bytes[24 + k] = uint8_t(h >> (8 * k));
+    }
 }
 
 inline int report() {

@@ -347,20 +347,6 @@ void testFileAndIds() {
     swDestroyWorld(w);
 }
 
-uint64_t fnv1a(const uint8_t* p, size_t n) {
-    uint64_t h = 0xcbf29ce484222325ULL;
-    for (size_t i = 0; i < n; ++i) {
-        h ^= p[i];
-        h *= 0x100000001b3ULL;
-    }
-    return h;
-}
-
-void sealChecksum(std::vector<uint8_t>& b) {
-    const uint64_t h = fnv1a(b.data() + 32, b.size() - 32);
-    for (int k = 0; k < 8; ++k) b[24 + k] = uint8_t(h >> (8 * k));
-}
-
 bool refused(const std::vector<uint8_t>& bytes, const char* what, size_t at) {
     swWorldId w{1, 1};
     const swResult r = swLoadWorldFromMemory(nullptr, bytes.data(), bytes.size(), &w);
@@ -413,7 +399,7 @@ void testDamage() {
     for (size_t k = 32; k < good.size(); k += 3) {
         std::vector<uint8_t> bad = good;
         bad[k] ^= 0xFF;
-        sealChecksum(bad);
+        swcheck::sealSnapshot(bad);
         swWorldId h{0, 0};
         const swResult r = swLoadWorldFromMemory(nullptr, bad.data(), bad.size(), &h);
         if (r != SW_OK) {

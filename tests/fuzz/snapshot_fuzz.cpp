@@ -8,6 +8,8 @@
 // fuzz_main.cpp --make-snapshot-corpus.
 #include <sandwater/sandwater.h>
 
+#include "../capi/capi_check.h"
+
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -20,15 +22,6 @@ namespace {
 [[noreturn]] void broken(const char* what) {
     std::fprintf(stderr, "snapshot_fuzz: %s (last error: %s)\n", what, swGetLastError());
     std::abort();
-}
-
-uint64_t fnv1a(const uint8_t* p, size_t n) {
-    uint64_t h = 0xcbf29ce484222325ULL;
-    for (size_t i = 0; i < n; ++i) {
-        h ^= p[i];
-        h *= 0x100000001b3ULL;
-    }
-    return h;
 }
 
 void tryLoad(const uint8_t* data, size_t size) {
@@ -85,11 +78,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
             std::memcpy(&sealed[44], &radius, 4);
             std::memcpy(&sealed[84], &capacity, 4);
         }
-        const uint64_t payload = size - 32, sum = fnv1a(sealed.data() + 32, payload);
-        for (int k = 0; k < 8; ++k) {
-            sealed[16 + k] = uint8_t(payload >> (8 * k));
-            sealed[24 + k] = uint8_t(sum >> (8 * k));
-        }
+        swcheck::sealSnapshot(sealed);
         tryLoad(sealed.data(), sealed.size());
     }
     return 0;
