@@ -67,8 +67,15 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
         std::vector<uint8_t> sealed(data, data + size);
         // Small worlds only (a legal snapshot may ask for 2^26 particles or a 2^27-cell grid, which
         // costs seconds to allocate and tells the loader's checks nothing new): capacity at most
-        // 4096 and R at least 5 mm, in the payload's first fields (snapshot.h).
+        // 4096, R at least 5 mm and a domain at most 1 m on a side, in the payload's first fields
+        // (snapshot.h: R at byte 44, the domain's corners at 48 and 60, the capacity at 84).
         if (size >= 88) {
+            float lo[3], hi[3];
+            std::memcpy(lo, &sealed[48], 12);
+            std::memcpy(hi, &sealed[60], 12);
+            for (int a = 0; a < 3; ++a)
+                if (std::isfinite(lo[a]) && std::isfinite(hi[a]) && hi[a] - lo[a] > 1.0f) hi[a] = lo[a] + 1.0f;
+            std::memcpy(&sealed[60], hi, 12);
             uint32_t capacity;
             float radius;
             std::memcpy(&radius, &sealed[44], 4);
