@@ -304,9 +304,18 @@ bool decodeSnapshot(const uint8_t* data, size_t size, Snapshot& s, std::string& 
     s = Snapshot{};
     Reader r(data + kSnapshotHeaderBytes, size_t(payload));
     r.section("the world");
-    s.backendRequested = swBackend(r.u32());
-    s.backendSaved = swBackend(r.u32());
-    s.model = swModel(r.u32());
+    // Enumerations are read as integers and kept only when they name a value (a cast of any other
+    // number to the enum would be undefined).
+    const uint32_t backendRequested = r.u32(), backendSaved = r.u32(), model = r.u32();
+    if (r.ok() && (backendRequested > SW_BACKEND_GL || backendSaved < SW_BACKEND_CPU || backendSaved > SW_BACKEND_GL ||
+                   (model != SW_MODEL_PAPER && model != SW_MODEL_STATIC))) {
+        std::snprintf(buf, sizeof buf, "damaged: backend %u, %u or model %u is not one", backendRequested, backendSaved,
+                      model);
+        return refuse(buf);
+    }
+    s.backendRequested = swBackend(backendRequested);
+    s.backendSaved = swBackend(backendSaved);
+    s.model = swModel(model);
     s.particleRadius = r.f32();
     s.domainMin = r.vec();
     s.domainMax = r.vec();
@@ -384,7 +393,12 @@ bool decodeSnapshot(const uint8_t* data, size_t size, Snapshot& s, std::string& 
         c.live = r.u8() != 0;
         if (!c.live) continue;
         c.def.structSize = sizeof(swColliderDef);
-        c.def.shape = swShape(r.u32());
+        const uint32_t shape = r.u32();
+        if (r.ok() && (shape < SW_SHAPE_PLANE || shape > SW_SHAPE_CAPSULE)) {
+            std::snprintf(buf, sizeof buf, "damaged: collider %u's shape %u is not one", k + 1, shape);
+            return refuse(buf);
+        }
+        c.def.shape = swShape(shape);
         c.def.position = r.vec();
         c.def.rotation = r.quat();
         c.def.halfExtents = r.vec();

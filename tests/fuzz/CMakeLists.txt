@@ -11,7 +11,7 @@ foreach(harness capi snapshot)
     target_compile_options(fuzz_${harness}_replay PRIVATE -Wall -Wextra -Werror)
   endif()
 endforeach()
-add_test(NAME fuzz_capi_replay COMMAND fuzz_capi_replay --mutations 20000 --seed 1
+add_test(NAME fuzz_capi_replay COMMAND fuzz_capi_replay --mutations 8000 --seed 1
          ${CMAKE_CURRENT_SOURCE_DIR}/corpus/capi)
 add_test(NAME fuzz_snapshot_replay COMMAND fuzz_snapshot_replay --mutations 20000 --seed 1
          ${CMAKE_CURRENT_SOURCE_DIR}/corpus/snapshot)

@@ -151,6 +151,11 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
                 b.velocity = in.vec(-6.0f, 6.0f);
                 b.packing = (in.u8() & 1) ? SW_PACKING_LATTICE : SW_PACKING_RANDOM;
                 const bool sand = which == 0;
+                if (std::getenv("CAPI_FUZZ_TRACE"))
+                    std::fprintf(stderr, "box (%.9g %.9g %.9g)-(%.9g %.9g %.9g) wet %.9g vel (%.9g %.9g %.9g) packing %d\n",
+                                 double(b.lo.x), double(b.lo.y), double(b.lo.z), double(b.hi.x), double(b.hi.y),
+                                 double(b.hi.z), double(b.wetness), double(b.velocity.x), double(b.velocity.y),
+                                 double(b.velocity.z), int(b.packing));
                 call = sand ? "swWorld_AddSandBox" : "swWorld_AddWaterBox";
                 r = sand ? swWorld_AddSandBox(w, &b, nullptr) : swWorld_AddWaterBox(w, &b, nullptr);
                 break;
@@ -182,6 +187,10 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
                 f.rate = in.number(0.0f, 5000.0f);
                 swEmitterId id{};
                 call = "swWorld_CreateFaucet";
+                if (std::getenv("CAPI_FUZZ_TRACE"))
+                    std::fprintf(stderr, "faucet at (%.9g %.9g %.9g) dir (%.9g %.9g %.9g) speed %.9g radius %.9g rate %.9g\n",
+                                 double(f.position.x), double(f.position.y), double(f.position.z), double(f.direction.x),
+                                 double(f.direction.y), double(f.direction.z), double(f.speed), double(f.radius), double(f.rate));
                 r = swWorld_CreateFaucet(w, &f, &id);
                 if (r == SW_OK) faucets.push_back(id);
                 break;
@@ -244,7 +253,9 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
             case 9: {  // a step: 1 to 8 substeps, any dt
                 const float dt = (in.u8() < 230) ? 1e-4f + 4e-3f * float(in.u8()) / 255.0f : in.number(-1.0f, 2.0f);
                 call = "swWorld_Step";
-                r = swWorld_Step(w, dt, 1 + in.u8() % 8);
+                const uint32_t substeps = 1 + in.u8() % 8;
+                if (std::getenv("CAPI_FUZZ_TRACE")) std::fprintf(stderr, "step dt %.9g substeps %u\n", double(dt), substeps);
+                r = swWorld_Step(w, dt, substeps);
                 break;
             }
             case 10: {  // map a buffer and try to change the world under it
@@ -284,6 +295,13 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
                 r = SW_ERROR_STALE_ID;  // none of these may change the world
                 break;
             }
+        }
+        if (std::getenv("CAPI_FUZZ_TRACE")) {  // to read a crash input: each call, its result, the water
+            swStats t{};
+            t.structSize = sizeof t;
+            swWorld_GetStats(w, &t);
+            std::fprintf(stderr, "%-24s %-26s particles %u fluid %u water %.9g added %.9g emitted %.9g\n", call,
+                         swResultName(r), t.particleCount, t.fluidCount, t.waterTotal, t.waterAdded, t.waterEmitted);
         }
         if (r != SW_OK && state(w) != before) broken("a failed call changed the world", call);
         checkInvariants(w, kCapacity, call);

@@ -13,6 +13,7 @@ CpuBackend::CpuBackend(uint32_t capacity, uint32_t threadCount, uint32_t maxCont
     phase_.resize(cap_); id_.resize(cap_);
     cell_.resize(cap_); perm_.resize(cap_);
     listBlock_.resize(cap_); listBegin_.resize(cap_); listLen_.resize(cap_); listFrom_.resize(cap_);
+    listPartial_.resize(cap_);
     newIndex_.resize(cap_);
     const size_t blocks = (size_t(cap_) + kListBlock - 1) / kListBlock;
     listBlocks_.resize(blocks);
@@ -39,7 +40,7 @@ uint32_t CpuBackend::bytesPerParticle() const {
     // Every per-particle array above, scratch included. The neighbour lists' entries and the
     // contact history are not here: their number varies (bytesAllocated counts them).
     return uint32_t(7 * sizeof(F4) + 5 * sizeof(float) + (14 + (maxContacts_ > 0 ? 8 : 0)) * sizeof(uint32_t) +
-                    sizeof(uint64_t) + 4 * sizeof(uint8_t));
+                    sizeof(uint64_t) + 5 * sizeof(uint8_t));
 }
 
 uint64_t CpuBackend::bytesAllocated() const {

@@ -104,6 +104,9 @@ private:
     std::vector<uint32_t> cell_, perm_, cellStart_, cellCursor_;
     std::vector<std::vector<uint32_t>> listBlocks_;
     std::vector<uint32_t> listBlock_, listBegin_, listLen_, newIndex_;
+    // 1 where a particle's list met a crowded cell and may lack some neighbours (the pair may be in
+    // one list only): such particles exchange no water (transferWater).
+    std::vector<uint8_t> listPartial_;
     std::vector<F4> listFrom_;  // each particle's position at the last rebuild
     bool listsValid_ = false;
     float listReach_ = 0.0f, listSkin_ = 0.0f;

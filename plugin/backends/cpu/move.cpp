@@ -35,6 +35,7 @@ void CpuBackend::compact(const SimConstants&) {
             listBegin_[out] = listBegin_[i];
             listLen_[out] = listLen_[i];
             listFrom_[out] = listFrom_[i];
+            listPartial_[out] = listPartial_[i];
             // Only the state that lives on; accelerations, densities and cells are recomputed.
             pos_[out] = pos_[i]; vel_[out] = vel_[i]; omega_[out] = omega_[i];
             wet_[out] = wet_[i]; water_[out] = water_[i]; radius_[out] = radius_[i];

@@ -25,6 +25,7 @@ void CpuBackend::neighbourLists(const SimConstants& c) {
                 listBlock_[i] = block;
                 listBegin_[i] = uint32_t(begin);
                 listLen_[i] = uint32_t(out.size() - begin);
+                listPartial_[i] = crowded ? 1 : 0;
             }
         }
     }, 2);

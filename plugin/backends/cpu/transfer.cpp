@@ -26,6 +26,12 @@ void CpuBackend::transferWater(const SimConstants& c, bool spreading, IsPair&& i
     });
     const uint32_t both = (1u << SW_ROLE_RECEIVER) | (1u << SW_ROLE_GIVER);
     if ((roles.load() & both) != both) return;
+    // A pair both sides see: next to a crowded cell a list may hold a neighbour that does not hold
+    // it back, and water offered along such a pair would be given and never taken. Particles of
+    // partial lists exchange no water until the crowd clears (transfer.comp does the same).
+    auto paired = [&](uint32_t i, uint32_t j, float r2) {
+        return !listPartial_[i] && !listPartial_[j] && isPair(i, j, r2);
+    };
     auto offer = [&](uint32_t giver, uint32_t receiver) -> uint32_t {
         return model::offerTo(offerShare_[giver], offerRest_[giver], firstReceiver_[giver], receiver);
     };
@@ -37,7 +43,7 @@ void CpuBackend::transferWater(const SimConstants& c, bool spreading, IsPair&& i
             if (role_[i] != SW_ROLE_GIVER) continue;
             uint32_t count = 0, first = 0;
             forNeighbours(i, c, [&](uint32_t j, const model::vec3&, float r2) SW_VISIT {
-                if (role_[j] != SW_ROLE_RECEIVER || !isPair(i, j, r2)) return;
+                if (role_[j] != SW_ROLE_RECEIVER || !paired(i, j, r2)) return;
                 if (count++ == 0) first = j;
             });
             if (count == 0) continue;
@@ -53,7 +59,7 @@ void CpuBackend::transferWater(const SimConstants& c, bool spreading, IsPair&& i
             if (role_[j] != SW_ROLE_RECEIVER) continue;
             uint64_t total = 0;
             forNeighbours(j, c, [&](uint32_t i, const model::vec3&, float r2) SW_VISIT {
-                if (role_[i] == SW_ROLE_GIVER && recvCount_[i] && isPair(i, j, r2)) total += offer(i, j);
+                if (role_[i] == SW_ROLE_GIVER && recvCount_[i] && paired(i, j, r2)) total += offer(i, j);
             });
             const uint32_t room = model::waterRoom(water_[j], maxUnits);
             offered_[j] = total;
@@ -63,7 +69,7 @@ void CpuBackend::transferWater(const SimConstants& c, bool spreading, IsPair&& i
             if (total > room) {
                 gain = 0;
                 forNeighbours(j, c, [&](uint32_t i, const model::vec3&, float r2) SW_VISIT {
-                    if (role_[i] == SW_ROLE_GIVER && recvCount_[i] && isPair(i, j, r2)) gain += taken(offer(i, j), j);
+                    if (role_[i] == SW_ROLE_GIVER && recvCount_[i] && paired(i, j, r2)) gain += taken(offer(i, j), j);
                 });
             }
             setWater(j, water_[j] + uint32_t(gain));
@@ -74,7 +80,7 @@ void CpuBackend::transferWater(const SimConstants& c, bool spreading, IsPair&& i
             if (role_[i] != SW_ROLE_GIVER || recvCount_[i] == 0) continue;
             uint64_t lost = 0;
             forNeighbours(i, c, [&](uint32_t j, const model::vec3&, float r2) SW_VISIT {
-                if (role_[j] == SW_ROLE_RECEIVER && isPair(i, j, r2)) lost += taken(offer(i, j), j);
+                if (role_[j] == SW_ROLE_RECEIVER && paired(i, j, r2)) lost += taken(offer(i, j), j);
             });
             setWater(i, water_[i] - uint32_t(lost));
         }

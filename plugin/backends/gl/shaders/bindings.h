@@ -17,6 +17,7 @@
 // groups of SW_WG_SIZE, dispatched as a 2D grid of groups when there are more than 65535.
 #define SW_WG_SIZE 128
 #define SW_NBR_STRIDE 65           // uints per particle in the list buffer: count, then SW_MAX_LISTED slots
+#define SW_LIST_PARTIAL 0x80000000u  // set in a list's count: it met a crowded cell (neighbour_lists.comp)
 
 // Uniform block with the substep's constants (sw::model::Uniforms, plugin/model/uniforms.h).
 #define SW_UBO_CONSTANTS 0

@@ -37,7 +37,8 @@ void main() {
         }
       }
     }
-  // Next to a crowded cell: the first SW_MAX_LISTED only, never the scan again.
-  nbr[base] = crowded ? min(count, uint(SW_MAX_LISTED)) : count;
+  // Next to a crowded cell: the first SW_MAX_LISTED only, never the scan again, and the list marked
+  // partial (SW_LIST_PARTIAL), for the passes that need pairs both sides see (transfer.comp).
+  nbr[base] = crowded ? (min(count, uint(SW_MAX_LISTED)) | SW_LIST_PARTIAL) : count;
   if (crowded) atomicOr(flags[0], SW_FLAG_CROWDED_CELL);
 }

@@ -9,9 +9,13 @@ layout(std430, binding = SW_BIND_CELL_START) readonly buffer CellStart { uint ce
 
 void visit(uint j, vec3 d, float r2);
 
+// True when particle i's list may lack some of its neighbours (it met a crowded cell), so that a
+// pair it holds may not be in the other's list.
+bool listPartial(uint i) { return (nbr[i * uint(SW_NBR_STRIDE)] & SW_LIST_PARTIAL) != 0u; }
+
 void forNeighbours(uint i, vec3 xi) {
   uint base = i * uint(SW_NBR_STRIDE);
-  uint count = nbr[base];
+  uint count = nbr[base] & ~SW_LIST_PARTIAL;
   if (count <= uint(SW_MAX_LISTED)) {
     for (uint k = 0u; k < count; ++k) {
       uint j = nbr[base + 1u + k];

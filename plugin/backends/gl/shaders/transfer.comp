@@ -31,7 +31,12 @@ uniform uint uStage;
 uint gI, gStage, gCount, gFirst;
 uvec2 gSum;
 
+// A transfer pair is one both sides see: next to a crowded cell (a partial list) a particle may
+// list a neighbour that does not list it, and water offered along such a pair would be given and
+// never taken. Particles of partial lists exchange no water until the crowd clears (the cpu's
+// transfer.cpp does the same).
 bool isPair(uint i, uint j, float r2) {
+  if (listPartial(i) || listPartial(j)) return false;
   if (uMode == 0u) return r2 < C.h2;
   float contact = pos[i].w + pos[j].w;
   return r2 < contact * contact;
