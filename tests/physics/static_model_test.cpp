@@ -106,12 +106,6 @@ double reposeAngle(swWorldId world, float cx, float cz) {
     return std::atan(-slope) * 180.0 / kPiD;
 }
 
-// The columns below (3 x 900 grains, 25 s) take about 55 s on the cpu backend on two cores; their
-// variants on other backends run a smaller version (a seventh) with the same assertions, until the
-// gl backend's speed on llvmpipe is known; they will be sized up then. Each small version passes on
-// the cpu backend as well (checked when it was written, by making smallScenes true for cpu).
-bool smallScenes(swBackend backend) { return backend != SW_BACKEND_CPU; }
-
 }  // namespace
 
 class StaticModel : public BackendTest<> {};
@@ -165,32 +159,41 @@ TEST_P(DryHeap, TwentyGrainsAcrossStandsAtTheAngleOfReposeOfDrySand) {
     heapAcross(20.0f);
 }
 
-// Columns twice as tall as wide (16R x 32R, about 900 grains) made by swWorld_AddSandBox in a tube,
-// settled, then released: the paper's Fig. 7 with damp sand for its wet column. A damp one
-// (w = 0.05, the strongest cohesion) keeps at least 85% of its height for 6 s. A dry one collapses:
-// granular column experiments (Lajeunesse, Mangeney-Castelnau & Vilotte 2004) give a final height
-// of 0.88 a^(1/6) R0 for aspect ratio a = H0/R0 > 0.74, R0 the radius of a cylinder of the same
-// base area; here R0 = 16R / sqrt(pi), a = 3.5, so H_final = 0.31 H0; we accept 0.2-0.5 of H0. An
-// overwet one (w = 0.9) flows out at least as far as the dry one (95th-percentile runout) and ends
-// lower. Measured on cpu with the default packing: damp 1.00, dry 0.31, overwet 0.27.
-// A wetter column, w = 0.2, ends at 0.64 of its height here (it stood at 0.9 on the old jittered
+// Columns twice as tall as wide made by swWorld_AddSandBox in a tube, settled, then released: the
+// paper's Fig. 7 with damp sand for its wet column. A damp one (w = 0.05, the strongest cohesion)
+// keeps at least 85% of its height. A dry one collapses: granular column experiments (Lajeunesse,
+// Mangeney-Castelnau & Vilotte 2004) give a final height of 0.88 a^(1/6) R0 for aspect ratio
+// a = H0/R0 > 0.74, R0 the radius of a cylinder of the same base area; a column twice as tall as
+// wide has R0 = width / sqrt(pi), a = 3.5 whatever its width, so H_final = 0.31 H0; we accept
+// 0.2-0.5 of H0. An overwet one (w = 0.9) flows out at least as far as the dry one
+// (95th-percentile runout) and ends lower.
+// Two sizes, the same aspect ratio and assertions:
+// - 12R x 24R (360 grains), settled 1 s, released for 3 s: `make test` on cpu (about 20 s), and on
+//   the other backends in `make test-long` (minutes on llvmpipe);
+// - 16R x 32R (about 900 grains), settled 1.5 s, the damp one watched for 6 s, the others for 4 s:
+//   `make test-long` (a minute and more on cpu; cpu only). Measured on cpu with the default
+//   packing: damp 1.00, dry 0.31, overwet 0.27.
+// The small one is the large one's twin in `make test`: the same aspect ratio gives the same
+// expected collapse, and each of its columns spans 12 grains, enough for a tube-settled packing, a
+// dry collapse to a third and an overwet spread (measured on cpu: damp 1.00, dry 0.32, overwet 0.28
+// on 2026-12-20). The damp column's cohesion is held at a larger size in `make test` by
+// DampColumn.SixteenCentimetresWideStandsFortyTall (packing_test.cpp).
+// A wetter column, w = 0.2, ends at 0.64 of its height at 16R (it stood at 0.9 on the old jittered
 // lattice, which hid how weak cohesion is): taller than the dry one, but not standing; left open in
-// issue 11. Small version: 12R x 24R (360 grains, the same aspect ratio), settled 1 s, released for
-// 3 s.
+// issue 11.
 class Column : public BackendTest<> {
 protected:
     struct Result {
         float settled = 0;
         Shape shape;
     };
-    Result release(float wetness, float seconds) {
-        const bool small = smallScenes(backend());
-        const float cx = 0.6f, cz = 0.6f, width = small ? 0.12f : 0.16f;
+    Result release(float width, float wetness, float settleSeconds, float seconds) {
+        const float cx = 0.6f, cz = 0.6f;
         World world(staticDef(backend(), vec3(1.2f, 0.6f, 1.2f)));
         EXPECT_TRUE(world.valid()) << swGetLastError();
         addColumn(world.id(), cx, cz, width, 2.0f * width, wetness);
         const std::vector<swColliderId> tube = addTube(world.id(), cx, cz, width, 0.8f);
-        stepFor(world.id(), small ? 1.0f : 1.5f);
+        stepFor(world.id(), settleSeconds);
         Result r;
         r.settled = measure(world.id(), cx, cz).height;
         for (swColliderId w : tube) swDestroyCollider(w);
@@ -200,23 +203,31 @@ protected:
                     1e-6 * stats(world.id()).sandCount);
         return r;
     }
+    void dampStandsDryCollapsesOverwetSpreads(bool small) {
+        const float width = small ? 0.12f : 0.16f, settle = small ? 1.0f : 1.5f;
+        const Result wet = release(width, 0.05f, settle, small ? 3.0f : 6.0f);
+        const Result dry = release(width, 0.0f, settle, small ? 3.0f : 4.0f);
+        const Result overwet = release(width, 0.9f, settle, small ? 3.0f : 4.0f);
+        std::printf("columns %gR across, %s (height after / settled height, runout m): damp %.3f/%.3f = %.2f, %.3f; "
+                    "dry %.3f/%.3f = %.2f, %.3f; overwet %.3f/%.3f = %.2f, %.3f\n",
+                    double(width / kR), backendName(backend()), wet.shape.height, wet.settled,
+                    wet.shape.height / wet.settled, wet.shape.runout, dry.shape.height, dry.settled,
+                    dry.shape.height / dry.settled, dry.shape.runout, overwet.shape.height, overwet.settled,
+                    overwet.shape.height / overwet.settled, overwet.shape.runout);
+        EXPECT_GE(wet.shape.height, 0.85f * wet.settled);
+        EXPECT_GE(dry.shape.height, 0.2f * dry.settled);
+        EXPECT_LE(dry.shape.height, 0.5f * dry.settled);
+        EXPECT_GE(overwet.shape.runout, dry.shape.runout);
+        EXPECT_LE(overwet.shape.height / overwet.settled, 0.5f);
+    }
 };
 
-TEST_P(Column, DampColumnStandsDryCollapsesOverwetSpreads) {
-    const bool small = smallScenes(backend());
-    const Result wet = release(0.05f, small ? 3.0f : 6.0f);
-    const Result dry = release(0.0f, small ? 3.0f : 4.0f);
-    const Result overwet = release(0.9f, small ? 3.0f : 4.0f);
-    std::printf("columns, %s (height after / settled height, runout m): damp %.3f/%.3f = %.2f, %.3f; dry %.3f/%.3f = %.2f, "
-                "%.3f; overwet %.3f/%.3f = %.2f, %.3f\n",
-                backendName(backend()), wet.shape.height, wet.settled, wet.shape.height / wet.settled, wet.shape.runout, dry.shape.height,
-                dry.settled, dry.shape.height / dry.settled, dry.shape.runout, overwet.shape.height, overwet.settled,
-                overwet.shape.height / overwet.settled, overwet.shape.runout);
-    EXPECT_GE(wet.shape.height, 0.85f * wet.settled);
-    EXPECT_GE(dry.shape.height, 0.2f * dry.settled);
-    EXPECT_LE(dry.shape.height, 0.5f * dry.settled);
-    EXPECT_GE(overwet.shape.runout, dry.shape.runout);
-    EXPECT_LE(overwet.shape.height / overwet.settled, 0.5f);
+TEST_P(Column, DampColumnStandsDryCollapsesOverwetSpreads) { dampStandsDryCollapsesOverwetSpreads(true); }
+TEST_P(Column, SixteenGrainsAcrossDampStandsDryCollapsesOverwetSpreads) {
+    if (backend() != SW_BACKEND_CPU)
+        GTEST_SKIP() << "3 x 900 grains for 5.5-7.5 s would take over ten minutes on llvmpipe; the 12R columns "
+                        "cover this backend";
+    dampStandsDryCollapsesOverwetSpreads(false);
 }
 
 // One grain resting on the floor under gravity tilted by theta: it stays put when theta is below
