@@ -25,7 +25,21 @@ set(sw_long_on_gl
 # Scenes long on every backend (minutes on cpu too): `make test-long` runs them everywhere.
 set(sw_long_everywhere
   # 2500 grains for 18 s: about two minutes on cpu.
-  "DryHeap.TwentyGrainsAcrossStandsAtTheAngleOfReposeOfDrySand")
+  "DryHeap.TwentyGrainsAcrossStandsAtTheAngleOfReposeOfDrySand"
+  # 3 x 900 grains for 5.5-7.5 s: a minute and more on cpu; the 12R columns
+  # (Column.DampColumnStandsDryCollapsesOverwetSpreads) are its twin in `make test`.
+  "Column.SixteenGrainsAcrossDampStandsDryCollapsesOverwetSpreads")
+# llvmpipe runs each compute dispatch on its worker threads (one per core by default): on the
+# physics suites' small scenes, where a dispatch has little work, handing it to them and waiting
+# costs more than the work (measured: Slope/gl 30.8 s and 34 CPU-seconds with the default threads,
+# 17.7 s and 17.5 CPU-seconds with LP_NUM_THREADS=0, which runs each dispatch on the calling
+# thread). So the gl variants run with LP_NUM_THREADS=0 (it changes nothing on a GPU), except the
+# tests of repeatability: with the workgroups of a dispatch run one after another an order decided
+# by a race would always come out the same, so those keep llvmpipe's default threads, whatever the
+# caller's environment says.
+set(sw_gl_threaded
+  "Determinism.RunsAreBitwiseIdenticalForAnyThreadCount"
+  "BackendAgreement.TwoRunsAreBitwiseIdentical")
 foreach(sw_test IN LISTS sandwater_physics_TESTS)
   foreach(sw_backend cpu gl)
     if(sw_test MATCHES "/${sw_backend}(_[A-Za-z_]+)?( |$)")
@@ -51,6 +65,16 @@ foreach(sw_test IN LISTS sandwater_physics_TESTS)
         set(sw_timeout 900)  # minutes each, and make test-long runs two at a time
       endif()
       set_tests_properties("${sw_test}" PROPERTIES LABELS "${sw_labels}" TIMEOUT ${sw_timeout})
+      if(sw_backend STREQUAL "gl")
+        set(sw_lp "LP_NUM_THREADS=set:0")
+        foreach(sw_threaded IN LISTS sw_gl_threaded)
+          string(FIND "${sw_test}" "${sw_threaded}/" sw_at)
+          if(NOT sw_at EQUAL -1)
+            set(sw_lp "LP_NUM_THREADS=unset:")
+          endif()
+        endforeach()
+        set_tests_properties("${sw_test}" PROPERTIES ENVIRONMENT_MODIFICATION "${sw_lp}")
+      endif()
     endif()
   endforeach()
 endforeach()
