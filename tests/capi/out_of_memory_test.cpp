@@ -1,8 +1,16 @@
-// Running out of memory, at every allocation a call makes. This program replaces the global
+// Running out of memory, at every allocation site a call reaches. This program replaces the global
 // operator new (the library's allocations come here too: it takes operator new from the process)
-// with one that can be armed to fail the k-th allocation from now; for each call under test it
-// tries k = 0, 1, 2, ... until the call makes fewer than k allocations and succeeds. After each
-// failure it checks what the C API promises:
+// with one that records where each allocation comes from, or can be armed to fail the n-th
+// allocation from one site. A site is the chain of the library's return addresses on the stack
+// (backtrace), so one allocating function reached by two paths is two sites. For each call under
+// test it first runs the call with memory to spare, recording its sites and how often each
+// allocates, then fails each site at its first allocation and, where it allocates again, at its
+// last (for a step: after most of its substeps, so that failing part-way through a step stays
+// tested). The calls are deterministic (their sites and counts were the same over repeated runs),
+// so every recorded site is failed; one that the armed run does not reach is a failure too.
+// (Failing every allocation in turn, as this test did first, made 155 failing steps on the cpu
+// backend out of its 10 sites, and took a minute.) After each failure it checks what the C API
+// promises:
 //   - the call returns SW_ERROR_OUT_OF_MEMORY, nothing else, and the program does not crash;
 //   - swCreateWorld and the adds change nothing (the counts, the water, the next ids);
 //   - a step stands after the substeps it completed: the stats tell the truth (the particles in
@@ -16,6 +24,7 @@
 
 #include "capi_check.h"
 
+#include <execinfo.h>
 #include <link.h>
 
 #include <algorithm>
@@ -24,15 +33,39 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <mutex>
 #include <new>
 #include <string_view>
 #include <vector>
 
 namespace {
 
-std::atomic<long> gAllocationsLeft{-1};  // armed: this many allocations succeed, then one fails
+enum Mode { kOff, kRecord, kArmed };
+std::atomic<int> gMode{kOff};
+std::atomic<uint64_t> gArmedSite{0};     // armed: this site's allocations ...
+std::atomic<long> gArmedLeft{0};         // ... succeed this many more times, then one fails
 std::atomic<long> gFailures{0};
 uintptr_t gLibraryBegin = 0, gLibraryEnd = 0;  // libsandwater's loaded segments
+
+struct Site {
+    uint64_t id;
+    long count;
+};
+std::mutex gSitesLock;
+std::vector<Site>* gSites = nullptr;  // recording: each site in the order of its first allocation
+
+// The site of the allocation being made: a hash of the library's return addresses on the stack,
+// as offsets into the library.
+uint64_t siteHere() {
+    void* frames[64];
+    const int n = backtrace(frames, 64);
+    uint64_t h = 14695981039346656037ull;
+    for (int k = 0; k < n; ++k) {
+        const uintptr_t a = reinterpret_cast<uintptr_t>(frames[k]);
+        if (a >= gLibraryBegin && a < gLibraryEnd) h = (h ^ (a - gLibraryBegin)) * 1099511628211ull;
+    }
+    return h;
+}
 
 int findLibrary(dl_phdr_info* info, size_t, void*) {
     if (!info->dlpi_name || !std::strstr(info->dlpi_name, "libsandwater")) return 0;
@@ -48,11 +81,20 @@ int findLibrary(dl_phdr_info* info, size_t, void*) {
 
 void* allocate(std::size_t size, const void* caller) {
     const uintptr_t from = reinterpret_cast<uintptr_t>(caller);
-    if (gAllocationsLeft.load(std::memory_order_relaxed) >= 0 && from >= gLibraryBegin && from < gLibraryEnd &&
-        gAllocationsLeft.fetch_sub(1, std::memory_order_relaxed) == 0) {
-        gAllocationsLeft.store(-1);  // one failure per arming: what follows may allocate again
-        gFailures.fetch_add(1);
-        throw std::bad_alloc();
+    const int mode = gMode.load(std::memory_order_relaxed);
+    if (mode != kOff && from >= gLibraryBegin && from < gLibraryEnd) {
+        const uint64_t site = siteHere();
+        if (mode == kRecord) {
+            // The vector's own allocations come from this program, not the library: not recorded.
+            std::lock_guard<std::mutex> lock(gSitesLock);
+            auto it = std::find_if(gSites->begin(), gSites->end(), [&](const Site& s) { return s.id == site; });
+            if (it == gSites->end()) gSites->push_back(Site{site, 1});
+            else ++it->count;
+        } else if (site == gArmedSite.load(std::memory_order_relaxed) && gArmedLeft.fetch_sub(1) == 0) {
+            gMode.store(kOff);  // one failure per arming: what follows may allocate again
+            gFailures.fetch_add(1);
+            throw std::bad_alloc();
+        }
     }
     if (void* p = std::malloc(size ? size : 1)) return p;
     throw std::bad_alloc();
@@ -157,32 +199,53 @@ uint32_t lastId(swWorldId w) {  // the highest particle id: the next add's ids f
     return m;
 }
 
-// Calls `call` with the k-th allocation failing, k = 0, 1, ...; `afterFailure` checks each failure.
-// Returns the number of failures seen before the call went through.
+// Runs `call` on a world from `setup` with memory to spare, recording its allocation sites, then
+// again with each site failing at its first allocation and, where it allocates more than once, at
+// its last; `afterFailure` checks each failure. Returns the number of failures made.
 template <class Setup, class Call, class AfterFailure>
-int everyAllocation(const char* name, Setup&& setup, Call&& call, AfterFailure&& afterFailure) {
-    for (long k = 0; k < 100000; ++k) {
+int everySite(const char* name, Setup&& setup, Call&& call, AfterFailure&& afterFailure) {
+    std::vector<Site> sites;
+    sites.reserve(4096);
+    long allocations = 0;
+    {
         swWorldId w = setup();
-        const long failuresBefore = gFailures.load();
-        gAllocationsLeft.store(k);
+        gSites = &sites;
+        gMode.store(kRecord);
         const swResult r = call(w);
-        gAllocationsLeft.store(-1);
-        const bool failed = gFailures.load() != failuresBefore;
-        if (!failed) {
-            CHECK(r == SW_OK, "%s: returned %d with memory to spare: %s", name, int(r), swGetLastError());
-            if (swWorld_IsValid(w)) swDestroyWorld(w);
-            std::printf("%s: %ld allocations, each failed once: refused with SW_ERROR_OUT_OF_MEMORY or "
-                        "survived, checks so far %d, failed %d\n", name, k, swcheck::gChecks, swcheck::gFailed);
-            return int(k);
-        }
-        if (r != SW_OK)
-            CHECK(r == SW_ERROR_OUT_OF_MEMORY, "%s, allocation %ld failed: returned %d (%s)", name, k, int(r),
-                  swGetLastError());
-        afterFailure(w, r, k);
+        gMode.store(kOff);
+        gSites = nullptr;
+        CHECK(r == SW_OK, "%s: returned %d with memory to spare: %s", name, int(r), swGetLastError());
         if (swWorld_IsValid(w)) swDestroyWorld(w);
     }
-    CHECK(false, "%s never went through", name);
-    return -1;
+    int failures = 0;
+    for (const Site& site : sites) {
+        allocations += site.count;
+        for (long nth : {0L, site.count - 1}) {
+            swWorldId w = setup();
+            const long failuresBefore = gFailures.load();
+            gArmedSite.store(site.id);
+            gArmedLeft.store(nth);
+            gMode.store(kArmed);
+            const swResult r = call(w);
+            gMode.store(kOff);
+            const bool failed = gFailures.load() != failuresBefore;
+            CHECK(failed, "%s: site %016llx's allocation %ld of %ld was not reached", name,
+                  (unsigned long long)site.id, nth + 1, site.count);
+            if (failed) {
+                ++failures;
+                if (r != SW_OK)
+                    CHECK(r == SW_ERROR_OUT_OF_MEMORY, "%s, site %016llx's allocation %ld failed: returned %d (%s)",
+                          name, (unsigned long long)site.id, nth + 1, int(r), swGetLastError());
+                afterFailure(w, r, long(failures));
+            }
+            if (swWorld_IsValid(w)) swDestroyWorld(w);
+            if (site.count == 1) break;  // its first allocation is its last
+        }
+    }
+    std::printf("%s: %ld allocations from %zu sites, each site failed at its first and last allocation (%d "
+                "failures): refused with SW_ERROR_OUT_OF_MEMORY or survived, checks so far %d, failed %d\n",
+                name, allocations, sites.size(), failures, swcheck::gChecks, swcheck::gFailed);
+    return failures;
 }
 
 void testBackend(swBackend backend) {
@@ -199,7 +262,7 @@ void testBackend(swBackend backend) {
     // swCreateWorld: out of memory says so, and makes no world.
     std::snprintf(name, sizeof name, "%s swCreateWorld", bn);
     swWorldId created{};
-    everyAllocation(
+    everySite(
         name, [] { return swWorldId{}; },
         [&](swWorldId) {
             swWorldDef def = swDefaultWorldDef();
@@ -211,15 +274,15 @@ void testBackend(swBackend backend) {
             return r;
         },
         [&](swWorldId, swResult r, long k) {
-            CHECK(r == SW_ERROR_OUT_OF_MEMORY, "%s, allocation %ld: %d (%s)", name, k, int(r), swGetLastError());
-            CHECK(!swWorld_IsValid(created), "%s, allocation %ld: a world was left", name, k);
+            CHECK(r == SW_ERROR_OUT_OF_MEMORY, "%s, failure %ld: %d (%s)", name, k, int(r), swGetLastError());
+            CHECK(!swWorld_IsValid(created), "%s, failure %ld: a world was left", name, k);
         });
     // swWorld_AddWaterBox and swWorld_AddSandBox: a failed add changes nothing.
     for (int sand = 0; sand < 2; ++sand) {
         std::snprintf(name, sizeof name, "%s %s", bn, sand ? "swWorld_AddSandBox" : "swWorld_AddWaterBox");
         swStats before{};
         uint32_t idBefore = 0;
-        everyAllocation(
+        everySite(
             name,
             [&] {
                 swWorldId w = busyWorld(backend, 0);
@@ -237,8 +300,8 @@ void testBackend(swBackend backend) {
             [&](swWorldId w, swResult r, long k) {
                 const swStats after = statsOf(w);
                 if (r != SW_OK) {
-                    CHECK(sameCounts(before, after), "%s, allocation %ld: the failed add changed the counts", name, k);
-                    CHECK(lastId(w) == idBefore, "%s, allocation %ld: ids moved", name, k);
+                    CHECK(sameCounts(before, after), "%s, failure %ld: the failed add changed the counts", name, k);
+                    CHECK(lastId(w) == idBefore, "%s, failure %ld: ids moved", name, k);
                 }
                 checkTruthful(w, name);
                 // The ids go on from where they were: an add now takes the next ones.
@@ -248,13 +311,13 @@ void testBackend(swBackend backend) {
                 p.phase = SW_PHASE_FLUID;
                 p.positions = at;
                 CHECK(swWorld_AddParticles(w, &p, nullptr) == SW_OK, "%s: add after: %s", name, swGetLastError());
-                if (r != SW_OK) CHECK(lastId(w) == idBefore + 1, "%s, allocation %ld: an id was used up", name, k);
+                if (r != SW_OK) CHECK(lastId(w) == idBefore + 1, "%s, failure %ld: an id was used up", name, k);
             });
     }
     // swWorld_Step, on a warm world and on a cold one (whose first step makes the grid).
     for (int warm = 0; warm < 2; ++warm) {
         std::snprintf(name, sizeof name, "%s swWorld_Step (%s)", bn, warm ? "warm" : "first step");
-        everyAllocation(
+        everySite(
             name, [&] { return busyWorld(backend, warm ? 2 : 0); },
             [&](swWorldId w) { return swWorld_Step(w, 1.0f / 60.0f, 0); },
             [&](swWorldId w, swResult, long) {
@@ -274,6 +337,7 @@ int main() {
         std::printf("libsandwater is not loaded: 1 failed\n");
         return 1;
     }
+    siteHere();  // backtrace's first call loads the unwinder: not while a call is under test
     testBackend(SW_BACKEND_CPU);
     if (const char* gl = std::getenv("SANDWATER_TEST_BACKENDS"); !gl || std::string_view(gl).find("gl") != std::string_view::npos)
         testBackend(SW_BACKEND_GL);
