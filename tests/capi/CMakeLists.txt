@@ -40,7 +40,8 @@ set_target_properties(capi_out_of_memory PROPERTIES CXX_STANDARD 17 CXX_STANDARD
 target_compile_options(capi_out_of_memory PRIVATE -Wall -Wextra -Werror)
 target_link_libraries(capi_out_of_memory PRIVATE sandwater::sandwater)
 add_test(NAME capi_out_of_memory COMMAND capi_out_of_memory)
-set_tests_properties(capi_out_of_memory PROPERTIES TIMEOUT 600 FAIL_REGULAR_EXPRESSION "[1-9][0-9]* failed")
+# Its cpu worlds step on two worker threads: PROCESSORS 2 keeps ctest -j2 from running it beside another test.
+set_tests_properties(capi_out_of_memory PROPERTIES TIMEOUT 600 PROCESSORS 2 FAIL_REGULAR_EXPRESSION "[1-9][0-9]* failed")
 
 # Calls on one world from two threads at once: refused with SW_ERROR_BUSY, nothing corrupted.
 if(CMAKE_USE_PTHREADS_INIT)

@@ -65,12 +65,20 @@ foreach(sw_test IN LISTS sandwater_physics_TESTS)
         set(sw_timeout 900)  # minutes each, and make test-long runs two at a time
       endif()
       set_tests_properties("${sw_test}" PROPERTIES LABELS "${sw_labels}" TIMEOUT ${sw_timeout})
+      # The cpu variants step their worlds on two worker threads (worldDef's threadCount), whose
+      # pool spins briefly at each of a substep's loops: beside another test on two cores, each
+      # waits at every loop for a thread that is not running. PROCESSORS 2 makes ctest -j2 run them
+      # one at a time (and the gl tests that keep llvmpipe's threads, below).
+      if(sw_backend STREQUAL "cpu")
+        set_tests_properties("${sw_test}" PROPERTIES PROCESSORS 2)
+      endif()
       if(sw_backend STREQUAL "gl")
         set(sw_lp "LP_NUM_THREADS=set:0")
         foreach(sw_threaded IN LISTS sw_gl_threaded)
           string(FIND "${sw_test}" "${sw_threaded}/" sw_at)
           if(NOT sw_at EQUAL -1)
             set(sw_lp "LP_NUM_THREADS=unset:")
+            set_tests_properties("${sw_test}" PROPERTIES PROCESSORS 2)
           endif()
         endforeach()
         set_tests_properties("${sw_test}" PROPERTIES ENVIRONMENT_MODIFICATION "${sw_lp}")
