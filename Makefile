@@ -11,9 +11,18 @@ all: build
 deps:
 	@bash .ci/install-deps
 
+# ccache where it is installed (install-deps installs it): the Python module's build (pip, below)
+# compiles the library's sources again, with the release build's compiler and flags, so it takes
+# their objects from the cache instead of compiling them a second time (about two and a half
+# minutes on two cores). The cache lives in build/ccache: a fresh clone starts with an empty one.
+# pip is told the release build's compilers (c++, cc), as ccache keys on the compiler's name.
+CCACHE = $$(command -v ccache >/dev/null && echo CCACHE_DIR=$(CURDIR)/build/ccache \
+	CMAKE_C_COMPILER_LAUNCHER=ccache CMAKE_CXX_COMPILER_LAUNCHER=ccache)
+PIP_COMPILERS = -C cmake.define.CMAKE_C_COMPILER=cc -C cmake.define.CMAKE_CXX_COMPILER=c++
+
 build: deps
-	cmake --preset release
-	cmake --build --preset release -j $(JOBS)
+	env $(CCACHE) cmake --preset release
+	env $(CCACHE) cmake --build --preset release -j $(JOBS)
 
 # The main job writes its pictures to build/captures/faucet_on_sand (and an MP4 where ffmpeg is).
 run: build
@@ -31,8 +40,9 @@ capture: build
 # SANDWATER_TEST_BACKENDS=cpu leaves gl out (ctest -LE gl does the same for the C tests).
 GL_REQUIRED = $${SANDWATER_GL_REQUIRED:-$$(bash .ci/gl-expected)}
 
-# The gl variants of the nine longest physics scenes, and the 20R dry heap (cpu only), carry
-# the label `long` (minutes each): `make test` leaves them out, `make test-long` runs just them.
+# The gl variants of the nine longest physics scenes, and the 20R dry heap and the 16R columns
+# (cpu only; the 12R columns are their twin in `make test`), carry the label `long` (minutes
+# each): `make test` leaves them out, `make test-long` runs just them.
 test-c: build
 	@echo "test-c: SANDWATER_GL_REQUIRED=$(GL_REQUIRED)"
 	SANDWATER_GL_REQUIRED=$(GL_REQUIRED) ctest --preset release -j $(JOBS) -LE long
@@ -40,10 +50,15 @@ test-c: build
 test-long: build
 	SANDWATER_GL_REQUIRED=$(GL_REQUIRED) ctest --preset release -j $(JOBS) -L long
 
+# pytest runs the tests in $(PYTEST_JOBS) worker processes (pytest-xdist; an idle worker takes tests
+# from a busy one, as the gl runs of a few files are far the longest). The tests are independent:
+# each makes its own worlds, and files go to pytest's per-worker temporary folders.
+# PYTEST_JOBS=0 runs them in pytest's own process.
+PYTEST_JOBS ?= $(JOBS)
 test-python: deps
-	$(PY) -m pip install -q --disable-pip-version-check --no-build-isolation .
+	env $(CCACHE) $(PY) -m pip install -q --disable-pip-version-check --no-build-isolation $(PIP_COMPILERS) .
 	@echo "test-python: SANDWATER_GL_REQUIRED=$(GL_REQUIRED)"
-	SANDWATER_GL_REQUIRED=$(GL_REQUIRED) $(PY) -m pytest -q tests/python
+	SANDWATER_GL_REQUIRED=$(GL_REQUIRED) $(PY) -m pytest -q -n $(PYTEST_JOBS) --dist worksteal tests/python
 
 test: test-c test-python
 
