@@ -15,8 +15,10 @@ deps:
 # compiles the library's sources again, with the release build's compiler and flags, so it takes
 # their objects from the cache instead of compiling them a second time (about two and a half
 # minutes on two cores). The cache lives in build/ccache: a fresh clone starts with an empty one.
-# pip is told the release build's compilers (c++, cc), as ccache keys on the compiler's name.
-CCACHE = $$(command -v ccache >/dev/null && echo CCACHE_DIR=$(CURDIR)/build/ccache \
+# pip is told the release build's compilers (c++, cc), as ccache keys on the compiler's name, and
+# ccache leaves the locale out of its key (sloppiness locale: pip's build runs under another
+# locale; it changes only the language of the compiler's messages).
+CCACHE = $$(command -v ccache >/dev/null && echo CCACHE_DIR=$(CURDIR)/build/ccache CCACHE_SLOPPINESS=locale \
 	CMAKE_C_COMPILER_LAUNCHER=ccache CMAKE_CXX_COMPILER_LAUNCHER=ccache)
 PIP_COMPILERS = -C cmake.define.CMAKE_C_COMPILER=cc -C cmake.define.CMAKE_CXX_COMPILER=c++
 
@@ -58,7 +60,7 @@ PYTEST_JOBS ?= $(JOBS)
 test-python: deps
 	env $(CCACHE) $(PY) -m pip install -q --disable-pip-version-check --no-build-isolation $(PIP_COMPILERS) .
 	@echo "test-python: SANDWATER_GL_REQUIRED=$(GL_REQUIRED)"
-	SANDWATER_GL_REQUIRED=$(GL_REQUIRED) $(PY) -m pytest -q -n $(PYTEST_JOBS) --dist worksteal tests/python
+	SANDWATER_GL_REQUIRED=$(GL_REQUIRED) $(PY) -m pytest -q -n $(PYTEST_JOBS) --dist worksteal --durations=15 tests/python
 
 test: test-c test-python
 
