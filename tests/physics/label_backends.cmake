@@ -29,17 +29,6 @@ set(sw_long_everywhere
   # 3 x 900 grains for 5.5-7.5 s: a minute and more on cpu; the 12R columns
   # (Column.DampColumnStandsDryCollapsesOverwetSpreads) are its twin in `make test`.
   "Column.SixteenGrainsAcrossDampStandsDryCollapsesOverwetSpreads")
-# llvmpipe runs each compute dispatch on its worker threads (one per core by default): on the
-# physics suites' small scenes, where a dispatch has little work, handing it to them and waiting
-# costs more than the work (measured: Slope/gl 30.8 s and 34 CPU-seconds with the default threads,
-# 17.7 s and 17.5 CPU-seconds with LP_NUM_THREADS=0, which runs each dispatch on the calling
-# thread). So the gl variants run with LP_NUM_THREADS=0 (it changes nothing on a GPU), except the
-# tests of repeatability: with the workgroups of a dispatch run one after another an order decided
-# by a race would always come out the same, so those keep llvmpipe's default threads, whatever the
-# caller's environment says.
-set(sw_gl_threaded
-  "Determinism.RunsAreBitwiseIdenticalForAnyThreadCount"
-  "BackendAgreement.TwoRunsAreBitwiseIdentical")
 foreach(sw_test IN LISTS sandwater_physics_TESTS)
   foreach(sw_backend cpu gl)
     if(sw_test MATCHES "/${sw_backend}(_[A-Za-z_]+)?( |$)")
@@ -68,20 +57,9 @@ foreach(sw_test IN LISTS sandwater_physics_TESTS)
       # The cpu variants step their worlds on two worker threads (worldDef's threadCount), whose
       # pool spins briefly at each of a substep's loops: beside another test on two cores, each
       # waits at every loop for a thread that is not running. PROCESSORS 2 makes ctest -j2 run them
-      # one at a time (and the gl tests that keep llvmpipe's threads, below).
+      # one at a time.
       if(sw_backend STREQUAL "cpu")
         set_tests_properties("${sw_test}" PROPERTIES PROCESSORS 2)
-      endif()
-      if(sw_backend STREQUAL "gl")
-        set(sw_lp "LP_NUM_THREADS=set:0")
-        foreach(sw_threaded IN LISTS sw_gl_threaded)
-          string(FIND "${sw_test}" "${sw_threaded}/" sw_at)
-          if(NOT sw_at EQUAL -1)
-            set(sw_lp "LP_NUM_THREADS=unset:")
-            set_tests_properties("${sw_test}" PROPERTIES PROCESSORS 2)
-          endif()
-        endforeach()
-        set_tests_properties("${sw_test}" PROPERTIES ENVIRONMENT_MODIFICATION "${sw_lp}")
       endif()
     endif()
   endforeach()
