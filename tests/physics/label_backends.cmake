@@ -25,7 +25,10 @@ set(sw_long_on_gl
 # Scenes long on every backend (minutes on cpu too): `make test-long` runs them everywhere.
 set(sw_long_everywhere
   # 2500 grains for 18 s: about two minutes on cpu.
-  "DryHeap.TwentyGrainsAcrossStandsAtTheAngleOfReposeOfDrySand")
+  "DryHeap.TwentyGrainsAcrossStandsAtTheAngleOfReposeOfDrySand"
+  # 3 x 900 grains for 5.5-7.5 s: a minute and more on cpu; the 12R columns
+  # (Column.DampColumnStandsDryCollapsesOverwetSpreads) are its twin in `make test`.
+  "Column.SixteenGrainsAcrossDampStandsDryCollapsesOverwetSpreads")
 foreach(sw_test IN LISTS sandwater_physics_TESTS)
   foreach(sw_backend cpu gl)
     if(sw_test MATCHES "/${sw_backend}(_[A-Za-z_]+)?( |$)")
@@ -51,6 +54,13 @@ foreach(sw_test IN LISTS sandwater_physics_TESTS)
         set(sw_timeout 900)  # minutes each, and make test-long runs two at a time
       endif()
       set_tests_properties("${sw_test}" PROPERTIES LABELS "${sw_labels}" TIMEOUT ${sw_timeout})
+      # The cpu variants step their worlds on two worker threads (worldDef's threadCount), whose
+      # pool spins briefly at each of a substep's loops: beside another test on two cores, each
+      # waits at every loop for a thread that is not running. PROCESSORS 2 makes ctest -j2 run them
+      # one at a time.
+      if(sw_backend STREQUAL "cpu")
+        set_tests_properties("${sw_test}" PROPERTIES PROCESSORS 2)
+      endif()
     endif()
   endforeach()
 endforeach()
