@@ -145,7 +145,6 @@ bool World::restore(const Snapshot& s, std::string& message) {
         std::snprintf(buf, sizeof buf, "it holds %u particles, more than its world's capacity %u", n, info_.maxParticles);
         return refuse(buf);
     }
-    model::Physics m{c.u};
     const uint32_t fluidCap = toWaterUnits(findParam("w_fluid")->maxValue);
     const uint32_t grainCap = toWaterUnits(c.p.w_max);
     uint64_t units = 0;
@@ -155,8 +154,11 @@ bool World::restore(const Snapshot& s, std::string& message) {
         for (int a = 0; a < 3 && inside; ++a) inside = x[a] >= c.domainMin[a] && x[a] <= c.domainMax[a];
         const bool fluid = p.phase[i] == SW_PHASE_FLUID;
         const bool phase = fluid || p.phase[i] == SW_PHASE_SAND;
-        const float radius = fluid ? c.fluidRadius : m.grainRadius(fromWaterUnits(p.water[i]));
-        const bool sized = std::fabs(p.radius[i] - radius) <= 1e-4f * c.R;
+        // A fluid particle's radius is R / 2; a grain's follows its wetness at each integrate, so
+        // after new parameters (k_r) and before the next step it may be the old rule's: any in
+        // (0, R] (the smallest k_r * w_max allows is above 0).
+        const bool sized = fluid ? std::fabs(p.radius[i] - c.fluidRadius) <= 1e-4f * c.R
+                                 : p.radius[i] > 0.0f && p.radius[i] <= c.R * (1.0f + 1e-6f);
         const bool water = p.water[i] <= (fluid ? fluidCap : grainCap);
         const bool listed = p.listFrom.empty() || finite3(&p.listFrom[3 * size_t(i)]);
         if (!inside || !phase || !sized || !water || !listed || !finite3(&p.velocity[3 * size_t(i)]) ||
