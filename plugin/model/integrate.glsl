@@ -14,6 +14,16 @@ vec3 capSpeed(vec3 v, SW_INOUT(bool) clamped) {
   return v;
 }
 
+// integrate's last guard: a particle whose new position x, velocity v or spin w is not finite is
+// kept where it was (x0), at rest and without spin; true if it acted (SW_FLAG_NON_FINITE).
+bool keepFinite(vec3 x0, SW_INOUT(vec3) x, SW_INOUT(vec3) v, SW_INOUT(vec3) w) {
+  if (isFinite3(x) && isFinite3(v) && isFinite3(w)) return false;
+  x = x0;
+  v = vec3(0.0f);
+  w = vec3(0.0f);
+  return true;
+}
+
 // v + a dt, capped at max_speed.
 vec3 stepVelocity(vec3 v, vec3 a, SW_INOUT(bool) clamped) { return capSpeed(v + a * C.dt, clamped); }
 

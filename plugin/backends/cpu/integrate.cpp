@@ -42,11 +42,9 @@ void CpuBackend::integrate(const SimConstants& c) {
                 }
             }
             if (pushed) v = m.capSpeed(v, clamped);  // a collider's push may not pass the cap either
-            if (!model::isFinite3(x) || !model::isFinite3(v) || !model::isFinite3(v3(omega_[i]))) {
-                // Never into the world: kept where it was, at rest, without spin (SW_FLAG_NON_FINITE).
-                x = x0;
-                v = model::vec3(0.0f);
-                store(omega_[i], model::vec3(0.0f));
+            model::vec3 w = v3(omega_[i]);
+            if (m.keepFinite(x0, x, v, w)) {  // never into the world (SW_FLAG_NON_FINITE)
+                store(omega_[i], w);
                 nonFinite = true;
             }
             store(pos_[i], m.clampToDomain(x));

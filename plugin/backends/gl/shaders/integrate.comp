@@ -59,11 +59,9 @@ void main() {
   }
   if (pushed) v = capSpeed(v, clamped);  // a collider's push may not pass the cap either
   if (clamped) atomicOr(flags[0], SW_FLAG_SPEED_CLAMPED);
-  if (!isFinite3(x) || !isFinite3(v) || !isFinite3(omega[i].xyz)) {
-    // Never into the world: kept where it was, at rest, without spin (SW_FLAG_NON_FINITE).
-    x = x0;
-    v = vec3(0.0f);
-    omega[i] = vec4(0.0f);
+  vec3 w = omega[i].xyz;
+  if (keepFinite(x0, x, v, w)) {  // never into the world (SW_FLAG_NON_FINITE)
+    omega[i] = vec4(w, 0.0f);
     atomicOr(flags[0], SW_FLAG_NON_FINITE);
   }
   pos[i] = vec4(clampToDomain(x), radius);
