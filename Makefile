@@ -72,14 +72,25 @@ SIZE ?= 64k
 bench-peers: build
 	./samples/bench/peers.sh $(SIZE)
 
-# The debug-asan preset (AddressSanitizer + UBSan, gcc): the C API conformance, snapshot, fuzz replay
-# and Unity host tests, and the cpu physics tests. Minutes: not part of make test.
+# The sanitizer lane, which .ci/run runs after make test: the asan preset (gcc, AddressSanitizer +
+# UBSan, optimised as a release is) builds the library and runs the C API conformance tests, the
+# Unity host test and the cpu physics tests on it (those not labelled long), then each fuzz
+# harness of tests/fuzz for SANITIZE_FUZZ_SECONDS with the driver of fuzz_main.cpp (the committed
+# corpus, then mutations of it; libFuzzer's coverage-guided runs are make fuzz, below: clang and a
+# second instrumented build do not fit CI's time). Any report of either sanitizer fails the lane.
+SANITIZE_FUZZ_SECONDS ?= 30
+SANITIZE_TESTS ?= capi_conformance|unity_host\.|/cpu
+SANITIZE_ENV = UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1
 test-sanitize: deps
-	cmake --preset debug-asan
-	cmake --build --preset debug-asan -j $(JOBS) --target capi_conformance_c capi_conformance_cpp capi_snapshot \
+	env $(CCACHE) cmake --preset asan
+	env $(CCACHE) cmake --build --preset asan -j $(JOBS) --target capi_conformance_c capi_conformance_cpp \
 	  fuzz_capi_replay fuzz_snapshot_replay sandwater_unity_host_test sandwater_physics
-	SANDWATER_TEST_BACKENDS=cpu UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 ASAN_OPTIONS=detect_leaks=1 \
-	  ctest --preset debug-asan -j $(JOBS) -R 'capi_conformance|capi_snapshot|fuzz_|unity_host\.|/cpu' -LE long
+	SANDWATER_TEST_BACKENDS=cpu $(SANITIZE_ENV) ctest --preset asan -j $(JOBS) -R '$(SANITIZE_TESTS)' -LE long
+	@echo "test-sanitize: each fuzz harness for $(SANITIZE_FUZZ_SECONDS) s under both sanitizers"
+	cd build/asan && $(SANITIZE_ENV) SANDWATER_BACKEND= ./tests/fuzz/fuzz_capi_replay --seconds $(SANITIZE_FUZZ_SECONDS) \
+	  ../../tests/fuzz/corpus/capi & capi=$$!; \
+	cd build/asan && $(SANITIZE_ENV) SANDWATER_BACKEND= ./tests/fuzz/fuzz_snapshot_replay --seconds $(SANITIZE_FUZZ_SECONDS) \
+	  ../../tests/fuzz/corpus/snapshot; snapshot=$$?; wait $$capi; capi=$$?; test $$capi -eq 0 -a $$snapshot -eq 0
 
 # The libFuzzer harnesses of tests/fuzz (the C API, the snapshot loader) with AddressSanitizer and
 # UBSan, each for FUZZ_SECONDS from the committed corpus (copied to build/fuzz/corpus, where the

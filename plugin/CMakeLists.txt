@@ -1,3 +1,7 @@
+# The library's optimisation, whatever the build type (its inner loops are the product): -O3, or
+# what a preset sets (the asan preset's -O1, so that its sanitized build and tests fit CI's time).
+set(SANDWATER_OPTIMIZATION "-O3" CACHE STRING "the optimisation flag the library is compiled with")
+
 # The simulator library: core (world, passes' sequence, params), backends, and the C ABI layer.
 add_library(sandwater SHARED
   core/packing.cpp
@@ -37,7 +41,7 @@ set_target_properties(sandwater PROPERTIES
   C_VISIBILITY_PRESET hidden CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON
   VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
-  target_compile_options(sandwater PRIVATE -Wall -Wextra -O3)
+  target_compile_options(sandwater PRIVATE -Wall -Wextra ${SANDWATER_OPTIMIZATION})
   if(NOT APPLE)
     # Only the API's sw* symbols and the Unity plugin's four entry points leave the library.
     target_link_options(sandwater PRIVATE
@@ -52,7 +56,7 @@ function(sandwater_object_library target)
   set_target_properties(${target} PROPERTIES POSITION_INDEPENDENT_CODE ON
     CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
   if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
-    target_compile_options(${target} PRIVATE -Wall -Wextra -O3)
+    target_compile_options(${target} PRIVATE -Wall -Wextra ${SANDWATER_OPTIMIZATION})
   endif()
   target_sources(sandwater PRIVATE $<TARGET_OBJECTS:${target}>)
 endfunction()

@@ -112,7 +112,8 @@ std::vector<uint8_t> snapshot(swWorldId w) {
 
 constexpr uint32_t kCapacity = 300;
 
-// Calls made over the whole run, printed at exit (libFuzzer counts inputs, not calls).
+// Calls made over the whole run, printed at exit and at every millionth call
+// (libFuzzer counts inputs, not calls; a long run may end by a kill, not an exit).
 uint64_t g_calls = 0;
 struct CallCount {
     ~CallCount() { std::fprintf(stderr, "capi_fuzz: %llu calls\n", (unsigned long long)g_calls); }
@@ -139,7 +140,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
         const char* call = "";
         swResult r = SW_OK;
         const uint8_t which = in.u8() % 14;
-        ++g_calls;
+        if (++g_calls % 1000000 == 0) std::fprintf(stderr, "capi_fuzz: %llu calls\n", (unsigned long long)g_calls);
         switch (which) {
             case 0:
             case 1: {  // a box of sand or water, perhaps inverted, outside, or too big

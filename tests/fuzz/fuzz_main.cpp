@@ -3,7 +3,9 @@
 // input mutated (bytes flipped, set, cut, inserted, copied from another input) or, with no corpus,
 // random bytes. The same seed gives the same inputs. A broken promise aborts the run (the harness
 // prints what broke); the run ends with the count of inputs and their rate.
-//   fuzz_replay [--mutations N] [--seed S] corpus...
+//   fuzz_replay [--mutations N | --seconds T] [--seed S] corpus...
+// --seconds makes new inputs until T seconds have passed since the start (a bounded-time run, as
+// the sanitizer lane of .ci/run makes); --mutations makes exactly N (the same inputs every run).
 //   fuzz_replay --make-snapshot-corpus DIR   (writes the snapshot harness's seed corpus)
 #include <sandwater/sandwater.h>
 
@@ -107,12 +109,16 @@ int makeSnapshotCorpus(const char* dir) {
 
 int main(int argc, char** argv) {
     uint64_t mutations = 0, seed = 1;
+    double seconds = 0.0;
     std::vector<std::vector<uint8_t>> corpus;
     for (int a = 1; a < argc; ++a) {
         const std::string arg = argv[a];
         if (arg == "--make-snapshot-corpus" && a + 1 < argc) return makeSnapshotCorpus(argv[++a]);
         if (arg == "--mutations" && a + 1 < argc) mutations = std::strtoull(argv[++a], nullptr, 10);
-        else if (arg == "--seed" && a + 1 < argc) seed = std::strtoull(argv[++a], nullptr, 10);
+        else if (arg == "--seconds" && a + 1 < argc) {
+            seconds = std::strtod(argv[++a], nullptr);
+            mutations = UINT64_MAX;
+        } else if (arg == "--seed" && a + 1 < argc) seed = std::strtoull(argv[++a], nullptr, 10);
         else if (std::filesystem::is_directory(arg)) {
             for (const auto& e : std::filesystem::directory_iterator(arg))
                 if (e.is_regular_file()) corpus.push_back(readFile(e.path()));
@@ -128,7 +134,10 @@ int main(int argc, char** argv) {
     for (const auto& input : corpus) run(input);
     std::mt19937_64 rng(seed);
     std::vector<uint8_t> input;
-    for (uint64_t k = 0; k < mutations; ++k) {
+    auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
+    uint64_t made = 0;
+    for (; made < mutations; ++made) {
+        if (seconds > 0.0 && (made & 15) == 0 && elapsed() >= seconds) break;
         if (corpus.empty()) {
             input.resize(16 + rng() % 600);
             for (uint8_t& b : input) b = uint8_t(rng());
@@ -152,9 +161,9 @@ int main(int argc, char** argv) {
         }
         run(input);
     }
-    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    const uint64_t total = corpus.size() + mutations;
+    const double s = elapsed();
+    const uint64_t total = corpus.size() + made;
     std::printf("%llu inputs (%zu from the corpus, %llu new) in %.1f s, %.0f inputs/s: no promise broken\n",
-                (unsigned long long)total, corpus.size(), (unsigned long long)mutations, s, double(total) / s);
+                (unsigned long long)total, corpus.size(), (unsigned long long)made, s, double(total) / s);
     return 0;
 }

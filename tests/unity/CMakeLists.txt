@@ -30,7 +30,7 @@ if(SANDWATER_MCS AND SANDWATER_MONO)
   add_custom_target(sandwater_csharp_tests ALL DEPENDS ${sw_cs_exe} ${sw_cs_unity})
   add_test(NAME unity_csharp COMMAND ${SANDWATER_MONO} ${sw_cs_exe})
   set(sw_cs_env "LD_LIBRARY_PATH=$<TARGET_FILE_DIR:sandwater>;SANDWATER_BACKEND=")
-  # A sanitized library (the debug-asan preset) loads into mono only behind the sanitizer runtime;
+  # A sanitized library (the asan preset) loads into mono only behind the sanitizer runtime;
   # mono's own allocations are not the library's, so leak checking is off there.
   if(CMAKE_CXX_FLAGS MATCHES "-fsanitize=address")
     execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libasan.so OUTPUT_VARIABLE sw_libasan
@@ -80,7 +80,7 @@ gtest_discover_tests(sandwater_unity_host_test DISCOVERY_MODE PRE_TEST TEST_PREF
 # The same host built with AddressSanitizer (and LeakSanitizer): the sanitizer runtime is in the
 # executable, so no LD_PRELOAD is needed, and it watches every allocation and free of the plugin
 # loaded into it (double frees, use after free, leaks after unload). Overflows inside the library
-# are seen only when the library is instrumented too: the debug-asan preset builds everything so.
+# are seen only when the library is instrumented too: the asan preset builds everything so.
 # Skipped where the whole build already is sanitized (that preset) or the compiler cannot.
 if(NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize")
   set(CMAKE_REQUIRED_FLAGS "-fsanitize=address")
