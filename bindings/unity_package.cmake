@@ -1,6 +1,9 @@
 # unity_package: the Unity package (UPM layout) assembled under the build tree, ready for Unity's
 # Package Manager (Add package from disk... -> <build>/unity/com.sandwater.sandwater/package.json):
-#   package.json, Runtime/ (the C# bindings and their .asmdef), Plugins/x86_64/libsandwater.so.
+#   package.json, CHANGELOG.md, Runtime/ (the C# bindings and their .asmdef), Samples~/ (the sample,
+#   which the Package Manager imports on request), Documentation~/, Plugins/x86_64/libsandwater.so,
+#   and a .meta file with a fixed GUID beside every asset and folder (committed in bindings/unity,
+#   the library's too: a package used read-only gets no generated ones).
 # Built with the library (ALL): a copy, so cheap. tests/unity checks its layout.
 set(sw_unity_source ${PROJECT_SOURCE_DIR}/bindings/unity)
 set(SANDWATER_UNITY_PACKAGE_DIR ${PROJECT_BINARY_DIR}/unity/com.sandwater.sandwater)
@@ -12,13 +15,20 @@ if(NOT CMAKE_MATCH_1 STREQUAL PROJECT_VERSION)
   message(FATAL_ERROR "bindings/unity/package.json has version '${CMAKE_MATCH_1}', the project is ${PROJECT_VERSION}")
 endif()
 
-file(GLOB_RECURSE sw_unity_files CONFIGURE_DEPENDS ${sw_unity_source}/Runtime/*)
+file(GLOB_RECURSE sw_unity_files CONFIGURE_DEPENDS ${sw_unity_source}/*)
 set(sw_stamp ${PROJECT_BINARY_DIR}/unity/package.stamp)
 add_custom_command(OUTPUT ${sw_stamp}
   COMMAND ${CMAKE_COMMAND} -E rm -rf ${SANDWATER_UNITY_PACKAGE_DIR}
   COMMAND ${CMAKE_COMMAND} -E make_directory ${SANDWATER_UNITY_PACKAGE_DIR}/Plugins/x86_64
-  COMMAND ${CMAKE_COMMAND} -E copy ${sw_unity_source}/package.json ${SANDWATER_UNITY_PACKAGE_DIR}/package.json
+  COMMAND ${CMAKE_COMMAND} -E copy ${sw_unity_source}/package.json ${sw_unity_source}/package.json.meta
+          ${sw_unity_source}/CHANGELOG.md ${sw_unity_source}/CHANGELOG.md.meta
+          ${sw_unity_source}/Runtime.meta ${sw_unity_source}/Plugins.meta ${SANDWATER_UNITY_PACKAGE_DIR}
   COMMAND ${CMAKE_COMMAND} -E copy_directory ${sw_unity_source}/Runtime ${SANDWATER_UNITY_PACKAGE_DIR}/Runtime
+  COMMAND ${CMAKE_COMMAND} -E copy_directory ${sw_unity_source}/Samples~ ${SANDWATER_UNITY_PACKAGE_DIR}/Samples~
+  COMMAND ${CMAKE_COMMAND} -E copy_directory ${sw_unity_source}/Documentation~ ${SANDWATER_UNITY_PACKAGE_DIR}/Documentation~
+  COMMAND ${CMAKE_COMMAND} -E copy ${sw_unity_source}/Plugins/x86_64.meta ${SANDWATER_UNITY_PACKAGE_DIR}/Plugins
+  COMMAND ${CMAKE_COMMAND} -E copy ${sw_unity_source}/Plugins/x86_64/libsandwater.so.meta
+          ${SANDWATER_UNITY_PACKAGE_DIR}/Plugins/x86_64
   # The real file under the name DllImport("sandwater") looks for (not the soname symlink).
   COMMAND ${CMAKE_COMMAND} -E copy $<TARGET_FILE:sandwater> ${SANDWATER_UNITY_PACKAGE_DIR}/Plugins/x86_64/libsandwater.so
   COMMAND ${CMAKE_COMMAND} -E touch ${sw_stamp}

@@ -9,7 +9,8 @@ find_program(SANDWATER_MCS mcs)
 find_program(SANDWATER_MONO mono)
 set(sw_runtime_dir ${PROJECT_SOURCE_DIR}/bindings/unity/Runtime)
 file(GLOB sw_runtime_cs CONFIGURE_DEPENDS ${sw_runtime_dir}/*.cs)          # without UnityEngine
-file(GLOB sw_runtime_unity_cs CONFIGURE_DEPENDS ${sw_runtime_dir}/Unity/*.cs)  # with UnityEngine
+file(GLOB sw_runtime_unity_cs CONFIGURE_DEPENDS ${sw_runtime_dir}/Unity/*.cs  # with UnityEngine: the
+     ${PROJECT_SOURCE_DIR}/bindings/unity/Samples~/*/*.cs)                   # runtime's and the samples' 
 if(SANDWATER_MCS AND SANDWATER_MONO)
   set(sw_cs_exe ${CMAKE_CURRENT_BINARY_DIR}/SandWaterTests.exe)
   add_custom_command(OUTPUT ${sw_cs_exe}

@@ -1,6 +1,18 @@
-# ctest driver: the Unity package under the build tree has the UPM layout and the built library.
-foreach(f package.json Runtime/SandWater.asmdef Runtime/Native.cs Runtime/NativeUnity.cs Runtime/World.cs
-          Runtime/HostedWorld.cs Runtime/Unity/SandWaterEvents.cs Runtime/Unity/SandWaterSample.cs
+# ctest driver: the Unity package under the build tree has the UPM layout, the built library, and
+# what Unity needs to use it read-only (from disk, git or a registry, where it writes nothing):
+# - the files a user meets: package.json, CHANGELOG.md, the bindings, the sample, the docs;
+# - a .meta beside every asset and folder (Unity ignores an asset without one in an immutable
+#   package), none without its asset, each with its own GUID (32 hex digits), folders marked so;
+#   inside Samples~ too (its contents are copied into Assets/ with their .meta files on import),
+#   not inside Documentation~ (never imported);
+# - the library's import settings: a native plugin for the Editor and Standalone on Linux x86_64,
+#   loaded at startup (so that it receives UnityPluginLoad and the graphics device events);
+# - package.json: the Unity version it targets, and each sample's folder present;
+# - CHANGELOG.md: an entry for the package's version.
+cmake_policy(SET CMP0057 NEW)  # if(IN_LIST) in script mode
+foreach(f package.json CHANGELOG.md Runtime/SandWater.asmdef Runtime/Native.cs Runtime/NativeUnity.cs
+          Runtime/World.cs Runtime/HostedWorld.cs Runtime/Unity/SandWaterEvents.cs
+          Samples~/SandAndWater/SandWaterSample.cs Samples~/SandAndWater/README.md Documentation~/sandwater.md
           Plugins/x86_64/libsandwater.so)
   if(NOT EXISTS "${PACKAGE}/${f}")
     message(FATAL_ERROR "the Unity package ${PACKAGE} lacks ${f} (build the unity_package target)")
@@ -18,4 +30,78 @@ file(READ "${PACKAGE}/package.json" json)
 if(NOT json MATCHES "\"name\"[ \t]*:[ \t]*\"com\\.sandwater\\.sandwater\"")
   message(FATAL_ERROR "package.json names no com.sandwater.sandwater package")
 endif()
-message(STATUS "Unity package layout OK: ${PACKAGE}")
+
+# .meta files: one per asset and folder, each GUID once.
+file(GLOB_RECURSE entries LIST_DIRECTORIES true RELATIVE "${PACKAGE}" "${PACKAGE}/*")
+set(guids "")
+set(assets 0)
+foreach(e ${entries})
+  get_filename_component(name "${e}" NAME)
+  if(name MATCHES "^\\." OR e MATCHES "^Documentation~" OR e STREQUAL "Samples~")
+    continue()  # hidden, never imported, or the samples' own root (its contents are the assets)
+  endif()
+  if(e MATCHES "\\.meta$")
+    string(REGEX REPLACE "\\.meta$" "" asset "${e}")
+    if(NOT EXISTS "${PACKAGE}/${asset}")
+      message(FATAL_ERROR "${e} has no asset beside it")
+    endif()
+    file(READ "${PACKAGE}/${e}" meta)
+    if(NOT meta MATCHES "^fileFormatVersion: 2\n" OR NOT meta MATCHES "\nguid: ([0-9a-f]+)\n")
+      message(FATAL_ERROR "${e} is not a Unity .meta file (fileFormatVersion 2 and a guid)")
+    endif()
+    string(REGEX MATCH "\nguid: ([0-9a-f]+)\n" unused "${meta}")
+    set(g "${CMAKE_MATCH_1}")
+    string(LENGTH "${g}" glen)
+    if(NOT glen EQUAL 32)
+      message(FATAL_ERROR "${e}: its guid ${g} is not 32 hex digits")
+    endif()
+    if(g IN_LIST guids)
+      message(FATAL_ERROR "${e}: its guid ${g} is another asset's too")
+    endif()
+    list(APPEND guids "${g}")
+    if(IS_DIRECTORY "${PACKAGE}/${asset}" AND NOT meta MATCHES "\nfolderAsset: yes\n")
+      message(FATAL_ERROR "${e} is a folder's, without folderAsset: yes")
+    endif()
+  else()
+    math(EXPR assets "${assets} + 1")
+    if(NOT EXISTS "${PACKAGE}/${e}.meta")
+      message(FATAL_ERROR "${e} has no .meta file: Unity ignores it in a read-only package")
+    endif()
+  endif()
+endforeach()
+list(LENGTH guids metas)
+
+# The library's import settings.
+file(READ "${PACKAGE}/Plugins/x86_64/libsandwater.so.meta" plugin)
+foreach(want "PluginImporter:" "isPreloaded: 1"
+        "Editor: Editor\n    second:\n      enabled: 1\n      settings:\n        CPU: x86_64\n        DefaultValueInitialized: true\n        OS: Linux"
+        "Standalone: Linux64\n    second:\n      enabled: 1\n      settings:\n        CPU: x86_64")
+  string(FIND "${plugin}" "${want}" at)
+  if(at LESS 0)
+    string(REPLACE "\n" "\\n" shown "${want}")
+    message(FATAL_ERROR "libsandwater.so.meta lacks '${shown}': Unity would not load it as the Linux x86_64 plugin")
+  endif()
+endforeach()
+
+# package.json: the Unity version, the samples; CHANGELOG.md: this version.
+if(NOT json MATCHES "\"unity\"[ \t]*:[ \t]*\"20[0-9][0-9]\\.[0-9]+\"")
+  message(FATAL_ERROR "package.json gives no Unity version (\"unity\": \"2021.3\")")
+endif()
+string(REGEX MATCHALL "\"path\"[ \t]*:[ \t]*\"[^\"]+\"" sample_paths "${json}")
+if(NOT sample_paths)
+  message(FATAL_ERROR "package.json lists no samples")
+endif()
+foreach(p ${sample_paths})
+  string(REGEX REPLACE ".*\"([^\"]+)\"$" "\\1" dir "${p}")
+  if(NOT IS_DIRECTORY "${PACKAGE}/${dir}" OR NOT dir MATCHES "^Samples~/")
+    message(FATAL_ERROR "package.json's sample ${dir} is not a folder under Samples~")
+  endif()
+endforeach()
+string(REGEX MATCH "\"version\"[ \t]*:[ \t]*\"([0-9.]+)\"" unused "${json}")
+set(version "${CMAKE_MATCH_1}")
+file(READ "${PACKAGE}/CHANGELOG.md" changelog)
+string(FIND "${changelog}" "## [${version}]" at)
+if(at LESS 0)
+  message(FATAL_ERROR "CHANGELOG.md has no entry '## [${version}]' for the package's version")
+endif()
+message(STATUS "Unity package layout OK: ${PACKAGE} (${assets} assets and folders, each with its .meta: ${metas} GUIDs)")
