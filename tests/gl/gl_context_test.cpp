@@ -105,7 +105,7 @@ TEST_F(GlContextTest, EveryEmbeddedShaderCompilesWithTheSharedBindings) {
   ASSERT_GE(std::size(shaders::all), 2u);
   for (const auto& shader : shaders::all) {
     EXPECT_EQ(std::strncmp(shader.source, "#version 430 core\n", 18), 0) << shader.name;
-    EXPECT_NE(std::strstr(shader.source, "#define SW_SCAN_BLOCK_SIZE 512"), nullptr) << shader.name;
+    EXPECT_NE(std::strstr(shader.source, "#define SW_SCAN_BLOCK_SIZE 1024"), nullptr) << shader.name;
     ComputeProgram program;
     std::string error;
     // As the backend builds them: the model's prelude (the uniform block, sandwater.h's values) after
@@ -114,7 +114,7 @@ TEST_F(GlContextTest, EveryEmbeddedShaderCompilesWithTheSharedBindings) {
     EXPECT_TRUE(program.build(gl(), shader.name, source.c_str(), &error)) << error;
     EXPECT_NE(program.id(), 0u);
   }
-  static_assert(SW_SCAN_BLOCK_SIZE == 2 * SW_SCAN_WG_SIZE, "two values per invocation");
+  static_assert(SW_SCAN_BLOCK_SIZE == SW_SCAN_PER_INVOCATION * SW_SCAN_WG_SIZE, "a block is its invocations' runs");
 }
 
 TEST_F(GlContextTest, ABrokenShaderGivesTheCompilersLog) {

@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "backends/gl/gl_compute.h"
+#include "backends/gl/shaders/bindings.h"
 #include "gl_test_util.h"
 
 namespace sw::gl::test {
@@ -85,7 +86,7 @@ TEST_P(GlPrefixSumTest, EqualsTheCpuExclusiveScan) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Lengths, GlPrefixSumTest,
-                         ::testing::Values(0u, 1u, 255u, 256u, 257u, 511u, 512u, 513u, 1000u, 262144u,
+                         ::testing::Values(0u, 1u, 15u, 16u, 17u, 63u, 64u, 65u, 1000u, 1023u, 1024u, 1025u, 262144u,
                                            262145u, 65536u + 3u, 1000000u),
                          [](const ::testing::TestParamInfo<uint32_t>& p) { return "n" + std::to_string(p.param); });
 
@@ -107,7 +108,7 @@ TEST_F(GlPrefixSumTest, WorksInPlaceAndWrapsLikeUint32) {
 
 // More blocks than one dispatch may have work groups (65535), so the scan splits its dispatches.
 TEST_F(GlPrefixSumTest, MoreBlocksThanOneDispatchAllows) {
-  const uint32_t n = 65535u * 512u + 777u;
+  const uint32_t n = 65535u * uint32_t(SW_SCAN_BLOCK_SIZE) + 777u;
   std::vector<uint32_t> counts = randomCounts(n, 5);
   uint32_t expectedTotal = 0;
   const std::vector<uint32_t> expected = cpuExclusiveScan(counts, &expectedTotal);

@@ -6,9 +6,13 @@
 #define SW_GL_BINDINGS_H
 
 // Prefix sum (scan_blocks.comp, scan_add_offsets.comp): each work group scans one block of
-// SW_SCAN_BLOCK_SIZE values, two per invocation.
-#define SW_SCAN_WG_SIZE 256
-#define SW_SCAN_BLOCK_SIZE 512
+// SW_SCAN_BLOCK_SIZE values, SW_SCAN_PER_INVOCATION consecutive ones per invocation (few
+// invocations and few barriers per value: a software rasteriser runs each barrier as a switch
+// between all of a group's invocations, and with two values per invocation in groups of 256 the
+// grid's scan was most of a small world's substep on llvmpipe).
+#define SW_SCAN_WG_SIZE 64
+#define SW_SCAN_PER_INVOCATION 16
+#define SW_SCAN_BLOCK_SIZE 1024
 #define SW_BIND_SCAN_IN 0          // uint[count] values to scan (may be the output buffer)
 #define SW_BIND_SCAN_OUT 1         // uint[count] exclusive prefix sums
 #define SW_BIND_SCAN_BLOCK_SUMS 2  // uint[blocks] each block's total; scanned in place one level up
