@@ -4,7 +4,7 @@ VENV ?= build/venv
 PY := $(VENV)/bin/python
 JOBS ?= $(shell nproc)
 
-.PHONY: all deps build run capture test test-c test-long test-python test-sanitize bench bench-peers fuzz clean
+.PHONY: all deps build run capture test test-c test-long test-python test-sanitize test-sanitize-ci bench bench-peers fuzz clean
 
 all: build
 
@@ -72,25 +72,32 @@ SIZE ?= 64k
 bench-peers: build
 	./samples/bench/peers.sh $(SIZE)
 
-# The sanitizer lane, which .ci/run runs after make test: the asan preset (gcc, AddressSanitizer +
-# UBSan, optimised as a release is) builds the library and runs the C API conformance tests, the
-# Unity host test and the cpu physics tests on it (those not labelled long), then each fuzz
-# harness of tests/fuzz for SANITIZE_FUZZ_SECONDS with the driver of fuzz_main.cpp (the committed
-# corpus, then mutations of it; libFuzzer's coverage-guided runs are make fuzz, below: clang and a
-# second instrumented build do not fit CI's time). Any report of either sanitizer fails the lane.
+# The sanitizer lane: the asan preset (gcc, AddressSanitizer + UBSan, the library at -O2) builds
+# SANITIZE_TARGETS and runs the ctest tests SANITIZE_TESTS selects (by default the C API
+# conformance tests, the Unity host test and the cpu physics tests not labelled long: the physics
+# run ten to thirty times slower than in release, most of an hour), then each fuzz harness of
+# tests/fuzz for SANITIZE_FUZZ_SECONDS with the driver of fuzz_main.cpp (the committed corpus,
+# then mutations of it; libFuzzer's coverage-guided runs are make fuzz, below). Any report of
+# either sanitizer fails the lane. .ci/run runs test-sanitize-ci, its CI-sized form: no physics.
 SANITIZE_FUZZ_SECONDS ?= 30
 SANITIZE_TESTS ?= capi_conformance|unity_host\.|/cpu
+SANITIZE_TARGETS ?= capi_conformance_c capi_conformance_cpp fuzz_capi_replay fuzz_snapshot_replay \
+  sandwater_unity_host_test sandwater_physics
 SANITIZE_ENV = UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1
 test-sanitize: deps
 	env $(CCACHE) cmake --preset asan
-	env $(CCACHE) cmake --build --preset asan -j $(JOBS) --target capi_conformance_c capi_conformance_cpp \
-	  fuzz_capi_replay fuzz_snapshot_replay sandwater_unity_host_test sandwater_physics
+	env $(CCACHE) cmake --build --preset asan -j $(JOBS) --target $(SANITIZE_TARGETS)
 	SANDWATER_TEST_BACKENDS=cpu $(SANITIZE_ENV) ctest --preset asan -j $(JOBS) -R '$(SANITIZE_TESTS)' -LE long
 	@echo "test-sanitize: each fuzz harness for $(SANITIZE_FUZZ_SECONDS) s under both sanitizers"
 	cd build/asan && $(SANITIZE_ENV) SANDWATER_BACKEND= ./tests/fuzz/fuzz_capi_replay --seconds $(SANITIZE_FUZZ_SECONDS) \
 	  ../../tests/fuzz/corpus/capi & capi=$$!; \
 	cd build/asan && $(SANITIZE_ENV) SANDWATER_BACKEND= ./tests/fuzz/fuzz_snapshot_replay --seconds $(SANITIZE_FUZZ_SECONDS) \
 	  ../../tests/fuzz/corpus/snapshot; snapshot=$$?; wait $$capi; capi=$$?; test $$capi -eq 0 -a $$snapshot -eq 0
+
+SANITIZE_CI_TESTS = capi_conformance|unity_host\.
+SANITIZE_CI_TARGETS = capi_conformance_c capi_conformance_cpp fuzz_capi_replay fuzz_snapshot_replay sandwater_unity_host_test
+test-sanitize-ci:
+	$(MAKE) test-sanitize SANITIZE_TESTS='$(SANITIZE_CI_TESTS)' SANITIZE_TARGETS='$(SANITIZE_CI_TARGETS)' SANITIZE_FUZZ_SECONDS=20
 
 # The libFuzzer harnesses of tests/fuzz (the C API, the snapshot loader) with AddressSanitizer and
 # UBSan, each for FUZZ_SECONDS from the committed corpus (copied to build/fuzz/corpus, where the

@@ -1,5 +1,5 @@
 # The library's optimisation, whatever the build type (its inner loops are the product): -O3, or
-# what a preset sets (the asan preset's -O1, so that its sanitized build and tests fit CI's time).
+# what a preset sets (the asan preset's -O2: its sanitized build compiles faster so).
 set(SANDWATER_OPTIMIZATION "-O3" CACHE STRING "the optimisation flag the library is compiled with")
 
 # The simulator library: core (world, passes' sequence, params), backends, and the C ABI layer.
