@@ -23,9 +23,14 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Threads REQUIRED)
 
+if(WIN32)
+  # The DLL beside the programs that load it (the tests, run under Wine when cross-compiled).
+  set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+endif()
+
 add_subdirectory(plugin)
-if(NOT SANDWATER_BUILD_PYTHON)
-  include(bindings/unity_package.cmake)  # the Unity package: target unity_package
+if(NOT SANDWATER_BUILD_PYTHON AND NOT WIN32)
+  include(bindings/unity_package.cmake)  # the Unity package (Linux): target unity_package
 endif()
 
 if(SANDWATER_BUILD_TESTS)

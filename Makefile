@@ -4,7 +4,7 @@ VENV ?= build/venv
 PY := $(VENV)/bin/python
 JOBS ?= $(shell nproc)
 
-.PHONY: all deps build run capture test test-c test-long test-python test-sanitize test-sanitize-ci bench bench-peers fuzz clean
+.PHONY: all deps build run capture test test-c test-long test-python test-sanitize test-sanitize-ci test-windows bench bench-peers fuzz clean
 
 all: build
 
@@ -98,6 +98,17 @@ SANITIZE_CI_TESTS = capi_conformance|unity_host\.
 SANITIZE_CI_TARGETS = capi_conformance_c capi_conformance_cpp fuzz_capi_replay fuzz_snapshot_replay sandwater_unity_host_test
 test-sanitize-ci:
 	$(MAKE) test-sanitize SANITIZE_TESTS='$(SANITIZE_CI_TESTS)' SANITIZE_TARGETS='$(SANITIZE_CI_TARGETS)' SANITIZE_FUZZ_SECONDS=20
+
+# Windows x86_64: the windows preset cross-compiles build/windows/bin/sandwater.dll with MinGW-w64
+# (the cpu backend, the C API and the Unity entry points; no gl backend: it needs EGL) and the C API
+# tests, and runs them under Wine. Installs both where missing (Debian: g++-mingw-w64-x86-64-posix,
+# wine64). Minutes: not part of make test or .ci/run.
+test-windows:
+	@command -v x86_64-w64-mingw32-g++-posix >/dev/null || (apt-get update -q && apt-get install -y -q g++-mingw-w64-x86-64-posix)
+	@command -v wine >/dev/null || (apt-get update -q && apt-get install -y -q wine64)
+	cmake --preset windows
+	cmake --build --preset windows -j $(JOBS)
+	ctest --preset windows -j $(JOBS)
 
 # The libFuzzer harnesses of tests/fuzz (the C API, the snapshot loader) with AddressSanitizer and
 # UBSan, each for FUZZ_SECONDS from the committed corpus (copied to build/fuzz/corpus, where the

@@ -32,6 +32,11 @@ add_library(sandwater SHARED
   ${PROJECT_SOURCE_DIR}/capi/src/sandwater_unity_capi.cpp
   ${PROJECT_SOURCE_DIR}/capi/src/struct_layout.cpp)
 add_library(sandwater::sandwater ALIAS sandwater)
+if(WIN32)
+  # sandwater.dll, the name DllImport("sandwater") looks for (Windows exports only the SW_API and
+  # Unity entry points, marked __declspec(dllexport)).
+  set_target_properties(sandwater PROPERTIES PREFIX "")
+endif()
 target_include_directories(sandwater
   PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/capi/include> $<INSTALL_INTERFACE:include>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
@@ -42,7 +47,7 @@ set_target_properties(sandwater PROPERTIES
   VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   target_compile_options(sandwater PRIVATE -Wall -Wextra ${SANDWATER_OPTIMIZATION})
-  if(NOT APPLE)
+  if(NOT APPLE AND NOT WIN32)
     # Only the API's sw* symbols and the Unity plugin's four entry points leave the library.
     target_link_options(sandwater PRIVATE
       "-Wl,--version-script=${PROJECT_SOURCE_DIR}/capi/sandwater.map" "-Wl,--no-undefined")

@@ -3,6 +3,9 @@
 # under a stand-in host (where GL is found) and its C# bindings under Mono, and installing for a
 # find_package consumer.
 add_subdirectory(capi)
+if(WIN32)
+  return()  # the Windows build (MinGW-w64, the windows preset) runs the C API tests alone
+endif()
 add_subdirectory(physics)
 if(SANDWATER_HAVE_GL)
   add_subdirectory(gl)

@@ -11,7 +11,9 @@ namespace sw::capi {
 
 /// Sets the calling thread's last error (printf-style) and returns code.
 swResult fail(swResult code, const char* fmt, ...)
-#if defined(__GNUC__)
+#if defined(__MINGW32__)
+    __attribute__((format(gnu_printf, 2, 3)))  // MinGW's C99 printf (__USE_MINGW_ANSI_STDIO), not msvcrt's
+#elif defined(__GNUC__)
     __attribute__((format(printf, 2, 3)))
 #endif
     ;

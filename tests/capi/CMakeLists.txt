@@ -34,14 +34,16 @@ add_test(NAME capi_id_pool COMMAND capi_id_pool)
 set_tests_properties(capi_id_pool PROPERTIES TIMEOUT 30)
 
 # Out of memory at every allocation of creating, adding and stepping (the program replaces operator
-# new; not under the sanitizers, which replace it themselves).
-add_executable(capi_out_of_memory out_of_memory_test.cpp)
-set_target_properties(capi_out_of_memory PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON CXX_EXTENSIONS OFF)
-target_compile_options(capi_out_of_memory PRIVATE -Wall -Wextra -Werror)
-target_link_libraries(capi_out_of_memory PRIVATE sandwater::sandwater)
-add_test(NAME capi_out_of_memory COMMAND capi_out_of_memory)
-# Its cpu worlds step on two worker threads: PROCESSORS 2 keeps ctest -j2 from running it beside another test.
-set_tests_properties(capi_out_of_memory PROPERTIES TIMEOUT 600 PROCESSORS 2 FAIL_REGULAR_EXPRESSION "[1-9][0-9]* failed")
+# new; not under the sanitizers, which replace it themselves; glibc's backtrace and dl_iterate_phdr).
+if(UNIX AND NOT APPLE)
+  add_executable(capi_out_of_memory out_of_memory_test.cpp)
+  set_target_properties(capi_out_of_memory PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON CXX_EXTENSIONS OFF)
+  target_compile_options(capi_out_of_memory PRIVATE -Wall -Wextra -Werror)
+  target_link_libraries(capi_out_of_memory PRIVATE sandwater::sandwater)
+  add_test(NAME capi_out_of_memory COMMAND capi_out_of_memory)
+  # Its cpu worlds step on two worker threads: PROCESSORS 2 keeps ctest -j2 from running it beside another test.
+  set_tests_properties(capi_out_of_memory PROPERTIES TIMEOUT 600 PROCESSORS 2 FAIL_REGULAR_EXPRESSION "[1-9][0-9]* failed")
+endif()
 
 # Snapshots: bitwise continuation on each backend, loading across backends, damaged files refused.
 add_executable(capi_snapshot snapshot_test.cpp)
@@ -93,4 +95,11 @@ if(UNIX AND NOT APPLE)
       set_tests_properties(capi_no_egl_needed PROPERTIES TIMEOUT 30)
     endif()
   endif()
+endif()
+
+# Cross-compiled for Windows, the tests run under Wine (plugin/toolchains/mingw-w64-x86_64.cmake),
+# whose start-up alone can take half a minute: a longer time limit there.
+if(CMAKE_CROSSCOMPILING_EMULATOR)
+  get_property(sw_capi_tests DIRECTORY PROPERTY TESTS)
+  set_tests_properties(${sw_capi_tests} PROPERTIES TIMEOUT 300)
 endif()
