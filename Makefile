@@ -74,14 +74,14 @@ bench-peers: build
 
 # The sanitizer lane: the asan preset (gcc, AddressSanitizer + UBSan, the library at -O2) builds
 # SANITIZE_TARGETS and runs the ctest tests SANITIZE_TESTS selects (by default the C API
-# conformance tests, the Unity host test and the cpu physics tests not labelled long: the physics
+# conformance tests, the snapshot test, the Unity host test and the cpu physics tests not labelled long: the physics
 # run ten to thirty times slower than in release, most of an hour), then each fuzz harness of
 # tests/fuzz for SANITIZE_FUZZ_SECONDS with the driver of fuzz_main.cpp (the committed corpus,
 # then mutations of it; libFuzzer's coverage-guided runs are make fuzz, below). Any report of
 # either sanitizer fails the lane. .ci/run runs test-sanitize-ci, its CI-sized form: no physics.
 SANITIZE_FUZZ_SECONDS ?= 30
-SANITIZE_TESTS ?= capi_conformance|unity_host\.|/cpu
-SANITIZE_TARGETS ?= capi_conformance_c capi_conformance_cpp fuzz_capi_replay fuzz_snapshot_replay \
+SANITIZE_TESTS ?= capi_conformance|capi_snapshot|unity_host\.|/cpu
+SANITIZE_TARGETS ?= capi_conformance_c capi_conformance_cpp capi_snapshot fuzz_capi_replay fuzz_snapshot_replay \
   sandwater_unity_host_test sandwater_physics
 SANITIZE_ENV = UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1
 test-sanitize: deps
