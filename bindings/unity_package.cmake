@@ -19,16 +19,8 @@ file(GLOB_RECURSE sw_unity_files CONFIGURE_DEPENDS ${sw_unity_source}/*)
 set(sw_stamp ${PROJECT_BINARY_DIR}/unity/package.stamp)
 add_custom_command(OUTPUT ${sw_stamp}
   COMMAND ${CMAKE_COMMAND} -E rm -rf ${SANDWATER_UNITY_PACKAGE_DIR}
-  COMMAND ${CMAKE_COMMAND} -E make_directory ${SANDWATER_UNITY_PACKAGE_DIR}/Plugins/x86_64
-  COMMAND ${CMAKE_COMMAND} -E copy ${sw_unity_source}/package.json ${sw_unity_source}/package.json.meta
-          ${sw_unity_source}/CHANGELOG.md ${sw_unity_source}/CHANGELOG.md.meta
-          ${sw_unity_source}/Runtime.meta ${sw_unity_source}/Plugins.meta ${SANDWATER_UNITY_PACKAGE_DIR}
-  COMMAND ${CMAKE_COMMAND} -E copy_directory ${sw_unity_source}/Runtime ${SANDWATER_UNITY_PACKAGE_DIR}/Runtime
-  COMMAND ${CMAKE_COMMAND} -E copy_directory ${sw_unity_source}/Samples~ ${SANDWATER_UNITY_PACKAGE_DIR}/Samples~
-  COMMAND ${CMAKE_COMMAND} -E copy_directory ${sw_unity_source}/Documentation~ ${SANDWATER_UNITY_PACKAGE_DIR}/Documentation~
-  COMMAND ${CMAKE_COMMAND} -E copy ${sw_unity_source}/Plugins/x86_64.meta ${SANDWATER_UNITY_PACKAGE_DIR}/Plugins
-  COMMAND ${CMAKE_COMMAND} -E copy ${sw_unity_source}/Plugins/x86_64/libsandwater.so.meta
-          ${SANDWATER_UNITY_PACKAGE_DIR}/Plugins/x86_64
+  # The whole source folder, .meta files included (its hidden .gitkeep is ignored by Unity).
+  COMMAND ${CMAKE_COMMAND} -E copy_directory ${sw_unity_source} ${SANDWATER_UNITY_PACKAGE_DIR}
   # The real file under the name DllImport("sandwater") looks for (not the soname symlink).
   COMMAND ${CMAKE_COMMAND} -E copy $<TARGET_FILE:sandwater> ${SANDWATER_UNITY_PACKAGE_DIR}/Plugins/x86_64/libsandwater.so
   COMMAND ${CMAKE_COMMAND} -E touch ${sw_stamp}

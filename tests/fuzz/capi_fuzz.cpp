@@ -115,6 +115,8 @@ constexpr uint32_t kCapacity = 300;
 // Calls made over the whole run, printed at exit and at every millionth call
 // (libFuzzer counts inputs, not calls; a long run may end by a kill, not an exit).
 uint64_t g_calls = 0;
+// CAPI_FUZZ_TRACE=1 prints each call, its result and the water (to read a crash input); read once.
+const bool g_trace = std::getenv("CAPI_FUZZ_TRACE") != nullptr;
 struct CallCount {
     ~CallCount() { std::fprintf(stderr, "capi_fuzz: %llu calls\n", (unsigned long long)g_calls); }
 } g_callCount;
@@ -152,7 +154,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
                 b.velocity = in.vec(-6.0f, 6.0f);
                 b.packing = (in.u8() & 1) ? SW_PACKING_LATTICE : SW_PACKING_RANDOM;
                 const bool sand = which == 0;
-                if (std::getenv("CAPI_FUZZ_TRACE"))
+                if (g_trace)
                     std::fprintf(stderr, "box (%.9g %.9g %.9g)-(%.9g %.9g %.9g) wet %.9g vel (%.9g %.9g %.9g) packing %d\n",
                                  double(b.lo.x), double(b.lo.y), double(b.lo.z), double(b.hi.x), double(b.hi.y),
                                  double(b.hi.z), double(b.wetness), double(b.velocity.x), double(b.velocity.y),
@@ -188,7 +190,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
                 f.rate = in.number(0.0f, 5000.0f);
                 swEmitterId id{};
                 call = "swWorld_CreateFaucet";
-                if (std::getenv("CAPI_FUZZ_TRACE"))
+                if (g_trace)
                     std::fprintf(stderr, "faucet at (%.9g %.9g %.9g) dir (%.9g %.9g %.9g) speed %.9g radius %.9g rate %.9g\n",
                                  double(f.position.x), double(f.position.y), double(f.position.z), double(f.direction.x),
                                  double(f.direction.y), double(f.direction.z), double(f.speed), double(f.radius), double(f.rate));
@@ -255,7 +257,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
                 const float dt = (in.u8() < 230) ? 1e-4f + 4e-3f * float(in.u8()) / 255.0f : in.number(-1.0f, 2.0f);
                 call = "swWorld_Step";
                 const uint32_t substeps = 1 + in.u8() % 8;
-                if (std::getenv("CAPI_FUZZ_TRACE")) std::fprintf(stderr, "step dt %.9g substeps %u\n", double(dt), substeps);
+                if (g_trace) std::fprintf(stderr, "step dt %.9g substeps %u\n", double(dt), substeps);
                 r = swWorld_Step(w, dt, substeps);
                 break;
             }
@@ -297,7 +299,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
                 break;
             }
         }
-        if (std::getenv("CAPI_FUZZ_TRACE")) {  // to read a crash input: each call, its result, the water
+        if (g_trace) {  // to read a crash input: each call, its result, the water
             swStats t{};
             t.structSize = sizeof t;
             swWorld_GetStats(w, &t);

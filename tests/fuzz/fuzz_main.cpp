@@ -9,6 +9,7 @@
 //   fuzz_replay --make-snapshot-corpus DIR   (writes the snapshot harness's seed corpus)
 #include <sandwater/sandwater.h>
 
+#include <algorithm>
 #include <chrono>
 #include <csignal>
 #include <cstdint>
@@ -120,8 +121,11 @@ int main(int argc, char** argv) {
             mutations = UINT64_MAX;
         } else if (arg == "--seed" && a + 1 < argc) seed = std::strtoull(argv[++a], nullptr, 10);
         else if (std::filesystem::is_directory(arg)) {
+            std::vector<std::filesystem::path> files;  // in name order: the same inputs on any file system
             for (const auto& e : std::filesystem::directory_iterator(arg))
-                if (e.is_regular_file()) corpus.push_back(readFile(e.path()));
+                if (e.is_regular_file()) files.push_back(e.path());
+            std::sort(files.begin(), files.end());
+            for (const auto& f : files) corpus.push_back(readFile(f));
         } else if (std::filesystem::is_regular_file(arg)) {
             corpus.push_back(readFile(arg));
         } else {
