@@ -17,6 +17,7 @@ static_assert(SW_MAX_CONTACTS_PER_GRAIN == 64u, "sandwater.h documents maxContac
 #include <cmath>
 #include <cerrno>
 #include <cstdarg>
+#include <cstddef>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
@@ -335,13 +336,31 @@ swResult checkColliderDef(const swColliderDef* def, const char* fn) {
     return SW_OK;
 }
 
-swResult checkRender(World& w, const swRenderDef* def, uint32_t width, uint32_t height, const char* fn) {
-    SW_REQUIRE(def, fn);
-    SW_STRUCT_SIZE(def, swRenderDef, fn);
+// A def as a binding of this version passes it, or one of 0.1.0 (ending before engineCamera), whose
+// later fields take their defaults: *full is the whole def either way.
+constexpr uint32_t kRenderDefSize010 = uint32_t(offsetof(swRenderDef, engineCamera));
+
+swResult checkRender(World& w, const swRenderDef* given, uint32_t width, uint32_t height, const char* fn,
+                     swRenderDef* full) {
+    SW_REQUIRE(given, fn);
+    if (given->structSize != sizeof(swRenderDef) && given->structSize != kRenderDefSize010)
+        return fail(SW_ERROR_INVALID_ARGUMENT, "%s: swRenderDef.structSize is %u, expected %u (or %u, the 0.1.0 def; use swDefaultRenderDef)",
+                    fn, given->structSize, unsigned(sizeof(swRenderDef)), unsigned(kRenderDefSize010));
+    *full = swDefaultRenderDef();
+    std::memcpy(static_cast<void*>(full), given, given->structSize);
+    full->structSize = sizeof(swRenderDef);
+    const swRenderDef* def = full;
     if (width == 0 || height == 0 || width > kMaxRenderSize || height > kMaxRenderSize)
         return fail(SW_ERROR_OUT_OF_RANGE, "%s: size %u x %u is outside [1, %u] on each side", fn, width, height,
                     kMaxRenderSize);
-    if (!def->autoCamera) {
+    if (def->engineCamera) {
+        sw::render::CameraMatrices matrices;
+        Eigen::Vector3f eye;
+        std::string why;
+        if (!sw::render::engineCameraMatrices(def->view, def->projection, def->depthConvention, &matrices, &eye, &why))
+            return fail(why.find("finite") != std::string::npos ? SW_ERROR_NOT_FINITE : SW_ERROR_INVALID_ARGUMENT,
+                        "%s: engineCamera: %s", fn, why.c_str());
+    } else if (!def->autoCamera) {
         const swCamera& c = def->camera;
         SW_CHECK(checkVec(c.eye, fn, "camera.eye"));
         SW_CHECK(checkVec(c.target, fn, "camera.target"));
@@ -1092,6 +1111,11 @@ swRenderDef swDefaultRenderDef(void) {
     def.background[3] = 1.0f;
     def.layers = SW_RENDER_ALL;
     def.glGetProcAddress = nullptr;
+    def.engineCamera = 0;
+    for (int k = 0; k < 4; ++k) def.view[5 * k] = def.projection[5 * k] = 1.0f;  // identity
+    def.depthConvention = SW_DEPTH_NEGATIVE_ONE_TO_ONE;
+    def.sceneColourTexture = 0;
+    def.linearOutput = 0;
     return def;
 }
 
@@ -1110,9 +1134,10 @@ swResult swWorld_Render(swWorldId world, const swRenderDef* def, uint32_t width,
     const char* fn = "swWorld_Render";
     return guarded(fn, [&]() -> swResult {
         SW_LOOKUP(w, world, fn);
-        SW_CHECK(checkRender(*w, def, width, height, fn));
+        swRenderDef full;
+        SW_CHECK(checkRender(*w, def, width, height, fn, &full));
         std::string message;
-        const swResult r = w->render(*def, width, height, nullptr, message);
+        const swResult r = w->render(full, width, height, nullptr, message);
         if (r != SW_OK) return fail(r, "%s: %s", fn, message.c_str());
         return SW_OK;
     });
@@ -1123,9 +1148,10 @@ swResult swWorld_RenderImage(swWorldId world, const swRenderDef* def, uint32_t w
     return guarded(fn, [&]() -> swResult {
         SW_LOOKUP(w, world, fn);
         SW_REQUIRE(rgba, fn);
-        SW_CHECK(checkRender(*w, def, width, height, fn));
+        swRenderDef full;
+        SW_CHECK(checkRender(*w, def, width, height, fn, &full));
         std::string message;
-        const swResult r = w->render(*def, width, height, rgba, message);
+        const swResult r = w->render(full, width, height, rgba, message);
         if (r != SW_OK) return fail(r, "%s: %s", fn, message.c_str());
         return SW_OK;
     });

@@ -94,7 +94,10 @@ constexpr Field kCamera[] = {SW_FIELD(swCamera, eye), SW_FIELD(swCamera, target)
 constexpr Field kRenderDef[] = {SW_FIELD(swRenderDef, structSize), SW_FIELD(swRenderDef, autoCamera),
                                 SW_FIELD(swRenderDef, camera), SW_FIELD(swRenderDef, lightDirection),
                                 SW_FIELD(swRenderDef, background), SW_FIELD(swRenderDef, layers),
-                                SW_FIELD(swRenderDef, glGetProcAddress)};
+                                SW_FIELD(swRenderDef, glGetProcAddress), SW_FIELD(swRenderDef, engineCamera),
+                                SW_FIELD(swRenderDef, view), SW_FIELD(swRenderDef, projection),
+                                SW_FIELD(swRenderDef, depthConvention), SW_FIELD(swRenderDef, sceneColourTexture),
+                                SW_FIELD(swRenderDef, linearOutput)};
 // sandwater_unity.h
 constexpr Field kUnityWorldId[] = {SW_FIELD(swUnityWorldId, index1), SW_FIELD(swUnityWorldId, generation)};
 constexpr Field kUnityStepData[] = {SW_FIELD(swUnityStepData, structSize), SW_FIELD(swUnityStepData, world),
@@ -103,7 +106,11 @@ constexpr Field kUnityCamera[] = {SW_FIELD(swUnityCamera, eye), SW_FIELD(swUnity
                                   SW_FIELD(swUnityCamera, up), SW_FIELD(swUnityCamera, fovYDegrees)};
 constexpr Field kUnityDrawData[] = {SW_FIELD(swUnityDrawData, structSize), SW_FIELD(swUnityDrawData, world),
                                     SW_FIELD(swUnityDrawData, autoCamera), SW_FIELD(swUnityDrawData, camera),
-                                    SW_FIELD(swUnityDrawData, width), SW_FIELD(swUnityDrawData, height)};
+                                    SW_FIELD(swUnityDrawData, width), SW_FIELD(swUnityDrawData, height),
+                                    SW_FIELD(swUnityDrawData, engineCamera), SW_FIELD(swUnityDrawData, view),
+                                    SW_FIELD(swUnityDrawData, projection), SW_FIELD(swUnityDrawData, depthConvention),
+                                    SW_FIELD(swUnityDrawData, sceneColourTexture),
+                                    SW_FIELD(swUnityDrawData, linearOutput)};
 constexpr Field kUnityWorldStatus[] = {
     SW_FIELD(swUnityWorldStatus, structSize), SW_FIELD(swUnityWorldStatus, state),
     SW_FIELD(swUnityWorldStatus, backend), SW_FIELD(swUnityWorldStatus, commandsQueued),

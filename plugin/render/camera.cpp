@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 namespace sw::render {
 namespace {
@@ -77,6 +78,60 @@ CameraMatrices cameraMatrices(const swCamera& camera, float aspect, const Vec3& 
     m.projection(2, 3) = 2.0f * m.farZ * m.nearZ / (m.nearZ - m.farZ);
     m.projection(3, 2) = -1.0f;
     return m;
+}
+
+bool engineCameraMatrices(const float view[16], const float projection[16], swDepthConvention convention,
+                          CameraMatrices* out, Vec3* eye, std::string* why) {
+    auto fail = [&](const char* what) {
+        *why = what;
+        return false;
+    };
+    for (int k = 0; k < 16; ++k)
+        if (!std::isfinite(view[k]) || !std::isfinite(projection[k])) return fail("view or projection is not finite");
+    if (convention != SW_DEPTH_NEGATIVE_ONE_TO_ONE && convention != SW_DEPTH_ZERO_TO_ONE && convention != SW_DEPTH_REVERSED_Z)
+        return fail("depthConvention is not a swDepthConvention");
+    const Eigen::Matrix4f V = Eigen::Map<const Eigen::Matrix4f>(view);  // column-major, as Eigen's default
+    Eigen::Matrix4f P = Eigen::Map<const Eigen::Matrix4f>(projection);
+    // A rigid view: orthonormal rows (a rotation or a reflection: Unity's worldToCameraMatrix flips z),
+    // last row 0 0 0 1. Rays are traced in view space with the particles' own radii.
+    const Eigen::Matrix3f R = V.block<3, 3>(0, 0);
+    if ((R * R.transpose() - Eigen::Matrix3f::Identity()).cwiseAbs().maxCoeff() > 1e-3f ||
+        std::abs(V(3, 0)) + std::abs(V(3, 1)) + std::abs(V(3, 2)) > 1e-6f || std::abs(V(3, 3) - 1.0f) > 1e-6f)
+        return fail("view is not rigid (orthonormal rotation part, last row 0 0 0 1; no scale)");
+    const float s = -P(3, 2);
+    if (!(s > 0.0f) || std::abs(P(3, 0)) + std::abs(P(3, 1)) + std::abs(P(3, 3)) > 1e-6f * s)
+        return fail("projection is not a perspective one (its last row must be 0 0 -s 0 with s > 0)");
+    P /= s;
+    if (!(std::abs(P(0, 0)) > 1e-6f) || !(std::abs(P(1, 1)) > 1e-6f))
+        return fail("projection has a zero scale on x or y");
+    const float scale = std::max(std::abs(P(0, 0)), std::abs(P(1, 1)));
+    if (std::abs(P(0, 1)) + std::abs(P(1, 0)) > 1e-6f * scale)
+        return fail("projection is skewed (x depends on view y or y on view x)");
+    // To OpenGL's clip z: z' = z (-1..1), 2 z - w (0..1), w - 2 z (reversed 0..1, near at 1).
+    if (convention == SW_DEPTH_ZERO_TO_ONE) P.row(2) = 2.0f * P.row(2) - P.row(3);
+    if (convention == SW_DEPTH_REVERSED_Z) P.row(2) = P.row(3) - 2.0f * P.row(2);
+    const float A = P(2, 2), B = P(2, 3);
+    if (std::abs(P(2, 0)) + std::abs(P(2, 1)) > 1e-6f * (std::abs(A) + std::abs(B)))
+        return fail("projection's depth depends on view x or y (it must depend on z alone)");
+    // Eye depth z (> 0) maps to ndc -A + B / z: near where that is -1, far where it is +1.
+    const float nearZ = B / (A - 1.0f);
+    const float farZ = A + 1.0f < -1e-7f ? B / (A + 1.0f) : 1e30f;
+    // Depth grows with distance (B < 0) from a near plane in front of the eye (A < 1); far is where
+    // ndc reaches 1, beyond every distance (infinite) where A >= -1.
+    if (!(B < 0.0f) || !(nearZ > 0.0f) || !(farZ > nearZ * (1.0f + 1e-5f))) {
+        char text[200];
+        std::snprintf(text, sizeof text,
+                      "projection in this depthConvention has near %g and far %g (near must be > 0 and far beyond it)",
+                      double(nearZ), double(farZ));
+        *why = text;
+        return false;
+    }
+    out->view = V;
+    out->projection = P;
+    out->nearZ = nearZ;
+    out->farZ = farZ;
+    *eye = -(R.transpose() * V.block<3, 1>(0, 3));  // R is orthonormal: its inverse is its transpose
+    return true;
 }
 
 }  // namespace sw::render

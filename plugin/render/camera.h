@@ -8,6 +8,8 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include <string>
+
 namespace sw::render {
 
 /// Vertical field of view of the automatic camera, degrees.
@@ -28,5 +30,14 @@ struct CameraMatrices {
 /// enclose the box [lo, hi] (the scene's bounds).
 CameraMatrices cameraMatrices(const swCamera& camera, float aspect, const Eigen::Vector3f& lo,
                               const Eigen::Vector3f& hi);
+
+/// An engine's camera (swRenderDef.engineCamera) in the renderer's conventions: `view` as given,
+/// `projection` turned into OpenGL's clip z in [-w, w] with near at -w (whatever depthConvention the
+/// engine's was in), near and far read from it (far 1e30 for an infinite projection), `eye` the
+/// world-space eye. False with *why (a phrase naming the field) where the view is not rigid or the
+/// projection is not a perspective one the renderer can ray-trace through: last row (0, 0, -s, 0)
+/// with s > 0, no skew, a depth row that depends on z alone, near > 0, far beyond near.
+bool engineCameraMatrices(const float view[16], const float projection[16], swDepthConvention convention,
+                          CameraMatrices* out, Eigen::Vector3f* eye, std::string* why);
 
 }  // namespace sw::render

@@ -37,7 +37,12 @@ const Eigen::Vector3f kColliderAlbedo(0.24f, 0.32f, 0.46f);  // blue steel, unli
 // so that the caller's context (an engine's, or the gl backend's) is as it was.
 class StateGuard {
 public:
-    StateGuard(const GlFunctions& gl, const GlDrawFunctions& d) : gl_(gl), d_(d) {
+    StateGuard(const GlFunctions& gl, const GlDrawFunctions& d, bool clipControl)
+        : gl_(gl), d_(d), clipControl_(clipControl) {
+        if (clipControl) {
+            gl.GetIntegerv(GL_CLIP_ORIGIN, &clipOrigin_);
+            gl.GetIntegerv(GL_CLIP_DEPTH_MODE, &clipDepth_);
+        }
         gl.GetIntegerv(GL_CURRENT_PROGRAM, &program_);
         gl.GetIntegerv(GL_VERTEX_ARRAY_BINDING, &vao_);
         gl.GetIntegerv(GL_ARRAY_BUFFER_BINDING, &arrayBuffer_);
@@ -112,10 +117,13 @@ public:
         d.PixelStorei(GL_PACK_ROW_LENGTH, pack_[1]);
         d.PixelStorei(GL_PACK_SKIP_ROWS, pack_[2]);
         d.PixelStorei(GL_PACK_SKIP_PIXELS, pack_[3]);
+        if (clipControl_) d.ClipControl(GLenum(clipOrigin_), GLenum(clipDepth_));
     }
     StateGuard(const StateGuard&) = delete;
     StateGuard& operator=(const StateGuard&) = delete;
     GLuint drawFramebuffer() const { return GLuint(drawFbo_); }
+    bool upperLeftOrigin() const { return clipControl_ && GLenum(clipOrigin_) == GL_UPPER_LEFT; }
+    bool srgbWrites() const { return enabled_[5] != 0; }  // GL_FRAMEBUFFER_SRGB, kCapList[5]
 
 private:
     struct Indexed {
@@ -130,12 +138,14 @@ private:
     }
     static constexpr size_t kCaps = 9;
     static constexpr GLenum kCapList[kCaps] = {GL_DEPTH_TEST,      GL_BLEND,          GL_CULL_FACE,
-                                               GL_SCISSOR_TEST,    GL_STENCIL_TEST,   GL_FRAMEBUFFER_SRGB,
+                                               GL_SCISSOR_TEST,    GL_STENCIL_TEST,   GL_FRAMEBUFFER_SRGB,  // [5]
                                                GL_RASTERIZER_DISCARD, GL_POLYGON_OFFSET_FILL, GL_DEPTH_CLAMP};
     static constexpr GLuint kStorage = 5;  // SW_RENDER_SSBO_POSITION .. SW_RENDER_SSBO_ID
 
     const GlFunctions& gl_;
     const GlDrawFunctions& d_;
+    bool clipControl_ = false;
+    GLint clipOrigin_ = GLint(GL_LOWER_LEFT), clipDepth_ = GLint(GL_NEGATIVE_ONE_TO_ONE);
     GLint program_ = 0, vao_ = 0, arrayBuffer_ = 0, drawFbo_ = 0, readFbo_ = 0, renderbuffer_ = 0;
     GLint viewport_[4] = {0, 0, 0, 0};
     GLboolean enabled_[kCaps] = {};
@@ -226,6 +236,16 @@ std::unique_ptr<Renderer> Renderer::create(GlProcLoader getProc, std::string* er
         !r->build(r->smooth_, "fluid_smooth", s::fullscreen_vert, s::fluid_smooth_frag, error) ||
         !r->build(r->composite_, "composite", s::fullscreen_vert, s::composite_frag, error))
         return nullptr;  // the destructor deletes what was built
+    if (major > 4 || (major == 4 && minor >= 5)) {  // glClipControl is core from 4.5
+        r->draw_.ClipControl =
+            reinterpret_cast<void(SW_GL_APIENTRY*)(GLenum, GLenum)>(getProc("glClipControl"));
+        r->clipControl_ = r->draw_.ClipControl != nullptr;
+    }
+    r->draw_.GenSamplers(1, &r->linearSampler_);  // for an engine's colour copy, whatever its own filters
+    r->draw_.SamplerParameteri(r->linearSampler_, GL_TEXTURE_MIN_FILTER, GLint(GL_LINEAR));
+    r->draw_.SamplerParameteri(r->linearSampler_, GL_TEXTURE_MAG_FILTER, GLint(GL_LINEAR));
+    r->draw_.SamplerParameteri(r->linearSampler_, GL_TEXTURE_WRAP_S, GLint(GL_CLAMP_TO_EDGE));
+    r->draw_.SamplerParameteri(r->linearSampler_, GL_TEXTURE_WRAP_T, GLint(GL_CLAMP_TO_EDGE));
     r->draw_.GenVertexArrays(1, &r->vao_);
     GLint previous = 0;  // the caller's binding of the generic uniform buffer target stays
     r->gl_.GetIntegerv(GL_UNIFORM_BUFFER_BINDING, &previous);
@@ -300,6 +320,8 @@ void Renderer::deleteAll() {
     for (Program* p : programs)
         if (p->id) gl_.DeleteProgram(p->id);
     if (vao_) draw_.DeleteVertexArrays(1, &vao_);
+    if (linearSampler_) draw_.DeleteSamplers(1, &linearSampler_);
+    linearSampler_ = 0;
     GLuint buffers[] = {frameUbo_, uploadBuffer_};
     gl_.DeleteBuffers(2, buffers);
     vao_ = frameUbo_ = uploadBuffer_ = 0;
@@ -544,10 +566,42 @@ void Renderer::drawWater(const Scene& scene, const ParticleSource& particles) {
     bindTexture(SW_RENDER_TEX_FLUID_DEPTH, 0);
 }
 
+void Renderer::compositeEngine(const Scene& scene, bool refract, GLuint behindTexture) {
+    // The engine's depth test: nearer than what its depth buffer holds.
+    draw_.Enable(GL_DEPTH_TEST);
+    draw_.DepthFunc(scene.depthConvention == SW_DEPTH_REVERSED_Z ? GL_GREATER : GL_LESS);
+    const GLint mode = composite_.loc(gl_, "uMode");
+    draw_.DepthMask(GL_TRUE);  // the scene writes its depth
+    draw_.Uniform1i(mode, 1);
+    draw_.DrawArrays(GL_TRIANGLES, 0, 3);
+    if (!(scene.layers & SW_RENDER_WATER)) return;
+    draw_.DepthMask(GL_FALSE);  // water is drawn over what is behind it, which keeps its depth
+    if (refract) {  // the colour behind is known: sceneColourTexture, or an image's background
+        bindTexture(SW_RENDER_TEX_ENGINE_COLOUR, behindTexture);
+        draw_.BindSampler(SW_RENDER_TEX_ENGINE_COLOUR, linearSampler_);
+        draw_.Uniform1i(mode, 4);
+        draw_.DrawArrays(GL_TRIANGLES, 0, 3);
+        return;
+    }
+    draw_.Enable(GL_BLEND);
+    draw_.BlendEquationSeparate(GL_FUNC_ADD, GL_FUNC_ADD);
+    draw_.BlendFuncSeparate(GL_ZERO, GL_SRC_COLOR, GL_ZERO, GL_ONE);  // behind * factor; alpha kept
+    draw_.Uniform1i(mode, 2);
+    draw_.DrawArrays(GL_TRIANGLES, 0, 3);
+    draw_.BlendFuncSeparate(GL_ONE, GL_ONE, GL_ZERO, GL_ONE);  // + add
+    draw_.Uniform1i(mode, 3);
+    draw_.DrawArrays(GL_TRIANGLES, 0, 3);
+}
+
 bool Renderer::render(const Scene& scene, const ParticleSource& particles, uint8_t* rgba, std::string* error) {
     while (gl_.GetError() != GL_NO_ERROR) {
     }
-    StateGuard guard(gl_, draw_);  // everything below is put back when it goes
+    if (scene.engine && scene.sceneColourTexture && !rgba && !draw_.IsTexture(GLuint(scene.sceneColourTexture))) {
+        *error = "sceneColourTexture " + std::to_string(scene.sceneColourTexture) +
+                 " is not a texture of the OpenGL context current here (" + glRenderer_ + ")";
+        return false;
+    }
+    StateGuard guard(gl_, draw_, clipControl_);  // everything below is put back when it goes
     const uint32_t width = scene.width, height = scene.height;
     const float aspect = float(width) / float(height);
 
@@ -560,7 +614,18 @@ bool Renderer::render(const Scene& scene, const ParticleSource& particles, uint8
         lo = lo.cwiseMin(c.position - Eigen::Vector3f::Constant(reach));
         hi = hi.cwiseMax(c.position + Eigen::Vector3f::Constant(reach));
     }
-    const CameraMatrices camera = cameraMatrices(scene.camera, aspect, lo, hi);
+    CameraMatrices camera;
+    Eigen::Vector3f eye(scene.camera.eye.x, scene.camera.eye.y, scene.camera.eye.z);
+    if (scene.engine) {
+        std::string why;
+        if (!engineCameraMatrices(scene.engineView.data(), scene.engineProjection.data(), scene.depthConvention,
+                                  &camera, &eye, &why)) {
+            *error = "engineCamera: " + why;  // the C API checked it: not reached from there
+            return false;
+        }
+    } else {
+        camera = cameraMatrices(scene.camera, aspect, lo, hi);
+    }
     fluidRadius_ = kFluidSpriteRadius * scene.R;
 
     FrameBlock f{};
@@ -568,7 +633,7 @@ bool Renderer::render(const Scene& scene, const ParticleSource& particles, uint8
     copyMatrix(f.projection, camera.projection);
     copyMatrix(f.inverseView, camera.view.inverse());
     copyMatrix(f.inverseProjection, camera.projection.inverse());
-    set4(f.eye, scene.camera.eye.x, scene.camera.eye.y, scene.camera.eye.z, 1.0f);
+    set4(f.eye, eye.x(), eye.y(), eye.z(), 1.0f);
     const Eigen::Vector3f light = (camera.view.block<3, 3>(0, 0) * scene.lightDirection).normalized();
     set4(f.light, light.x(), light.y(), light.z(), kAmbient);
     set4(f.viewport, float(width), float(height), 1.0f / float(width), 1.0f / float(height));
@@ -576,7 +641,7 @@ bool Renderer::render(const Scene& scene, const ParticleSource& particles, uint8
     set4(f.wet, scene.wThreshold, scene.wMax, scene.R, fluidRadius_);
     set4(f.domainMin, scene.domainMin.x(), scene.domainMin.y(), scene.domainMin.z(), 0.0f);
     set4(f.domainMax, scene.domainMax.x(), scene.domainMax.y(), scene.domainMax.z(), kOcclusionRadius * scene.R);
-    set4(f.clip, camera.nearZ, camera.farZ, camera.projection(1, 1), kSmoothingRadius * fluidRadius_);
+    set4(f.clip, camera.nearZ, camera.farZ, std::abs(camera.projection(1, 1)), kSmoothingRadius * fluidRadius_);
     stream4(f.position, particles.position, particles.count);
     stream4(f.radius, particles.radius, particles.count);
     stream4(f.wetness, particles.wetness, particles.count);
@@ -595,6 +660,7 @@ bool Renderer::render(const Scene& scene, const ParticleSource& particles, uint8
     draw_.PolygonMode(GL_FRONT_AND_BACK, GL_FILL);
     draw_.ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
     draw_.DepthRange(0.0, 1.0);
+    if (clipControl_) draw_.ClipControl(GL_LOWER_LEFT, GL_NEGATIVE_ONE_TO_ONE);  // the projection's convention
     draw_.Viewport(0, 0, GLsizei(width), GLsizei(height));
     draw_.BindVertexArray(vao_);
     for (GLuint unit = 0; unit < SW_RENDER_TEX_COUNT; ++unit) draw_.BindSampler(unit, 0);
@@ -604,18 +670,45 @@ bool Renderer::render(const Scene& scene, const ParticleSource& particles, uint8
     if (scene.layers & SW_RENDER_SSAO) drawAmbientOcclusion();
     drawWater(scene, particles);
 
-    // Composite into the target, with depth (written by the shader: the test passes always).
+    // Composite into the target, with depth (written by the shader).
     draw_.BindFramebuffer(GL_DRAW_FRAMEBUFFER, rgba ? imageFbo_ : guard.drawFramebuffer());
-    draw_.Enable(GL_DEPTH_TEST);
-    draw_.DepthFunc(GL_ALWAYS);
-    draw_.DepthMask(GL_TRUE);
     bindTexture(SW_RENDER_TEX_SCENE_COLOUR, sceneColour_);
     bindTexture(SW_RENDER_TEX_SCENE_DEPTH, sceneDepth_);
     bindTexture(SW_RENDER_TEX_AO, ao_[1]);
     bindTexture(SW_RENDER_TEX_FLUID_DEPTH, fluidDepth_[0]);
     bindTexture(SW_RENDER_TEX_THICKNESS, thicknessTex_);
     gl_.UseProgram(composite_.id);
-    draw_.DrawArrays(GL_TRIANGLES, 0, 3);
+    draw_.Uniform1i(composite_.loc(gl_, "uFlipY"), 0);
+    draw_.Uniform1i(composite_.loc(gl_, "uReversed"), scene.depthConvention == SW_DEPTH_REVERSED_Z ? 1 : 0);
+    draw_.Uniform1i(composite_.loc(gl_, "uLinear"), 0);
+    if (scene.engine) {
+        if (rgba) {  // an image of the engine's frame: the background and an empty depth buffer first
+            const float far = scene.depthConvention == SW_DEPTH_REVERSED_Z ? 0.0f : 1.0f;
+            float background[4];
+            for (int k = 0; k < 3; ++k) {
+                const float c = std::clamp(scene.background[k], 0.0f, 1.0f);  // sRGB-encoded, as the look-at writes it
+                background[k] = c <= 0.0031308f ? 12.92f * c : 1.055f * std::pow(c, 1.0f / 2.4f) - 0.055f;
+            }
+            background[3] = scene.background[3];
+            draw_.DepthMask(GL_TRUE);
+            draw_.ClearBufferfv(GL_COLOR, 0, background);
+            draw_.ClearBufferfv(GL_DEPTH, 0, &far);
+        } else {
+            draw_.Uniform1i(composite_.loc(gl_, "uFlipY"), guard.upperLeftOrigin() ? 1 : 0);
+            const bool linear = scene.linearOutput;
+            draw_.Uniform1i(composite_.loc(gl_, "uLinear"), linear ? 1 : 0);
+            if (linear && guard.srgbWrites()) draw_.Enable(GL_FRAMEBUFFER_SRGB);  // the engine's own encoding
+        }
+        draw_.Uniform1i(composite_.loc(gl_, "uBehindIsBackground"), rgba ? 1 : 0);
+        // An image is exact over its background; a frame refracts a copy of the engine's colour if given.
+        compositeEngine(scene, rgba || scene.sceneColourTexture != 0, rgba ? 0 : GLuint(scene.sceneColourTexture));
+    } else {
+        draw_.Enable(GL_DEPTH_TEST);
+        draw_.DepthFunc(GL_ALWAYS);
+        draw_.DepthMask(GL_TRUE);
+        draw_.Uniform1i(composite_.loc(gl_, "uMode"), 0);
+        draw_.DrawArrays(GL_TRIANGLES, 0, 3);
+    }
 
     if (rgba) {
         draw_.BindFramebuffer(GL_READ_FRAMEBUFFER, imageFbo_);

@@ -50,6 +50,13 @@ struct Scene {
     Eigen::Vector3f domainMin = Eigen::Vector3f::Zero(), domainMax = Eigen::Vector3f::Ones();
     float R = 0.01f, wThreshold = 0.5f, wMax = 1.0f;
     std::vector<ColliderShape> colliders;
+    // An engine's frame (swRenderDef.engineCamera): its matrices instead of `camera`, composited
+    // with depth into what the target holds.
+    bool engine = false;
+    Eigen::Matrix4f engineView = Eigen::Matrix4f::Identity(), engineProjection = Eigen::Matrix4f::Identity();
+    swDepthConvention depthConvention = SW_DEPTH_NEGATIVE_ONE_TO_ONE;
+    uint32_t sceneColourTexture = 0;  // GL name, 0: none
+    bool linearOutput = false;
 };
 
 class Renderer {
@@ -72,6 +79,8 @@ public:
 
     /// Draws the scene. rgba null: into the framebuffer bound as GL_DRAW_FRAMEBUFFER, viewport
     /// (0, 0, width, height); else into an image of its own, read back into rgba (top row first).
+    /// An engine scene is composited over what the target holds (an image starts as the background
+    /// with an empty depth buffer), depth-tested against its depth.
     /// False with *error (nothing written to rgba) if GL reports an error.
     bool render(const Scene& scene, const ParticleSource& particles, uint8_t* rgba, std::string* error);
 
@@ -88,6 +97,9 @@ private:
     void drawScene(const Scene& scene, const ParticleSource& particles);
     void drawAmbientOcclusion();
     void drawWater(const Scene& scene, const ParticleSource& particles);
+    /// The engine's frame into the bound target; refract: water in one opaque draw over what is behind it
+    /// (behindTexture, or the background where that is 0), else blended over the target.
+    void compositeEngine(const Scene& scene, bool refract, gl::GLuint behindTexture);
     void bindParticles(const ParticleSource& particles);
     void bindTexture(uint32_t unit, gl::GLuint texture);
 
@@ -96,8 +108,9 @@ private:
     std::string glRenderer_;  // GL_RENDERER, for error messages
     bool alive_ = true;  // false after abandon()
 
-    Program sand_, waterDepth_, waterThickness_, quad_, collider_, ssao_, blur_, smooth_, composite_;
-    gl::GLuint vao_ = 0, frameUbo_ = 0, uploadBuffer_ = 0;
+    Program sand_, waterDepth_, waterThickness_, quad_, collider_, ssao_, blur_, smooth_, composite_, engine_;
+    gl::GLuint vao_ = 0, frameUbo_ = 0, uploadBuffer_ = 0, linearSampler_ = 0;
+    bool clipControl_ = false;  // OpenGL 4.5: glClipControl exists and its state is put back
     size_t uploadBytes_ = 0;
     uint32_t width_ = 0, height_ = 0;
     // Screen-sized targets.

@@ -106,6 +106,14 @@ render::Scene GlWorldRenderer::scene(const swRenderDef& def, uint32_t width, uin
     s.wThreshold = world_.params().w_threshold;
     s.wMax = world_.params().w_max;
     s.colliders = world_.colliderShapes();
+    if (def.engineCamera) {  // checked by the C API (render::engineCameraMatrices)
+        s.engine = true;
+        s.engineView = Eigen::Map<const Eigen::Matrix4f>(def.view);
+        s.engineProjection = Eigen::Map<const Eigen::Matrix4f>(def.projection);
+        s.depthConvention = def.depthConvention;
+        s.sceneColourTexture = def.sceneColourTexture;
+        s.linearOutput = def.linearOutput != 0;
+    }
     return s;
 }
 
@@ -178,6 +186,7 @@ swResult GlWorldRenderer::draw(Renderer& renderer, const render::Scene& scene, c
     std::string error;
     if (renderer.render(scene, particles, rgba, &error)) return SW_OK;
     message = error;
+    if (error.rfind("sceneColourTexture", 0) == 0) return SW_ERROR_INVALID_ARGUMENT;  // not a texture here
     return error.find("out of GPU memory") != std::string::npos ? SW_ERROR_OUT_OF_MEMORY : SW_ERROR_BACKEND_UNAVAILABLE;
 }
 

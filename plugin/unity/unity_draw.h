@@ -9,10 +9,10 @@
 
 namespace sw::unity {
 
-/// Draws `world` into the framebuffer bound now, over a width x height viewport, seen by `camera`
-/// (or framing the whole domain when autoCamera). False with `why` when it cannot draw; the caller
-/// reports that as SW_ERROR_BACKEND_UNAVAILABLE in swUnityWorldStatus.lastDrawMessage.
-bool unityDrawWorld(swWorldId world, const swUnityCamera& camera, bool autoCamera, int width, int height,
-                    std::string& why);
+/// Draws `world` into the framebuffer bound now, over a width x height viewport (d's size, resolved),
+/// seen by Unity's camera (d.engineCamera: composited with Unity's depth), by d.camera, or framing
+/// the whole domain (d.autoCamera). False with `why` when it cannot draw; the caller reports that as
+/// SW_ERROR_BACKEND_UNAVAILABLE in swUnityWorldStatus.lastDrawMessage.
+bool unityDrawWorld(swWorldId world, const swUnityDrawData& d, int width, int height, std::string& why);
 
 }  // namespace sw::unity

@@ -9,6 +9,7 @@
 #endif
 
 #include <cmath>
+#include <cstddef>
 #include <cstdio>
 #include <cstring>
 
@@ -535,13 +536,15 @@ void UnityPlugin::draw(const void* data) {
     if (!data) return reject("SW_UNITY_EVENT_DRAW needs a swUnityDrawData (issue it with GetRenderEventAndDataFunc())");
     uint32_t size = 0;
     std::memcpy(&size, data, sizeof size);
-    if (size != sizeof(swUnityDrawData))
+    constexpr uint32_t kSize010 = uint32_t(offsetof(swUnityDrawData, engineCamera));  // before Unity's camera
+    if (size != sizeof(swUnityDrawData) && size != kSize010)
         return reject("SW_UNITY_EVENT_DRAW: swUnityDrawData.structSize is " + std::to_string(size) + ", expected " +
-                      std::to_string(sizeof(swUnityDrawData)));
+                      std::to_string(sizeof(swUnityDrawData)) + " (or " + std::to_string(kSize010) + ", 0.1.0's)");
     swUnityDrawData d;
-    std::memcpy(&d, data, sizeof d);
+    std::memset(&d, 0, sizeof d);
+    std::memcpy(&d, data, size);
     auto finite = [](const swVec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); };
-    if (!d.autoCamera) {
+    if (!d.autoCamera && !d.engineCamera) {  // Unity's matrices are checked by swWorld_Render
         const swUnityCamera& c = d.camera;
         if (!finite(c.eye) || !finite(c.target) || !finite(c.up) || !std::isfinite(c.fovYDegrees))
             return reject("SW_UNITY_EVENT_DRAW: the camera is not finite");
@@ -568,7 +571,7 @@ void UnityPlugin::draw(const void* data) {
         }
 #endif
         if (d.width <= 0 || d.height <= 0) why = "the current viewport is empty";
-        else drawn = unityDrawWorld(h->world, d.camera, d.autoCamera != 0, d.width, d.height, why);
+        else drawn = unityDrawWorld(h->world, d, d.width, d.height, why);
     }
     std::lock_guard<std::mutex> lock(h->mutex);
     if (drawn) {

@@ -113,6 +113,45 @@ def test_what_is_drawn_follows_the_world(gl):
         assert tuple(sw.render(w, TOP, width=8, height=8, layers=[], background=(0, 0, 0, 0))[0, 0]) == (0, 0, 0, 0)
 
 
+def engine_matrices(camera, aspect, near=0.05, far=5.0, depth="minus_one_to_one"):
+    """An engine's view and projection (4x4, rows first) for a look-at camera dict, written here from
+    OpenGL's definitions, with clip z in the engine's depth convention."""
+    eye, target = np.array(camera["eye"], float), np.array(camera["target"], float)
+    back = eye - target
+    back /= np.linalg.norm(back)
+    right = np.cross(camera.get("up", (0, 1, 0)), back)
+    right /= np.linalg.norm(right)
+    up = np.cross(back, right)
+    view = np.eye(4)
+    view[0, :3], view[1, :3], view[2, :3] = right, up, back
+    view[:3, 3] = -view[:3, :3] @ eye
+    t = 1.0 / np.tan(np.radians(camera["fov"]) / 2)
+    n, f = near, far
+    a, b = {"minus_one_to_one": ((f + n) / (n - f), 2 * f * n / (n - f)),
+            "zero_to_one": (f / (n - f), n * f / (n - f)),
+            "reversed_z": (n / (f - n), n * f / (f - n))}[depth]
+    projection = np.array([[t / aspect, 0, 0, 0], [0, t, 0, 0], [0, 0, a, b], [0, 0, -1, 0]])
+    return view, projection
+
+
+@pytest.mark.parametrize("depth", ["minus_one_to_one", "zero_to_one", "reversed_z"])
+def test_an_engines_matrices_draw_what_its_look_at_camera_draws(gl, depth):
+    with scene() as w:
+        camera = {"eye": (0.2, 0.35, 0.75), "target": (0.2, 0.05, 0.2), "fov": 40}
+        look_at = sw.render(w, camera, W, H).astype(int)
+        view, projection = engine_matrices(camera, W / H, depth=depth)
+        engine = sw.render(w, width=W, height=H, view=view, projection=projection, depth=depth).astype(int)
+        difference = np.abs(engine - look_at).max(axis=2)
+        # The same picture but for depth precision (other near and far planes) at edges and in the
+        # occlusion: nearly every pixel within a few levels.
+        assert (difference <= 3).mean() > 0.97, f"{(difference > 3).mean():.1%} of pixels differ"
+        assert (engine != engine[0, 0]).any(), "the world is drawn"
+        # A view the other way round (the camera turned 180 degrees about y) sees none of it.
+        behind = np.diag([-1.0, 1.0, -1.0, 1.0]) @ view
+        empty = sw.render(w, width=W, height=H, view=behind, projection=projection, depth=depth)
+        assert (empty == empty[0, 0]).all(), "nothing in front of the camera: the background only"
+
+
 def test_save_png_writes_a_file_that_decodes_to_the_same_pixels(gl, tmp_path):
     with scene() as w:
         image = sw.render(w, width=W, height=H)
@@ -171,6 +210,17 @@ def test_bad_arguments_raise_and_change_nothing():
             sw.render(w, {"eye": (0, 1, 2), "target": (0, 0, 0), "zoom": 2}, W, H)
         with pytest.raises(TypeError):
             sw.render(w, width=1.5, height=H)
+        view, projection = engine_matrices(TOP, W / H)
+        with raises_sw("SW_ERROR_INVALID_ARGUMENT", "needs both"):
+            sw.render(w, width=W, height=H, view=view)
+        with raises_sw("SW_ERROR_INVALID_ARGUMENT", "not both"):
+            sw.render(w, TOP, W, H, view=view, projection=projection)
+        with raises_sw("SW_ERROR_INVALID_ARGUMENT", "depth"):
+            sw.render(w, width=W, height=H, view=view, projection=projection, depth="sideways")
+        with raises_sw("SW_ERROR_INVALID_ARGUMENT", "rigid"):
+            sw.render(w, width=W, height=H, view=2.0 * view, projection=projection)
+        with raises_sw("SW_ERROR_INVALID_ARGUMENT", "rows"):
+            sw.render(w, width=W, height=H, view=view[:3], projection=projection)
         after = (w.positions, w.wetness, w.stats()["particles"])
         np.testing.assert_array_equal(after[0], before[0])
         np.testing.assert_array_equal(after[1], before[1])

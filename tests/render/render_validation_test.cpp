@@ -3,6 +3,7 @@
 // so these run with or without a GL context.
 #include "render_test_util.h"
 
+#include <cstddef>
 #include <cstring>
 #include <functional>
 
@@ -43,6 +44,15 @@ const float kNan = std::nanf("");
 const float kInf = std::numeric_limits<float>::infinity();
 
 std::vector<Case> cases() {
+  auto engine = [](swRenderDef& d) {  // a valid engine camera: eye at (0.5, 0.5, 2), looking down -z
+    d.engineCamera = 1;
+    for (int k = 0; k < 16; ++k) d.view[k] = d.projection[k] = 0.0f;
+    d.view[0] = d.view[5] = d.view[10] = d.view[15] = 1.0f;
+    d.view[12] = -0.5f, d.view[13] = -0.5f, d.view[14] = -2.0f;
+    const float n = 0.1f, f = 10.0f;
+    d.projection[0] = 2.0f, d.projection[5] = 2.0f;
+    d.projection[10] = (f + n) / (n - f), d.projection[11] = -1.0f, d.projection[14] = 2.0f * f * n / (n - f);
+  };
   auto explicitCamera = [](swRenderDef& d) {
     d.autoCamera = 0;
     d.camera = camera(v3(0.5f, 0.5f, 2.0f), v3(0.5f, 0.2f, 0.5f));
@@ -75,6 +85,42 @@ std::vector<Case> cases() {
       {"background above 1", [](swRenderDef& d, uint32_t&, uint32_t&) { d.background[3] = 1.5f; }, SW_ERROR_OUT_OF_RANGE},
       {"unknown layer bit", [](swRenderDef& d, uint32_t&, uint32_t&) { d.layers |= 1u << 5; }, SW_ERROR_INVALID_ARGUMENT},
       {"high layer bit", [](swRenderDef& d, uint32_t&, uint32_t&) { d.layers = 0x80000000u; }, SW_ERROR_INVALID_ARGUMENT},
+      // The engine's camera (engineCamera): a rigid view, a perspective projection, a known convention.
+      {"structSize between the 0.1.0 def and this one",
+       [](swRenderDef& d, uint32_t&, uint32_t&) { d.structSize = uint32_t(offsetof(swRenderDef, engineCamera)) + 4; },
+       SW_ERROR_INVALID_ARGUMENT},
+      {"engine view NaN", [=](swRenderDef& d, uint32_t&, uint32_t&) { engine(d); d.view[13] = kNan; }, SW_ERROR_NOT_FINITE},
+      {"engine projection infinite", [=](swRenderDef& d, uint32_t&, uint32_t&) { engine(d); d.projection[0] = kInf; },
+       SW_ERROR_NOT_FINITE},
+      {"engine view scaled", [=](swRenderDef& d, uint32_t&, uint32_t&) {
+         engine(d);
+         for (int k : {0, 1, 2, 4, 5, 6, 8, 9, 10}) d.view[k] *= 2.0f;
+       }, SW_ERROR_INVALID_ARGUMENT},
+      {"engine view with a projective row", [=](swRenderDef& d, uint32_t&, uint32_t&) { engine(d); d.view[3] = 0.5f; },
+       SW_ERROR_INVALID_ARGUMENT},
+      {"engine projection orthographic", [=](swRenderDef& d, uint32_t&, uint32_t&) {
+         engine(d);
+         d.projection[11] = 0.0f;
+         d.projection[15] = 1.0f;
+       }, SW_ERROR_INVALID_ARGUMENT},
+      {"engine projection identity", [](swRenderDef& d, uint32_t&, uint32_t&) { d.engineCamera = 1; },
+       SW_ERROR_INVALID_ARGUMENT},
+      {"engine projection skewed", [=](swRenderDef& d, uint32_t&, uint32_t&) { engine(d); d.projection[4] = 0.3f; },
+       SW_ERROR_INVALID_ARGUMENT},
+      {"engine depth depending on x", [=](swRenderDef& d, uint32_t&, uint32_t&) { engine(d); d.projection[2] = 0.3f; },
+       SW_ERROR_INVALID_ARGUMENT},
+      {"engine near behind the eye", [=](swRenderDef& d, uint32_t&, uint32_t&) {
+         engine(d);
+         d.projection[14] = -d.projection[14];
+       }, SW_ERROR_INVALID_ARGUMENT},
+      {"engine projection in the wrong convention", [=](swRenderDef& d, uint32_t&, uint32_t&) {
+         engine(d);  // an OpenGL -1..1 projection read as reversed Z: its near plane comes out negative
+         d.depthConvention = SW_DEPTH_REVERSED_Z;
+       }, SW_ERROR_INVALID_ARGUMENT},
+      {"unknown depth convention", [=](swRenderDef& d, uint32_t&, uint32_t&) {
+         engine(d);
+         d.depthConvention = swDepthConvention(3);
+       }, SW_ERROR_INVALID_ARGUMENT},
   };
 }
 
@@ -149,6 +195,31 @@ TEST(RenderDefaults, TheDefaultDefFramesTheDomainWithEveryLayer) {
     EXPECT_LE(c, 1.0f);
   }
   EXPECT_EQ(def.glGetProcAddress, nullptr);
+  EXPECT_EQ(def.engineCamera, 0) << "the look-at camera unless an engine's is asked for";
+  for (int k = 0; k < 16; ++k) {
+    EXPECT_EQ(def.view[k], k % 5 == 0 ? 1.0f : 0.0f) << "identity view, element " << k;
+    EXPECT_EQ(def.projection[k], k % 5 == 0 ? 1.0f : 0.0f) << "identity projection, element " << k;
+  }
+  EXPECT_EQ(def.depthConvention, SW_DEPTH_NEGATIVE_ONE_TO_ONE);
+  EXPECT_EQ(def.sceneColourTexture, 0u);
+  EXPECT_EQ(def.linearOutput, 0);
+}
+
+TEST_F(RenderValidation, ADefOfVersion010EndsBeforeTheEngineCameraAndStillDraws) {
+  RENDER_TEST_REQUIRE_GL();
+  // A binding written for 0.1.0 passes the shorter struct; what follows it must not be read.
+  struct Padded {
+    swRenderDef def;
+    unsigned char poison[sizeof(swRenderDef)];
+  } old;
+  std::memset(&old, 0xFF, sizeof old);  // engineCamera and the rest would be garbage if read
+  const swRenderDef current = swDefaultRenderDef();
+  std::memcpy(&old.def, &current, offsetof(swRenderDef, engineCamera));
+  old.def.structSize = uint32_t(offsetof(swRenderDef, engineCamera));
+  std::vector<uint8_t> a(size_t(kW) * kH * 4, 0), b(size_t(kW) * kH * 4, 1);
+  ASSERT_EQ(swWorld_RenderImage(w_.id, &old.def, kW, kH, a.data()), SW_OK) << swGetLastError();
+  ASSERT_EQ(swWorld_RenderImage(w_.id, &current, kW, kH, b.data()), SW_OK) << swGetLastError();
+  EXPECT_EQ(a, b) << "the short def draws as the default one";
 }
 
 TEST_F(RenderValidation, WithTheAutoCameraTheCameraFieldIsIgnored) {

@@ -2,33 +2,31 @@
 # - unity_host.*: the test stands in for Unity (unity_host_test.cpp): it dlopens the library,
 #   provides the interface registry and IUnityGraphics, and drives device and render events with its
 #   own EGL context current. Where the gl backend is built (EGL headers found).
-# - unity_csharp: bindings/unity/Runtime compiled with Mono's mcs and run with mono against the
-#   built library (csharp/SandWaterTests.cs). Where mcs and mono are found; otherwise a test that
+# - unity_csharp: bindings/unity/Runtime (with Runtime/Unity and the samples, against a stand-in of
+#   the UnityEngine members they use) compiled with Mono's mcs and run with mono against the built
+#   library (csharp/SandWaterTests.cs). Where mcs and mono are found; otherwise a test that
 #   skips with the reason, or fails when SANDWATER_CSHARP_REQUIRED=1.
 find_program(SANDWATER_MCS mcs)
 find_program(SANDWATER_MONO mono)
 set(sw_runtime_dir ${PROJECT_SOURCE_DIR}/bindings/unity/Runtime)
-file(GLOB sw_runtime_cs CONFIGURE_DEPENDS ${sw_runtime_dir}/*.cs)          # without UnityEngine
-file(GLOB sw_runtime_unity_cs CONFIGURE_DEPENDS ${sw_runtime_dir}/Unity/*.cs  # with UnityEngine: the
-     ${PROJECT_SOURCE_DIR}/bindings/unity/Samples~/*/*.cs)                   # runtime's and the samples' 
+# Runtime/*.cs need no UnityEngine; Runtime/Unity/*.cs and the samples' files need the stand-in.
+file(GLOB sw_runtime_cs CONFIGURE_DEPENDS ${sw_runtime_dir}/*.cs ${sw_runtime_dir}/Unity/*.cs
+     ${PROJECT_SOURCE_DIR}/bindings/unity/Samples~/*/*.cs)
 if(SANDWATER_MCS AND SANDWATER_MONO)
-  set(sw_cs_exe ${CMAKE_CURRENT_BINARY_DIR}/SandWaterTests.exe)
-  add_custom_command(OUTPUT ${sw_cs_exe}
-    COMMAND ${SANDWATER_MCS} -nologo -warnaserror+ -target:exe -r:System.Core.dll -out:${sw_cs_exe}
-            ${sw_runtime_cs} ${CMAKE_CURRENT_SOURCE_DIR}/csharp/SandWaterTests.cs
-    DEPENDS ${sw_runtime_cs} ${CMAKE_CURRENT_SOURCE_DIR}/csharp/SandWaterTests.cs
-    COMMENT "Compiling the C# bindings and their test with mcs" VERBATIM)
-  # The Unity-side files against a stand-in of the UnityEngine members they use.
+  # The UnityEngine stand-in: Unity's signatures, and what the tests look at recorded.
   set(sw_cs_stub ${CMAKE_CURRENT_BINARY_DIR}/UnityEngineStandIn.dll)
-  set(sw_cs_unity ${CMAKE_CURRENT_BINARY_DIR}/SandWaterUnity.dll)
-  add_custom_command(OUTPUT ${sw_cs_unity}
+  add_custom_command(OUTPUT ${sw_cs_stub}
     COMMAND ${SANDWATER_MCS} -nologo -warnaserror+ -target:library -out:${sw_cs_stub}
             ${CMAKE_CURRENT_SOURCE_DIR}/csharp/UnityEngineStandIn.cs
-    COMMAND ${SANDWATER_MCS} -nologo -warnaserror+ -target:library -r:${sw_cs_stub} -out:${sw_cs_unity}
-            ${sw_runtime_cs} ${sw_runtime_unity_cs}
-    DEPENDS ${sw_runtime_cs} ${sw_runtime_unity_cs} ${CMAKE_CURRENT_SOURCE_DIR}/csharp/UnityEngineStandIn.cs
-    COMMENT "Compiling the C# bindings' Unity-side files against a UnityEngine stand-in" VERBATIM)
-  add_custom_target(sandwater_csharp_tests ALL DEPENDS ${sw_cs_exe} ${sw_cs_unity})
+    DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/csharp/UnityEngineStandIn.cs
+    COMMENT "Compiling the UnityEngine stand-in with mcs" VERBATIM)
+  set(sw_cs_exe ${CMAKE_CURRENT_BINARY_DIR}/SandWaterTests.exe)
+  add_custom_command(OUTPUT ${sw_cs_exe}
+    COMMAND ${SANDWATER_MCS} -nologo -warnaserror+ -target:exe -r:System.Core.dll -r:${sw_cs_stub} -out:${sw_cs_exe}
+            ${sw_runtime_cs} ${CMAKE_CURRENT_SOURCE_DIR}/csharp/SandWaterTests.cs
+    DEPENDS ${sw_runtime_cs} ${CMAKE_CURRENT_SOURCE_DIR}/csharp/SandWaterTests.cs ${sw_cs_stub}
+    COMMENT "Compiling the C# bindings and their test with mcs" VERBATIM)
+  add_custom_target(sandwater_csharp_tests ALL DEPENDS ${sw_cs_exe} ${sw_cs_stub})
   add_test(NAME unity_csharp COMMAND ${SANDWATER_MONO} ${sw_cs_exe})
   set(sw_cs_env "LD_LIBRARY_PATH=$<TARGET_FILE_DIR:sandwater>;SANDWATER_BACKEND=")
   # A sanitized library (the asan preset) loads into mono only behind the sanitizer runtime;

@@ -11,7 +11,7 @@
 # - CHANGELOG.md: an entry for the package's version.
 cmake_policy(SET CMP0057 NEW)  # if(IN_LIST) in script mode
 foreach(f package.json CHANGELOG.md Runtime/SandWater.asmdef Runtime/Native.cs Runtime/NativeUnity.cs
-          Runtime/World.cs Runtime/HostedWorld.cs Runtime/Unity/SandWaterEvents.cs
+          Runtime/World.cs Runtime/HostedWorld.cs Runtime/Unity/SandWaterEvents.cs Runtime/Unity/SandWaterCameraDraw.cs
           Samples~/SandAndWater/SandWaterSample.cs Samples~/SandAndWater/README.md Documentation~/sandwater.md
           Plugins/x86_64/libsandwater.so)
   if(NOT EXISTS "${PACKAGE}/${f}")

@@ -142,7 +142,9 @@ using GLint = int;
 using GLsizei = int;
 constexpr GLenum kFramebuffer = 0x8D40, kRenderbuffer = 0x8D41, kRgba8 = 0x8058, kColorAttachment0 = 0x8CE0;
 constexpr GLenum kFramebufferComplete = 0x8CD5, kRgba = 0x1908, kUnsignedByte = 0x1401, kRendererString = 0x1F01;
-constexpr unsigned kColorBufferBit = 0x4000;
+constexpr unsigned kColorBufferBit = 0x4000, kDepthBufferBit = 0x0100;
+constexpr GLenum kDepth24 = 0x81A6, kDepthAttachment = 0x8D00, kScissorTest = 0x0C11, kDepthComponent = 0x1902,
+                 kFloat = 0x1406;
 
 struct HostGl {
     EGLDisplay display = EGL_NO_DISPLAY;
@@ -164,6 +166,10 @@ struct HostGl {
     void (*Clear)(unsigned) = nullptr;
     void (*ReadPixels)(GLint, GLint, GLsizei, GLsizei, GLenum, GLenum, void*) = nullptr;
     void (*Finish)() = nullptr;
+    void (*Scissor)(GLint, GLint, GLsizei, GLsizei) = nullptr;
+    void (*Enable)(GLenum) = nullptr;
+    void (*Disable)(GLenum) = nullptr;
+    void (*ClearDepth)(double) = nullptr;
 
     // A 4.3 core context on Mesa's surfaceless platform, current on this thread.
     bool create() {
@@ -196,7 +202,8 @@ struct HostGl {
         get(CheckFramebufferStatus, "glCheckFramebufferStatus"); get(DeleteFramebuffers, "glDeleteFramebuffers");
         get(DeleteRenderbuffers, "glDeleteRenderbuffers"); get(Viewport, "glViewport");
         get(ClearColor, "glClearColor"); get(Clear, "glClear"); get(ReadPixels, "glReadPixels");
-        get(Finish, "glFinish");
+        get(Finish, "glFinish"); get(Scissor, "glScissor"); get(Enable, "glEnable"); get(Disable, "glDisable");
+        get(ClearDepth, "glClearDepth");
         return ok ? true : fail("GL entry points missing");
     }
     bool fail(const char* why) {
@@ -219,16 +226,27 @@ struct HostGl {
 // A framebuffer of the host's, the "current target" the draw event draws into.
 struct HostTarget {
     const HostGl& gl;
-    GLuint fbo = 0, rbo = 0;
+    GLuint fbo = 0, rbo = 0, depth = 0;
     int size;
-    HostTarget(const HostGl& g, int s) : gl(g), size(s) {
+    HostTarget(const HostGl& g, int s, bool withDepth = false) : gl(g), size(s) {
         gl.GenRenderbuffers(1, &rbo);
         gl.BindRenderbuffer(kRenderbuffer, rbo);
         gl.RenderbufferStorage(kRenderbuffer, kRgba8, size, size);
         gl.GenFramebuffers(1, &fbo);
         gl.BindFramebuffer(kFramebuffer, fbo);
         gl.FramebufferRenderbuffer(kFramebuffer, kColorAttachment0, kRenderbuffer, rbo);
+        if (withDepth) {
+            gl.GenRenderbuffers(1, &depth);
+            gl.BindRenderbuffer(kRenderbuffer, depth);
+            gl.RenderbufferStorage(kRenderbuffer, kDepth24, size, size);
+            gl.FramebufferRenderbuffer(kFramebuffer, kDepthAttachment, kRenderbuffer, depth);
+        }
         gl.Viewport(0, 0, size, size);
+    }
+    float depthAt(int column, int row) const {  // row 0 at the bottom
+        float d = -1.0f;
+        gl.ReadPixels(column, row, 1, 1, kDepthComponent, kFloat, &d);
+        return d;
     }
     bool complete() const { return gl.CheckFramebufferStatus(kFramebuffer) == kFramebufferComplete; }
     void clear(float r, float g, float b) const {
@@ -244,6 +262,7 @@ struct HostTarget {
         gl.BindFramebuffer(kFramebuffer, 0);
         gl.DeleteFramebuffers(1, &fbo);
         gl.DeleteRenderbuffers(1, &rbo);
+        if (depth) gl.DeleteRenderbuffers(1, &depth);
     }
 };
 
@@ -594,6 +613,109 @@ TEST_F(UnityHostTest, OpenGLCoreHostCreatesStepsAndDrawsAGlWorldInItsOwnContext)
     render(SW_UNITY_EVENT_PUMP);
     renderWithData(SW_UNITY_EVENT_STEP, &step);
     EXPECT_EQ(sw.swUnity_IsValid(later), 0);
+}
+
+// ------------------------------------------------------------------ drawn in Unity's frame
+
+// What SandWaterCameraDraw sends: Unity's camera as matrices, drawn into Unity's target, which holds
+// the scene already. The host plays Unity: a scene quad (a plane at eye depth 0.5 over the left half
+// of the picture, written into colour and depth by a scissored clear) and blue elsewhere with an
+// empty depth buffer. Sand in front of the quad must cover it, sand behind it must stay hidden, and
+// the same sand beside the quad must show.
+TEST_F(UnityHostTest, InUnitysFrameSandInFrontOfTheScenesQuadCoversItAndSandBehindItIsHidden) {
+    hostGl = std::make_unique<HostGl>();
+    HostGl& gl = *hostGl;
+    if (!gl.create()) {
+        if (glRequired()) FAIL() << "SANDWATER_GL_REQUIRED=1 but: " << gl.error;
+        GTEST_SKIP() << "no OpenGL 4.3 context: " << gl.error;
+    }
+    FakeUnity& unity = makeUnity(kUnityGfxRendererOpenGLCore);
+    sw.UnityPluginLoad(&unity.interfaces);
+    UnityRenderingEventAndData renderWithData = sw.GetRenderEventAndDataFunc();
+    UnityRenderingEvent render = sw.GetRenderEventFunc();
+    swWorldDef def = smallWorld(sw, SW_BACKEND_GL);
+    swUnityWorldId world{};
+    ASSERT_EQ(sw.swUnity_CreateWorld(&def, &world), SW_OK) << sw.swGetLastError();
+    swBoxDef front = sw.swDefaultBoxDef(), behind = sw.swDefaultBoxDef();
+    front.lo = swVec3{0.12f, 0.0f, 0.28f};  // eye depth 0.34 to 0.42, left of the centre
+    front.hi = swVec3{0.18f, 0.06f, 0.36f};
+    behind.lo = swVec3{0.08f, 0.1f, 0.04f};  // eye depth 0.58 to 0.66, across the centre
+    behind.hi = swVec3{0.32f, 0.16f, 0.12f};
+    ASSERT_EQ(sw.swUnity_AddSandBox(world, &front), SW_OK) << sw.swGetLastError();
+    ASSERT_EQ(sw.swUnity_AddSandBox(world, &behind), SW_OK) << sw.swGetLastError();
+    render(SW_UNITY_EVENT_PUMP);
+    ASSERT_EQ(status(sw, world).state, SW_UNITY_WORLD_READY) << status(sw, world).reason;
+
+    // Unity's camera at (0.2, 0.1, 0.7) looking down -z, fov 40, near 0.05, far 3, as
+    // worldToCameraMatrix and GL.GetGPUProjectionMatrix give it under OpenGL Core (column-major).
+    const int size = 64;
+    swUnityDrawData draw{};
+    draw.structSize = sizeof draw;
+    draw.world = world;
+    draw.engineCamera = 1;
+    draw.view[0] = draw.view[5] = draw.view[10] = draw.view[15] = 1.0f;
+    draw.view[12] = -0.2f, draw.view[13] = -0.1f, draw.view[14] = -0.7f;
+    const double n = 0.05, f = 3.0, t = 1.0 / std::tan(20.0 * 3.14159265358979323846 / 180.0);
+    const double A = (f + n) / (n - f), B = 2.0 * f * n / (n - f);
+    draw.projection[0] = draw.projection[5] = float(t);
+    draw.projection[10] = float(A);
+    draw.projection[11] = -1.0f;
+    draw.projection[14] = float(B);
+    draw.depthConvention = SW_DEPTH_NEGATIVE_ONE_TO_ONE;
+    auto windowDepth = [&](double z) { return float(((A * -z + B) / z) * 0.5 + 0.5); };
+    auto pixel = [&](double x, double y, double z, int* column, int* row) {  // row 0 at the bottom
+        const double d = 0.7 - z;
+        *column = int(std::floor((t * (x - 0.2) / d * 0.5 + 0.5) * size));
+        *row = int(std::floor((t * (y - 0.1) / d * 0.5 + 0.5) * size));
+    };
+
+    HostTarget target(gl, size, true);
+    ASSERT_TRUE(target.complete());
+    target.clear(0.0f, 0.0f, 1.0f);  // blue, depth 1
+    gl.ClearDepth(1.0);
+    gl.Clear(kDepthBufferBit);
+    gl.Enable(kScissorTest);  // the quad: magenta at eye depth 0.5 over the left half
+    gl.Scissor(0, 0, size / 2, size);
+    gl.ClearDepth(double(windowDepth(0.5)));
+    target.clear(1.0f, 0.0f, 1.0f);
+    gl.Clear(kDepthBufferBit);
+    gl.Disable(kScissorTest);
+    const float quad = target.depthAt(2, 2);
+    renderWithData(SW_UNITY_EVENT_DRAW, &draw);
+    const swUnityWorldStatus st = status(sw, world);
+    EXPECT_EQ(st.draws, 1u);
+    EXPECT_EQ(st.lastDrawResult, SW_OK) << st.lastDrawMessage;
+    const std::vector<unsigned char> pixels = target.read();
+    auto at = [&](int col, int row) { return &pixels[(size_t(row) * size + size_t(col)) * 4]; };
+    auto isSand = [](const unsigned char* p) { return p[0] > p[2] + 20 && p[1] > 20; };  // warm, not magenta
+    int fc, fr, hc, hr, vc, vr;
+    pixel(0.15, 0.03, 0.36, &fc, &fr);  // the front sand, over the quad
+    pixel(0.14, 0.13, 0.12, &hc, &hr);  // the far sand, behind the quad
+    pixel(0.26, 0.13, 0.12, &vc, &vr);  // the far sand, beside the quad
+    ASSERT_LT(fc, size / 2);
+    ASSERT_LT(hc, size / 2);
+    ASSERT_GE(vc, size / 2);
+    const unsigned char* p = at(fc, fr);
+    EXPECT_TRUE(isSand(p)) << "sand in front covers the quad: " << int(p[0]) << " " << int(p[1]) << " " << int(p[2]);
+    EXPECT_LT(target.depthAt(fc, fr), quad) << "and writes its depth";
+    p = at(hc, hr);
+    EXPECT_TRUE(p[0] == 255 && p[1] == 0 && p[2] == 255) << "sand behind the quad is hidden: " << int(p[0]) << " "
+                                                          << int(p[1]) << " " << int(p[2]);
+    EXPECT_EQ(target.depthAt(hc, hr), quad);
+    p = at(vc, vr);
+    EXPECT_TRUE(isSand(p)) << "the same sand beside the quad shows: " << int(p[0]) << " " << int(p[1]) << " "
+                           << int(p[2]);
+    p = at(size - 2, size - 2);
+    EXPECT_TRUE(p[0] == 0 && p[1] == 0 && p[2] == 255) << "Unity's pixels with nothing in front are kept";
+    EXPECT_EQ(target.depthAt(size - 2, size - 2), 1.0f);
+
+    // A matrix Unity could not have given (a scaled view) is refused by the draw, with the reason.
+    swUnityDrawData scaled = draw;
+    scaled.view[0] = 2.0f;
+    renderWithData(SW_UNITY_EVENT_DRAW, &scaled);
+    const swUnityWorldStatus after = status(sw, world);
+    EXPECT_EQ(after.drawsFailed, 1u);
+    EXPECT_NE(std::string(after.lastDrawMessage).find("rigid"), std::string::npos) << after.lastDrawMessage;
 }
 
 // ------------------------------------------------------------------ another renderer

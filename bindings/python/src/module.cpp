@@ -737,6 +737,25 @@ py::dict camera_dict(const swCamera& c) {
                     "fov"_a = c.fovYDegrees);
 }
 
+const Named kDepthConventions[] = {{"minus_one_to_one", SW_DEPTH_NEGATIVE_ONE_TO_ONE},
+                                   {"zero_to_one", SW_DEPTH_ZERO_TO_ONE},
+                                   {"reversed_z", SW_DEPTH_REVERSED_Z}};
+
+/// A 4x4 matrix given as 4 rows of 4 numbers (as numpy prints it: m[row][column]), stored
+/// column-major as the C API wants it.
+void to_matrix(py::handle value, const char* name, float out[16]) {
+    const std::string what = std::string(name) + " (4 rows of 4 numbers)";
+    if (PyUnicode_Check(value.ptr()) || !PySequence_Check(value.ptr()))
+        throw py::type_error(what + " must be a 4x4 sequence, not " +
+                             std::string(py::str(py::type::handle_of(value).attr("__name__"))));
+    py::sequence rows = py::reinterpret_borrow<py::sequence>(value);
+    if (rows.size() != 4) fail(SW_ERROR_INVALID_ARGUMENT, what + " has " + std::to_string(rows.size()) + " rows");
+    for (size_t r = 0; r < 4; ++r) {
+        const std::vector<float> row = to_floats(rows[r], name, 4);
+        for (size_t c = 0; c < 4; ++c) out[r + 4 * c] = row[c];
+    }
+}
+
 py::array render(const WorldPtr& world, py::handle camera, py::handle width, py::handle height,
                  const py::kwargs& options) {
     swRenderDef def = swDefaultRenderDef();
@@ -755,11 +774,25 @@ py::array render(const WorldPtr& world, py::handle camera, py::handle width, py:
             if (c.size() == 3) def.background[3] = 1.0f;
         } else if (key == "layers") {
             def.layers = to_layers(item.second);
+        } else if (key == "view") {
+            to_matrix(item.second, "view", def.view);
+            def.engineCamera = 1;
+        } else if (key == "projection") {
+            to_matrix(item.second, "projection", def.projection);
+            def.engineCamera = 1;
+        } else if (key == "depth") {
+            def.depthConvention = swDepthConvention(lookup(kDepthConventions, to_text(item.second, "depth"), "depth"));
         } else {
             throw py::type_error("render() got an unknown option '" + key +
-                                 "'; options are light, background, layers");
+                                 "'; options are light, background, layers, view, projection, depth");
         }
     }
+    if (def.engineCamera && !(options.contains("view") && options.contains("projection")))
+        fail(SW_ERROR_INVALID_ARGUMENT, "render(): an engine's camera needs both view and projection");
+    if (def.engineCamera && !camera.is_none())
+        fail(SW_ERROR_INVALID_ARGUMENT, "render(): give camera or view and projection, not both");
+    if (!def.engineCamera && options.contains("depth"))
+        fail(SW_ERROR_INVALID_ARGUMENT, "render(): depth is the convention of a projection: give view and projection");
     const uint32_t w = uint32_t(to_int(width, "width", 0, UINT32_MAX));
     const uint32_t h = uint32_t(to_int(height, "height", 0, UINT32_MAX));
     // A size the library refuses gets its message without allocating first.

@@ -16,6 +16,9 @@ namespace SandWater
             SandWaterException.Check(NativeUnity.swUnity_CreateWorld(ref def, out id));
         }
 
+        /// <summary>Wraps a handle without creating a world (the tests: without Unity no plugin makes one).</summary>
+        internal HostedWorld(UnityWorldId existing) { id = existing; }
+
         public UnityWorldId Id { get { return id; } }
         public bool IsValid { get { return NativeUnity.swUnity_IsValid(id) != 0; } }
 
@@ -191,7 +194,7 @@ namespace SandWater
             return d;
         }
 
-        /// <summary>Data for a Draw event; width = height = 0 draws over the current viewport.</summary>
+        /// <summary>Data for a Draw event with a look-at camera; width = height = 0 draws over the current viewport.</summary>
         public UnityDrawData DrawData(UnityCamera camera, int width = 0, int height = 0)
         {
             var d = new UnityDrawData();
@@ -200,6 +203,28 @@ namespace SandWater
             d.camera = camera;
             d.width = width;
             d.height = height;
+            d.view = RenderDef.Identity();  // the defaults of the engine-camera fields, as swDefaultRenderDef's
+            d.projection = RenderDef.Identity();
+            return d;
+        }
+
+        /// <summary>
+        /// Data for a Draw event in Unity's frame: view (simulation -> view) and projection, 16 floats each,
+        /// column-major, OpenGL's convention; drawn over the current viewport, depth-tested against the
+        /// depth buffer bound. SandWater.Unity.SandWaterEvents.EngineDrawData makes them from a Camera.
+        /// </summary>
+        public UnityDrawData EngineDrawData(float[] view, float[] projection, DepthConvention depthConvention,
+                                            bool linearOutput, uint sceneColourTexture = 0)
+        {
+            if (view == null || view.Length != 16 || projection == null || projection.Length != 16)
+                throw new SandWaterException(Result.InvalidArgument, "EngineDrawData: view and projection need 16 floats each");
+            UnityDrawData d = DrawData(default(UnityCamera));
+            d.engineCamera = 1;
+            d.view = (float[])view.Clone();
+            d.projection = (float[])projection.Clone();
+            d.depthConvention = depthConvention;
+            d.sceneColourTexture = sceneColourTexture;
+            d.linearOutput = linearOutput ? 1 : 0;
             return d;
         }
 
@@ -212,33 +237,44 @@ namespace SandWater
     }
 
     /// <summary>
-    /// A few pinned structs used in turn, for event data: the render thread reads an event's data
-    /// when it runs the event, maybe a frame later, so the main thread must not overwrite that one
-    /// meanwhile. With N slots a slot is reused only after N - 1 newer events.
+    /// A few structs used in turn, for event data: the render thread reads an event's data when it
+    /// runs the event, maybe a frame later, so the main thread must not overwrite that one meanwhile.
+    /// With N slots a slot is reused only after N - 1 newer events. The slots are one block of
+    /// unmanaged memory (AllocHGlobal, consecutive, in the C layout), so structs with arrays
+    /// (UnityDrawData's matrices) fit too; it never moves and stays until Dispose.
     /// </summary>
     public sealed class PinnedRing<T> : IDisposable where T : struct
     {
-        readonly T[] slots;
-        GCHandle handle;
+        readonly int size, stride;
+        IntPtr block;
         int next;
 
         public PinnedRing(int size = 4)
         {
             if (size < 2) throw new ArgumentOutOfRangeException("size", "a ring needs at least 2 slots");
-            slots = new T[size];
-            handle = GCHandle.Alloc(slots, GCHandleType.Pinned);
+            this.size = size;
+            stride = Marshal.SizeOf(typeof(T));
+            block = Marshal.AllocHGlobal(size * stride);
+            for (int i = 0; i < size * stride; ++i) Marshal.WriteByte(block, i, 0);
         }
+
+        public int Size { get { return size; } }
+        public bool IsDisposed { get { return block == IntPtr.Zero; } }
 
         /// <summary>Stores value in the next slot and returns its address, valid until Dispose.</summary>
         public IntPtr Push(T value)
         {
-            if (!handle.IsAllocated) throw new ObjectDisposedException("PinnedRing");
-            int i = next;
-            next = (next + 1) % slots.Length;
-            slots[i] = value;
-            return Marshal.UnsafeAddrOfPinnedArrayElement(slots, i);
+            if (block == IntPtr.Zero) throw new ObjectDisposedException("PinnedRing");
+            IntPtr slot = new IntPtr(block.ToInt64() + (long)next * stride);
+            next = (next + 1) % size;
+            Marshal.StructureToPtr(value, slot, false);  // T holds no pointers of its own to free
+            return slot;
         }
 
-        public void Dispose() { if (handle.IsAllocated) handle.Free(); }
+        public void Dispose()
+        {
+            if (block != IntPtr.Zero) Marshal.FreeHGlobal(block);
+            block = IntPtr.Zero;
+        }
     }
 }

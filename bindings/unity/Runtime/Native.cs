@@ -223,6 +223,14 @@ namespace SandWater
     [Flags]
     public enum RenderLayer : uint { Sand = 1u << 0, Water = 1u << 1, Ground = 1u << 2, Colliders = 1u << 3, Ssao = 1u << 4, All = 0x1F }
 
+    /// <summary>How an engine's projection maps depth (swDepthConvention): clip z range and depth test.</summary>
+    public enum DepthConvention : int
+    {
+        NegativeOneToOne = 0,  // OpenGL's default (Unity under OpenGL Core): clip z in [-w, w], test LESS
+        ZeroToOne = 1,         // clip z in [0, w], near at 0, test LESS
+        ReversedZ = 2,         // clip z in [0, w], near at 1 (SystemInfo.usesReversedZBuffer), test GREATER
+    }
+
     [NativeStruct("swRenderDef"), StructLayout(LayoutKind.Sequential)]
     public struct RenderDef
     {
@@ -233,6 +241,20 @@ namespace SandWater
         [MarshalAs(UnmanagedType.ByValArray, SizeConst = 4)] public float[] background;
         public RenderLayer layers;
         public IntPtr glGetProcAddress;  // void* (*)(const char*)
+        // The engine's camera (after 0.1.0): engineCamera non-zero draws into the engine's frame with
+        // view (world -> view) and projection, both column-major, OpenGL's convention (eye down -z).
+        public int engineCamera;
+        [MarshalAs(UnmanagedType.ByValArray, SizeConst = 16)] public float[] view;
+        [MarshalAs(UnmanagedType.ByValArray, SizeConst = 16)] public float[] projection;
+        public DepthConvention depthConvention;
+        public uint sceneColourTexture;  // GL_TEXTURE_2D name of a copy of the scene's colour, or 0
+        public int linearOutput;
+
+        /// <summary>The library's defaults (swDefaultRenderDef): the look-at camera, identity matrices.</summary>
+        public static RenderDef Default() { return Native.swDefaultRenderDef(); }
+
+        /// <summary>A new 4 x 4 identity, column-major: the default of view and projection.</summary>
+        public static float[] Identity() { return new float[] { 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1 }; }
     }
 
     [NativeStruct("swStats"), StructLayout(LayoutKind.Sequential, CharSet = CharSet.Ansi)]

@@ -43,6 +43,15 @@ namespace SandWater
         public int autoCamera;
         public UnityCamera camera;
         public int width, height;
+        // Unity's camera (after 0.1.0; HostedWorld.EngineDrawData fills them): engineCamera non-zero
+        // draws into Unity's frame, depth-tested against its depth buffer; autoCamera and camera are
+        // then ignored. view: simulation -> view, projection: GL.GetGPUProjectionMatrix, column-major.
+        public int engineCamera;
+        [MarshalAs(UnmanagedType.ByValArray, SizeConst = 16)] public float[] view;
+        [MarshalAs(UnmanagedType.ByValArray, SizeConst = 16)] public float[] projection;
+        public DepthConvention depthConvention;
+        public uint sceneColourTexture;  // GL name of a copy of the scene's colour for refraction, or 0
+        public int linearOutput;         // non-zero in Unity's linear colour space
     }
 
     [NativeStruct("swUnityWorldStatus"), StructLayout(LayoutKind.Sequential, CharSet = CharSet.Ansi)]

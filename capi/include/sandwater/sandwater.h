@@ -556,6 +556,16 @@ typedef struct swCamera {
     float fovYDegrees;   /**< vertical field of view, degrees, in (1, 170) */
 } swCamera;
 
+/** How an engine's projection maps depth (swRenderDef.depthConvention), i.e. the clip-space z range
+ *  its context uses and which way the depth test runs. The depth written is the window depth an
+ *  engine's own draw with the same matrices would write (glDepthRange 0..1). */
+typedef enum swDepthConvention {
+    SW_DEPTH_NEGATIVE_ONE_TO_ONE = 0, /**< OpenGL's default: clip z in [-w, w], near at 0, depth test LESS */
+    SW_DEPTH_ZERO_TO_ONE = 1,         /**< clip z in [0, w] (glClipControl GL_ZERO_TO_ONE), near at 0, test LESS */
+    SW_DEPTH_REVERSED_Z = 2,          /**< clip z in [0, w] with near at 1 and far at 0 (reversed Z), test GREATER */
+    SW_DEPTH_CONVENTION_FORCE_U32 = 0x7FFFFFFF
+} swDepthConvention;
+
 /** What swWorld_Render draws: bits of swRenderDef.layers. */
 typedef enum swRenderLayer {
     SW_RENDER_SAND = 1u << 0,      /**< grains */
@@ -576,6 +586,25 @@ typedef struct swRenderDef {
     uint32_t layers;          /**< swRenderLayer bits; default SW_RENDER_ALL; 0 draws the background only */
     swGLGetProcAddress glGetProcAddress; /**< swWorld_Render: entry point loader of the caller's context; NULL:
                                              the world's swWorldDef.glGetProcAddress, else eglGetProcAddress */
+    /* The engine's camera (fields added after 0.1.0; a def whose structSize ends before them, as an older
+     * binding passes, gets their defaults: the look-at camera, as before). */
+    int engineCamera;         /**< non-zero: draw into the engine's frame with view and projection below:
+                                   nothing is cleared, sand (and ground, colliders) is depth-tested against
+                                   the bound depth buffer and writes depth, water is blended over what is
+                                   behind it; autoCamera and camera are ignored, background
+                                   too except by swWorld_RenderImage. 0 (default): the
+                                   look-at camera, every pixel written */
+    float view[16];           /**< world -> view, column-major (OpenGL's: the eye looks down -z), rigid
+                                   (a rotation, or a reflection, and a translation); default identity */
+    float projection[16];     /**< view -> clip, column-major, a perspective projection (last row 0 0 -1 0,
+                                   off-centre and a flipped y allowed) in depthConvention; default identity */
+    swDepthConvention depthConvention; /**< default SW_DEPTH_NEGATIVE_ONE_TO_ONE */
+    uint32_t sceneColourTexture; /**< engineCamera: a GL_TEXTURE_2D name holding the scene's colour behind the
+                                   world (a copy, not the texture being drawn into), sampled for the water's
+                                   refraction; 0 (default): water is blended over the framebuffer instead */
+    int linearOutput;         /**< engineCamera: non-zero writes linear colour (the framebuffer's own
+                                   GL_FRAMEBUFFER_SRGB setting then applies, as for the engine's draws);
+                                   0 (default): sRGB-encoded, as the look-at camera writes */
 } swRenderDef;
 
 SW_API swRenderDef swDefaultRenderDef(void);
@@ -586,9 +615,13 @@ SW_API swRenderDef swDefaultRenderDef(void);
 SW_API swResult swWorld_GetAutoCamera(swWorldId world, float aspect, swCamera* outCamera);
 
 /** Draws the world into the framebuffer bound (GL_DRAW_FRAMEBUFFER) on the caller's current OpenGL
- *  4.3 context, in the viewport (0, 0, width, height). Every pixel there is written: the colour
- *  (the background where nothing is drawn) and, where the framebuffer has depth, the depth (1 where
- *  nothing is). The caller's GL state (bindings, viewport, enables, blend, masks) is put back.
+ *  4.3 context, in the viewport (0, 0, width, height). With the look-at camera every pixel there is
+ *  written: the colour (the background where nothing is drawn) and, where the framebuffer has depth,
+ *  the depth (1 where nothing is). With engineCamera (an engine's frame) nothing is cleared: sand,
+ *  ground and colliders are drawn where they are nearer than the depth buffer holds (the test of
+ *  depthConvention: LESS, or GREATER for reversed Z) and write their depth; water is drawn where it
+ *  is nearer, without writing depth, over the colour behind it (blended, or refracting
+ *  sceneColourTexture); every other pixel keeps the engine's colour and depth. The caller's GL state (bindings, viewport, enables, blend, masks) is put back.
  *  A gl world in this context (SW_GL_CONTEXT_CURRENT) is drawn straight from its GL buffers; any
  *  other world is read (as swWorld_MapBuffer would) and uploaded. GL objects made in the caller's
  *  context are freed by swDestroyWorld if that context is current then, otherwise left to go with
@@ -597,7 +630,9 @@ SW_API swResult swWorld_GetAutoCamera(swWorldId world, float aspect, swCamera* o
 SW_API swResult swWorld_Render(swWorldId world, const swRenderDef* def, uint32_t width, uint32_t height);
 
 /** Draws the world headless into rgba: width * height * 4 bytes, 8-bit sRGB-encoded RGBA, the top
- *  row first. A gl world draws in its own context (made current for the call) or, with
+ *  row first. With engineCamera the picture starts as the background with an empty depth buffer
+ *  and the world is drawn into it as into an engine's frame (linearOutput is ignored: the bytes are
+ *  sRGB-encoded). A gl world draws in its own context (made current for the call) or, with
  *  SW_GL_CONTEXT_CURRENT, in the caller's (its state put back); any other world in a headless EGL
  *  context of the library's, made on the first call and current only during each call (what the
  *  thread had current is restored). On failure rgba is left as it was. No EGL / OpenGL 4.3:

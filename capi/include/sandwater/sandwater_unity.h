@@ -87,6 +87,17 @@ typedef struct swUnityDrawData {
     swUnityCamera camera;
     int32_t width;           /**< target size in pixels, > 0; both 0: the current GL viewport's size */
     int32_t height;
+    /* Unity's camera (fields added after 0.1.0; data whose structSize ends before them draws with
+     * the look-at camera as before). */
+    int32_t engineCamera;    /**< non-zero: draw into Unity's frame with view and projection below, depth-
+                                  tested against its depth buffer and writing depth for sand, water blended
+                                  (swRenderDef.engineCamera); autoCamera and camera are then ignored */
+    float view[16];          /**< world (the simulation's) -> view, column-major: Unity's
+                                  camera.worldToCameraMatrix times the simulation-to-Unity transform */
+    float projection[16];    /**< GL.GetGPUProjectionMatrix(camera.projectionMatrix, true), column-major */
+    int32_t depthConvention; /**< swDepthConvention: SW_DEPTH_NEGATIVE_ONE_TO_ONE under OpenGL Core */
+    uint32_t sceneColourTexture; /**< GL name of a copy of the scene's colour for refraction, or 0 */
+    int32_t linearOutput;    /**< non-zero in Unity's linear colour space */
 } swUnityDrawData;
 
 typedef enum swUnityWorldState {

@@ -96,6 +96,13 @@ constexpr GLenum GL_ALWAYS = 0x0207;
 constexpr GLenum GL_ZERO = 0;
 constexpr GLenum GL_ONE = 1;
 constexpr GLenum GL_FUNC_ADD = 0x8006;
+constexpr GLenum GL_GREATER = 0x0204;
+constexpr GLenum GL_SRC_COLOR = 0x0300;
+constexpr GLenum GL_CLIP_ORIGIN = 0x935C;
+constexpr GLenum GL_CLIP_DEPTH_MODE = 0x935D;
+constexpr GLenum GL_LOWER_LEFT = 0x8CA1;
+constexpr GLenum GL_UPPER_LEFT = 0x8CA2;
+constexpr GLenum GL_NEGATIVE_ONE_TO_ONE = 0x935E;
 constexpr GLenum GL_COLOR = 0x1800;
 constexpr GLenum GL_DEPTH = 0x1801;
 constexpr GLenum GL_FALSE = 0;
@@ -150,13 +157,19 @@ constexpr GLenum GL_TRUE = 1;
   X(void, UniformMatrix4fv, (GLint location, GLsizei count, GLboolean transpose, const GLfloat* value)) \
   X(void, GetFloatv, (GLenum pname, GLfloat * data))                                               \
   X(void, GetBooleanv, (GLenum pname, GLboolean * data))                                           \
-  X(void, GetInteger64i_v, (GLenum target, GLuint index, GLint64 * data))
+  X(void, GetInteger64i_v, (GLenum target, GLuint index, GLint64 * data))                          \
+  X(void, GenSamplers, (GLsizei n, GLuint * samplers))                                             \
+  X(void, DeleteSamplers, (GLsizei n, const GLuint* samplers))                                     \
+  X(void, SamplerParameteri, (GLuint sampler, GLenum pname, GLint param))                          \
+  X(GLboolean, IsTexture, (GLuint texture))
 
 #define SW_GL_DECLARE_DRAW_POINTER(ret, name, args) ret(SW_GL_APIENTRY* name) args = nullptr;
 
 // The loaded drawing entry points: draw.DrawArrays(...) calls glDrawArrays of the current context.
 struct GlDrawFunctions {
   SW_GL_DRAW_FUNCTIONS(SW_GL_DECLARE_DRAW_POINTER)
+  // OpenGL 4.5 (glClipControl): loaded apart, null where the context is older.
+  void(SW_GL_APIENTRY* ClipControl)(GLenum origin, GLenum depth) = nullptr;
 };
 
 #undef SW_GL_DECLARE_DRAW_POINTER

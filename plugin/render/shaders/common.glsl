@@ -26,16 +26,19 @@ float windowDepth(vec3 viewPos) {
   return clamp(clip.z / clip.w * 0.5 + 0.5, 0.0, 1.0);
 }
 
-// Distance in front of the eye (-z in view space) of a window depth.
+// Distance in front of the eye (-z in view space) of a window depth. The projection's depth row is
+// (0, 0, A, B) and its last (0, 0, -1, 0), so ndc z = -A + B / z; an infinite far plane (A = -1)
+// puts depth 1 at 1e30.
 float eyeDepth(float depth) {
-  float n = uClip.x, f = uClip.y;
-  return 2.0 * n * f / (f + n - (2.0 * depth - 1.0) * (f - n));
+  float d = (2.0 * depth - 1.0) + uProj[2][2];  // < 0 in front of the far plane (B < 0 too)
+  return d < 0.0 ? min(uProj[3][2] / d, 1e30) : 1e30;
 }
 
-// View-space point at pixel position `frag` (window coordinates) and eye depth `z`.
+// View-space point at pixel position `frag` (window coordinates) and eye depth `z`; the projection
+// may be off-centre (an engine's) and flip y.
 vec3 viewPosition(vec2 frag, float z) {
   vec2 ndc = frag * uViewport.zw * 2.0 - 1.0;
-  return vec3(ndc.x * z / uProj[0][0], ndc.y * z / uProj[1][1], -z);
+  return vec3((ndc.x + uProj[2][0]) * z / uProj[0][0], (ndc.y + uProj[2][1]) * z / uProj[1][1], -z);
 }
 
 // Ray from the eye (the view-space origin) along unit rd against a sphere (centre xyz, radius w).

@@ -16,7 +16,7 @@ void main() {
     return;
   }
   const int kTaps = 8;
-  float pixelsPerMetre = uClip.z * uViewport.y * 0.5 / z0;
+  float pixelsPerMetre = uClip.z * uViewport.y * 0.5 / z0;  // uClip.z = |proj[1][1]|
   float reach = clamp(uClip.w * pixelsPerMetre, 1.0, 24.0);
   float sigmaZ = 1.5 * uWet.w;
   ivec2 last = ivec2(uViewport.xy) - 1;

@@ -24,7 +24,8 @@
 #define SW_RENDER_TEX_AO 3
 #define SW_RENDER_TEX_FLUID_DEPTH 4
 #define SW_RENDER_TEX_THICKNESS 5
-#define SW_RENDER_TEX_COUNT 6
+#define SW_RENDER_TEX_ENGINE_COLOUR 6  // an engine's copy of its scene colour (refraction)
+#define SW_RENDER_TEX_COUNT 7
 
 // Layer bits as in sandwater.h's swRenderLayer.
 #define SW_RENDER_BIT_SAND 1u

@@ -1,14 +1,16 @@
 // A sample component: a sand bed under a faucet, stepped each frame on the render thread and drawn
-// into the camera's target through the plugin's Draw event. Add it to an empty GameObject; the
-// GameObject's transform is the simulation box's corner (domain [0, size]). Under OpenGL Core the
-// world runs on the gl backend in Unity's context; under any other graphics API it runs on cpu and
-// the draw reports that it is unavailable (see Status in the inspector's debug view or the log).
+// in the camera's frame after its opaque pass (SandWaterCameraDraw, added with it: depth-tested
+// against the scene, so the scene's objects hide it and it hides them). Add it to an empty
+// GameObject; the GameObject's transform is the simulation box's corner (the box fills [0, size]
+// of its space). Under OpenGL Core the world runs on the gl backend in Unity's context; under any
+// other graphics API it runs on cpu and the draw reports that it is unavailable (see Status in the
+// inspector's debug view or the log).
 using UnityEngine;
 using UnityEngine.Rendering;
 
 namespace SandWater.Unity
 {
-    [AddComponentMenu("SandWater/Sand and Water (sample)")]
+    [AddComponentMenu("SandWater/Sand and Water (sample)"), RequireComponent(typeof(SandWaterCameraDraw))]
     public sealed class SandWaterSample : MonoBehaviour
     {
         public Backend backend = Backend.Auto;
@@ -23,8 +25,8 @@ namespace SandWater.Unity
         public bool logStats = true;
 
         HostedWorld world;
-        CommandBuffer stepCommands, drawCommands;
-        Camera attachedTo;
+        CommandBuffer stepCommands;
+        SandWaterCameraDraw draw;
         float nextLog;
 
         void OnEnable()
@@ -33,16 +35,19 @@ namespace SandWater.Unity
             def.backend = backend;
             def.particleRadius = particleRadius;
             def.@params = ModelParams.Default(particleRadius);
-            def.domainMax = new Vec3(size.x, size.y, size.z);
+            // Unity's z is the simulation's -z (SandWaterEvents.ToSimulation, SimulationToWorld): the domain
+            // [0, size] in this transform's space is (0, 0, -size.z) .. (size.x, size.y, 0) in the simulation's.
+            def.domainMin = new Vec3(0f, 0f, -size.z);
+            def.domainMax = new Vec3(size.x, size.y, 0f);
             def.maxParticles = maxParticles;
             world = new HostedWorld(def);
-            // Unity's z is mirrored into the simulation (SandWaterEvents.ToSimulation).
-            world.AddSandBox(new Vec3(sandMin.x, sandMin.y, size.z - sandMax.z), new Vec3(sandMax.x, sandMax.y, size.z - sandMin.z));
-            world.AddFaucet(new Vec3(faucetPosition.x, faucetPosition.y, size.z - faucetPosition.z), new Vec3(0f, -1f, 0f),
-                            1f, 3f * particleRadius, faucetRate);
+            world.AddSandBox(SandWaterEvents.ToSimulation(new Vector3(sandMin.x, sandMin.y, sandMax.z)),
+                             SandWaterEvents.ToSimulation(new Vector3(sandMax.x, sandMax.y, sandMin.z)));
+            world.AddFaucet(SandWaterEvents.ToSimulation(faucetPosition), new Vec3(0f, -1f, 0f), 1f, 3f * particleRadius, faucetRate);
             world.SetReadback(BufferType.Positions);
             stepCommands = new CommandBuffer { name = "SandWater step" };
-            drawCommands = new CommandBuffer { name = "SandWater draw" };
+            draw = GetComponent<SandWaterCameraDraw>();  // its origin: this transform
+            draw.World = world;
         }
 
         void Update()
@@ -52,19 +57,7 @@ namespace SandWater.Unity
             SandWaterEvents.IssueStep(stepCommands, world, Mathf.Min(Time.deltaTime, 1f / 30f));
             Graphics.ExecuteCommandBuffer(stepCommands);
 
-            Camera cam = targetCamera != null ? targetCamera : Camera.main;
-            if (cam != attachedTo)
-            {
-                if (attachedTo != null) attachedTo.RemoveCommandBuffer(CameraEvent.AfterForwardOpaque, drawCommands);
-                if (cam != null) cam.AddCommandBuffer(CameraEvent.AfterForwardOpaque, drawCommands);
-                attachedTo = cam;
-            }
-            if (cam != null)
-            {
-                drawCommands.Clear();
-                SandWaterEvents.IssueDraw(drawCommands, world, SandWaterEvents.CameraInSimulation(cam, transform), cam.pixelWidth,
-                                 cam.pixelHeight);
-            }
+            draw.targetCamera = targetCamera;  // null: the main camera; the draw is issued when it renders
 
             if (logStats && Time.time >= nextLog)
             {
@@ -86,13 +79,11 @@ namespace SandWater.Unity
 
         void OnDisable()
         {
-            if (attachedTo != null) attachedTo.RemoveCommandBuffer(CameraEvent.AfterForwardOpaque, drawCommands);
-            attachedTo = null;
+            if (draw != null) draw.World = null;
             if (world != null) world.Dispose();  // destroyed on the render thread at the next event
             SandWaterEvents.IssuePump();
             world = null;
             if (stepCommands != null) stepCommands.Release();
-            if (drawCommands != null) drawCommands.Release();
         }
     }
 }
