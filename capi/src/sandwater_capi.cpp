@@ -891,6 +891,62 @@ swResult swWorld_UnmapBuffer(swWorldId world, swBufferType type) {
     return SW_OK;
 }
 
+// ------------------------------------------------------------------ read-backs
+
+namespace {
+constexpr uint32_t kBufferMaskAll = ((1u << SW_BUFFER_COUNT_) - 1u) & ~1u;  // bits SW_BUFFER_POSITIONS..
+}
+
+swResult swWorld_RequestReadback(swWorldId world, uint32_t bufferMask) {
+    const char* fn = "swWorld_RequestReadback";
+    return guarded(fn, [&]() -> swResult {
+        SW_LOOKUP(w, world, fn);
+        if (bufferMask == 0 || (bufferMask & ~kBufferMaskAll))
+            return fail(SW_ERROR_INVALID_ARGUMENT, "%s: bufferMask 0x%X is not a non-empty set of (1u << swBufferType) bits (0x%X)",
+                        fn, bufferMask, kBufferMaskAll);
+        SW_NOT_MAPPED(w, fn);
+        const swResult r = w->requestReadback(bufferMask);
+        if (r == SW_ERROR_NOT_READY)
+            return fail(r, "%s: two read-backs are in flight already; swWorld_PollReadback collects the oldest once it landed", fn);
+        if (r == SW_ERROR_OUT_OF_MEMORY) return fail(r, "%s: no memory for the read-back's copies", fn);
+        return r;
+    });
+}
+
+swResult swWorld_PollReadback(swWorldId world, swReadbackInfo* outInfo, int* outLanded) {
+    const char* fn = "swWorld_PollReadback";
+    return guarded(fn, [&]() -> swResult {
+        SW_LOOKUP(w, world, fn);
+        SW_REQUIRE(outInfo, fn);
+        SW_STRUCT_SIZE(outInfo, swReadbackInfo, fn);
+        const bool landed = w->pollReadback();
+        *outInfo = w->readbackInfo();
+        if (outLanded) *outLanded = landed ? 1 : 0;
+        return SW_OK;
+    });
+}
+
+swResult swWorld_CopyReadback(swWorldId world, swBufferType type, void* destination, uint32_t capacity,
+                              uint32_t* outCount) {
+    const char* fn = "swWorld_CopyReadback";
+    return guarded(fn, [&]() -> swResult {
+        SW_LOOKUP(w, world, fn);
+        SW_REQUIRE(outCount, fn);
+        if (type < SW_BUFFER_POSITIONS || type >= SW_BUFFER_COUNT_)
+            return fail(SW_ERROR_INVALID_ARGUMENT, "%s: %d is not a swBufferType", fn, int(type));
+        const swReadbackInfo info = w->readbackInfo();
+        if (info.landed == 0) return fail(SW_ERROR_NOT_READY, "%s: no read-back has landed yet (swWorld_PollReadback)", fn);
+        const std::vector<uint8_t>* data = w->readback(type);
+        if (!data) return fail(SW_ERROR_NOT_MAPPED, "%s: buffer %d is not in the current read-back (mask 0x%X)", fn, int(type), info.bufferMask);
+        *outCount = info.particleCount;
+        if (!destination) return SW_OK;
+        if (capacity < info.particleCount)
+            return fail(SW_ERROR_CAPACITY, "%s: capacity %u is below the read-back's %u particles", fn, capacity, info.particleCount);
+        if (!data->empty()) std::memcpy(destination, data->data(), data->size());
+        return SW_OK;
+    });
+}
+
 const char* swPassName(uint32_t pass) { return pass < SW_PASS_COUNT ? kPassNames[pass] : "unknown"; }
 
 swResult swWorld_GetStats(swWorldId world, swStats* outStats) {

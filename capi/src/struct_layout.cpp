@@ -98,6 +98,9 @@ constexpr Field kRenderDef[] = {SW_FIELD(swRenderDef, structSize), SW_FIELD(swRe
                                 SW_FIELD(swRenderDef, view), SW_FIELD(swRenderDef, projection),
                                 SW_FIELD(swRenderDef, depthConvention), SW_FIELD(swRenderDef, sceneColourTexture),
                                 SW_FIELD(swRenderDef, linearOutput)};
+constexpr Field kReadbackInfo[] = {SW_FIELD(swReadbackInfo, structSize), SW_FIELD(swReadbackInfo, bufferMask),
+                                   SW_FIELD(swReadbackInfo, particleCount), SW_FIELD(swReadbackInfo, inFlight),
+                                   SW_FIELD(swReadbackInfo, time), SW_FIELD(swReadbackInfo, landed)};
 // sandwater_unity.h
 constexpr Field kUnityWorldId[] = {SW_FIELD(swUnityWorldId, index1), SW_FIELD(swUnityWorldId, generation)};
 constexpr Field kUnityStepData[] = {SW_FIELD(swUnityStepData, structSize), SW_FIELD(swUnityStepData, world),
@@ -139,7 +142,7 @@ constexpr StructLayout kStructs[] = {
     SW_STRUCT(swWorldInfo, kWorldInfo), SW_STRUCT(swBoxDef, kBoxDef), SW_STRUCT(swParticlesDef, kParticlesDef),
     SW_STRUCT(swFaucetDef, kFaucetDef), SW_STRUCT(swColliderDef, kColliderDef), SW_STRUCT(swBufferView, kBufferView),
     SW_STRUCT(swGLBufferView, kGLBufferView), SW_STRUCT(swStats, kStats), SW_STRUCT(swCamera, kCamera),
-    SW_STRUCT(swRenderDef, kRenderDef),
+    SW_STRUCT(swRenderDef, kRenderDef), SW_STRUCT(swReadbackInfo, kReadbackInfo),
     SW_STRUCT(swUnityWorldId, kUnityWorldId), SW_STRUCT(swUnityStepData, kUnityStepData),
     SW_STRUCT(swUnityCamera, kUnityCamera), SW_STRUCT(swUnityDrawData, kUnityDrawData),
     SW_STRUCT(swUnityWorldStatus, kUnityWorldStatus), SW_STRUCT(swUnityPluginInfo, kUnityPluginInfo)};

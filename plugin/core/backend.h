@@ -18,6 +18,22 @@
 
 namespace sw {
 
+/// Bytes a particle of buffer `type` takes packed (read-backs, the Unity snapshot): positions,
+/// velocities and angular velocities 3 floats, wetness and radius 1 float, ids 1 uint32, phase 1
+/// byte; 0 for what is not a buffer type.
+inline uint32_t packedBufferSize(uint32_t type) {
+    switch (type) {
+        case SW_BUFFER_POSITIONS:
+        case SW_BUFFER_VELOCITIES:
+        case SW_BUFFER_ANGULAR_VELOCITIES: return 12;
+        case SW_BUFFER_WETNESS:
+        case SW_BUFFER_RADIUS:
+        case SW_BUFFER_IDS: return 4;
+        case SW_BUFFER_PHASE: return 1;
+        default: return 0;
+    }
+}
+
 using Vec3 = Eigen::Vector3f;
 using Quat = Eigen::Quaternionf;
 
@@ -173,6 +189,16 @@ public:
     /// the same backend. A contact list longer than this backend keeps is cut, raising
     /// SW_FLAG_CONTACT_CAPACITY at the next reduce.
     virtual void loadState(const ParticleState& state, const SimConstants& c) = 0;
+    /// Asynchronous read-back (swWorld_RequestReadback) into `slot` (0 or 1) of the buffers in `mask`
+    /// (bits 1u << swBufferType): 1 copies queued without waiting, 0 not supported here (the world
+    /// copies through map() at once: host memory), -1 out of memory (nothing queued).
+    virtual int readbackStart(uint32_t /*slot*/, uint32_t /*mask*/) { return 0; }
+    /// Whether a started read-back has landed in host reach; never waits.
+    virtual bool readbackLanded(uint32_t /*slot*/) { return true; }
+    /// One buffer of a landed read-back, packed (packedBufferSize(type) bytes a particle), into out.
+    virtual void readbackTake(uint32_t /*slot*/, swBufferType /*type*/, std::vector<uint8_t>& /*out*/) {}
+    /// Forgets a started read-back (taken, or its world going).
+    virtual void readbackDrop(uint32_t /*slot*/) {}
     /// Host read view of a buffer; valid until unmap or the next change.
     virtual swBufferView map(swBufferType type) = 0;
     virtual void unmap(swBufferType type) = 0;

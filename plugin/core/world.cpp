@@ -585,4 +585,63 @@ swStats World::stats() const {
     return s;
 }
 
+// ------------------------------------------------------------------ read-backs
+
+swResult World::requestReadback(uint32_t mask) {
+    Readback* slot = !inFlight_[0].busy ? &inFlight_[0] : !inFlight_[1].busy ? &inFlight_[1] : nullptr;
+    if (!slot) return SW_ERROR_NOT_READY;
+    const uint32_t index = uint32_t(slot - inFlight_);
+    const int started = backend_->readbackStart(index, mask);
+    if (started < 0) return SW_ERROR_OUT_OF_MEMORY;
+    slot->async = started > 0;
+    slot->mask = mask;
+    slot->count = backend_->count();
+    slot->time = time_;
+    slot->seq = ++readbackSeq_;
+    if (!slot->async) {  // host memory: copy now, packed
+        for (uint32_t type = SW_BUFFER_POSITIONS; type < SW_BUFFER_COUNT_; ++type) {
+            if (!((mask >> type) & 1u)) continue;
+            const uint32_t size = packedBufferSize(type);
+            const swBufferView view = backend_->map(swBufferType(type));
+            std::vector<uint8_t>& out = slot->data[type];
+            out.resize(size_t(view.count) * size);
+            const uint8_t* src = static_cast<const uint8_t*>(view.data);
+            for (uint32_t k = 0; k < view.count; ++k) std::memcpy(out.data() + size_t(k) * size, src + size_t(k) * view.stride, size);
+            backend_->unmap(swBufferType(type));
+        }
+    }
+    slot->busy = true;
+    return SW_OK;
+}
+
+bool World::pollReadback() {
+    Readback* oldest = nullptr;
+    for (Readback& r : inFlight_)
+        if (r.busy && (!oldest || r.seq < oldest->seq)) oldest = &r;
+    if (!oldest) return false;
+    const uint32_t index = uint32_t(oldest - inFlight_);
+    if (oldest->async) {
+        if (!backend_->readbackLanded(index)) return false;
+        for (uint32_t type = SW_BUFFER_POSITIONS; type < SW_BUFFER_COUNT_; ++type)
+            if ((oldest->mask >> type) & 1u) backend_->readbackTake(index, swBufferType(type), oldest->data[type]);
+        backend_->readbackDrop(index);
+    }
+    std::swap(current_, *oldest);  // the old current's vectors are reused by the next request
+    current_.busy = false;
+    oldest->busy = false;
+    ++readbacksLanded_;
+    return true;
+}
+
+swReadbackInfo World::readbackInfo() const {
+    swReadbackInfo info{};
+    info.structSize = sizeof info;
+    info.bufferMask = readbacksLanded_ ? current_.mask : 0;
+    info.particleCount = readbacksLanded_ ? current_.count : 0;
+    info.inFlight = uint32_t(inFlight_[0].busy) + uint32_t(inFlight_[1].busy);
+    info.time = readbacksLanded_ ? current_.time : 0.0;
+    info.landed = readbacksLanded_;
+    return info;
+}
+
 }  // namespace sw

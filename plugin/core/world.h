@@ -145,6 +145,17 @@ public:
     bool anyMapped() const { return mappedMask_ != 0; }
     bool glBuffer(swBufferType type, swGLBufferView& out) { return backend_->glBuffer(type, out); }
 
+    /// Asynchronous read-back (swWorld_RequestReadback and the two after it): mask is valid and no
+    /// buffer is mapped. SW_ERROR_NOT_READY with two in flight; SW_ERROR_OUT_OF_MEMORY.
+    swResult requestReadback(uint32_t mask);
+    /// True if the oldest in flight landed and is now the current read-back. Never waits.
+    bool pollReadback();
+    swReadbackInfo readbackInfo() const;
+    /// The current read-back's buffer `type`, packed; null if it does not hold it.
+    const std::vector<uint8_t>* readback(swBufferType type) const {
+        return (current_.mask >> uint32_t(type)) & 1u ? &current_.data[type] : nullptr;
+    }
+
     /// Draws the world (swWorld_Render with rgba null, swWorld_RenderImage otherwise); the renderer is
     /// made on the first call. def is valid. Changes nothing in the world.
     swResult render(const swRenderDef& def, uint32_t width, uint32_t height, uint8_t* rgba, std::string& message);
@@ -187,6 +198,16 @@ private:
     float lastStepMs_ = 0;
     float passMs_[SW_PASS_COUNT] = {};
     std::atomic<const char*> call_{nullptr};  // the ABI call running on this world, if any
+    // Read-backs: two slots in flight (oldest first by seq), and the current, landed one.
+    struct Readback {
+        bool busy = false, async = false;
+        uint64_t seq = 0;
+        uint32_t mask = 0, count = 0;
+        double time = 0;
+        std::vector<uint8_t> data[SW_BUFFER_COUNT_];
+    };
+    Readback inFlight_[2], current_;
+    uint64_t readbackSeq_ = 0, readbacksLanded_ = 0;
     NewParticles emitBatch_;
     // A faucet's state as emit advances it, committed once the particles are in (World::emit).
     struct FaucetState {

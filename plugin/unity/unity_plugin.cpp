@@ -4,6 +4,8 @@
 
 #include "unity/unity_draw.h"
 
+#include "core/backend.h"
+
 #if SANDWATER_HAVE_GL
 #include "platform/gl/gl_context.h"
 #endif
@@ -20,20 +22,6 @@ namespace {
 template <size_t N>
 void copyText(char (&dst)[N], const std::string& text) {
     std::snprintf(dst, N, "%s", text.c_str());
-}
-
-// Bytes per particle in a packed snapshot (swUnity_CopyBuffer).
-uint32_t packedSize(uint32_t type) {
-    switch (type) {
-        case SW_BUFFER_POSITIONS:
-        case SW_BUFFER_VELOCITIES:
-        case SW_BUFFER_ANGULAR_VELOCITIES: return 12;
-        case SW_BUFFER_WETNESS:
-        case SW_BUFFER_RADIUS:
-        case SW_BUFFER_IDS: return 4;
-        case SW_BUFFER_PHASE: return 1;
-        default: return 0;
-    }
 }
 
 constexpr uint32_t kGlViewport = 0x0BA2;  // GL_VIEWPORT
@@ -290,6 +278,7 @@ void UnityPlugin::process(HostedWorld& h) {
         state = h.status.state;
     }
     if (state != SW_UNITY_WORLD_READY) return;
+    collect(h);  // read-backs that landed since the last event
     std::vector<Command> commands;
     {
         std::lock_guard<std::mutex> lock(h.mutex);
@@ -443,7 +432,11 @@ bool UnityPlugin::runCommand(HostedWorld& h, const Command& c) {
     return false;
 }
 
-// Copies the stats and the chosen buffers into the snapshot; maps on this thread, swaps under the lock.
+// A snapshot of the world as it is now: its stats and, where a readback mask is set, its buffers,
+// through an asynchronous read-back (swWorld_RequestReadback). On cpu that lands at once; on gl the
+// copies are queued on the GPU behind the step and land at this or a later event (collect), so the
+// render thread never waits for the GPU. The stats and buffers of one snapshot are of one moment.
+// With two read-backs in flight this moment is skipped: a later one brings a newer snapshot.
 void UnityPlugin::publish(HostedWorld& h) {
     if (h.world.index1 == 0) return;
     swStats stats{};
@@ -452,32 +445,47 @@ void UnityPlugin::publish(HostedWorld& h) {
     {
         std::lock_guard<std::mutex> lock(h.mutex);
         mask = h.readbackMask;
+        if (mask == 0) {  // stats alone: nothing to wait for
+            h.stats = stats;
+            h.snapshotCount = stats.particleCount;
+            h.snapshotMask = 0;
+            h.haveSnapshot = true;
+            return;
+        }
     }
-    std::vector<unsigned char> fresh[SW_BUFFER_COUNT_];
-    uint32_t count = stats.particleCount, gotMask = 0;
-    for (uint32_t type = SW_BUFFER_POSITIONS; type < SW_BUFFER_COUNT_; ++type) {
-        if (!(mask & (1u << type))) continue;
-        swBufferView view{};
-        if (swWorld_MapBuffer(h.world, swBufferType(type), &view) != SW_OK) continue;
-        const uint32_t size = packedSize(type);
-        fresh[type].resize(size_t(view.count) * size);
-        const unsigned char* src = static_cast<const unsigned char*>(view.data);
-        for (uint32_t i = 0; i < view.count; ++i)
-            std::memcpy(fresh[type].data() + size_t(i) * size, src + size_t(i) * view.stride, size);
-        count = view.count;
-        swWorld_UnmapBuffer(h.world, swBufferType(type));
-        gotMask |= 1u << type;
+    if (swWorld_RequestReadback(h.world, mask) == SW_OK) h.pendingStats.push_back(stats);
+    collect(h);
+}
+
+// Every read-back that has landed (never waiting) becomes the snapshot, oldest first; swapped in
+// under the lock.
+void UnityPlugin::collect(HostedWorld& h) {
+    if (h.world.index1 == 0 || h.pendingStats.empty()) return;
+    swReadbackInfo info{};
+    info.structSize = sizeof info;
+    int landed = 0;
+    while (!h.pendingStats.empty() && swWorld_PollReadback(h.world, &info, &landed) == SW_OK && landed) {
+        const swStats stats = h.pendingStats.front();
+        h.pendingStats.pop_front();
+        std::vector<unsigned char> fresh[SW_BUFFER_COUNT_];
+        for (uint32_t type = SW_BUFFER_POSITIONS; type < SW_BUFFER_COUNT_; ++type) {
+            if (!(info.bufferMask & (1u << type))) continue;
+            fresh[type].resize(size_t(info.particleCount) * packedBufferSize(type));
+            uint32_t n = 0;
+            swWorld_CopyReadback(h.world, swBufferType(type), fresh[type].data(), info.particleCount, &n);
+        }
+        std::lock_guard<std::mutex> lock(h.mutex);
+        h.stats = stats;
+        h.snapshotCount = info.particleCount;
+        h.snapshotMask = info.bufferMask;
+        for (uint32_t type = 0; type < SW_BUFFER_COUNT_; ++type) h.snapshot[type].swap(fresh[type]);
+        h.haveSnapshot = true;
     }
-    std::lock_guard<std::mutex> lock(h.mutex);
-    h.stats = stats;
-    h.snapshotCount = count;
-    h.snapshotMask = gotMask;
-    for (uint32_t type = 0; type < SW_BUFFER_COUNT_; ++type) h.snapshot[type].swap(fresh[type]);
-    h.haveSnapshot = true;
 }
 
 void UnityPlugin::destroyWorldNow(HostedWorld& h) {
-    if (h.world.index1 != 0) swDestroyWorld(h.world);
+    if (h.world.index1 != 0) swDestroyWorld(h.world);  // drops its read-backs in flight
+    h.pendingStats.clear();
     std::lock_guard<std::mutex> lock(h.mutex);
     h.world = swWorldId{};
     h.gl = false;

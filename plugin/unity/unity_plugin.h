@@ -8,6 +8,7 @@
 #include <sandwater/sandwater_unity.h>
 
 #include <memory>
+#include <deque>
 #include <mutex>
 #include <string>
 #include <vector>
@@ -59,6 +60,7 @@ struct HostedWorld {
 
     // Render thread only.
     swWorldId world{};
+    std::deque<swStats> pendingStats;  // of the read-backs in flight, oldest first (publish, collect)
     bool gl = false;
     std::vector<swEmitterId> faucets;    // by handle - 1; null where creation failed or destroyed
     std::vector<swColliderId> colliders;
@@ -94,6 +96,7 @@ private:
     void createWorldNow(HostedWorld& h);
     bool runCommand(HostedWorld& h, const Command& c);
     void publish(HostedWorld& h);
+    void collect(HostedWorld& h);
     void destroyWorldNow(HostedWorld& h);
     void step(const void* data);
     void draw(const void* data);

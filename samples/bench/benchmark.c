@@ -10,7 +10,14 @@
  * backend's place. A program, not a test: it prints numbers.
  *
  *   benchmark [--sizes 16k,64k,256k] [--scenes sand,water,mixed] [--steps N] [--warmup N]
- *             [--substeps N] [--threads N] [--backend cpu,gl] [--model static|paper]
+ *             [--substeps N] [--threads N] [--backend cpu,gl] [--model static|paper] [--readback]
+ *
+ * --readback times, instead, what an engine that draws from host copies pays a step for them (the
+ * four buffers a picture needs: positions, radius, wetness, phase): a step alone; a step and then
+ * swWorld_MapBuffer of the four (which waits for the GPU to finish the step); a step with the
+ * asynchronous read-back (swWorld_PollReadback and swWorld_CopyReadback of what landed, then
+ * swWorld_RequestReadback after the step: no wait). Each loop is timed whole, one after the other
+ * on the same world.
  *
  * Sizes the SPEC reports: 16k, 64k, 256k and 1M (--sizes 16k,64k,256k,1M); the default leaves out
  * 1M, which takes minutes per case on a small machine. Each timed step is
@@ -43,6 +50,7 @@ typedef struct Options {
     swBackend backends[MAX_BACKENDS];
     int backendCount;
     swModel model;
+    int readback;
 } Options;
 
 /* One backend's numbers for one case, or why there are none. */
@@ -96,7 +104,9 @@ static void usage(void)
            "  --substeps N    substeps per step (default 4)\n"
            "  --threads N     cpu worker threads, 0 = all cores (default 0)\n"
            "  --backend LIST  any of cpu,gl,auto, side by side in that order (default cpu)\n"
-           "  --model M       static or paper (default: the library default, static)\n");
+           "  --model M       static or paper (default: the library default, static)\n"
+           "  --readback      time the read-back of positions, radius, wetness and phase a step: none,\n"
+           "                  swWorld_MapBuffer (waits for the GPU), swWorld_RequestReadback (does not)\n");
 }
 
 static uint32_t parse_count(const char* s)
@@ -178,6 +188,10 @@ static Options parse(int argc, char** argv)
         if (strcmp(a, "--help") == 0 || strcmp(a, "-h") == 0) {
             usage();
             exit(0);
+        }
+        if (strcmp(a, "--readback") == 0) {
+            o.readback = 1;
+            continue;
         }
         if (!v) {
             fprintf(stderr, "error: %s needs a value (try --help)\n", a);
@@ -436,6 +450,82 @@ static void run_row(const Options* o, Scene scene, uint32_t n)
     fflush(stdout);
 }
 
+/* The read-back's cost a step: see --readback at the top. */
+static const swBufferType kPicture[4] = {SW_BUFFER_POSITIONS, SW_BUFFER_RADIUS, SW_BUFFER_WETNESS, SW_BUFFER_PHASE};
+static const uint32_t kPictureBytes[4] = {12, 4, 4, 1};
+
+static void run_readback(const Options* o, swBackend backend, Scene scene, uint32_t n)
+{
+    Result res;
+    swWorldId w;
+    swStats s;
+    float sub;
+    double ms[3] = {0, 0, 0};
+    uint32_t landed = 0, requested = 0, mask = 0;
+    unsigned char* copy = NULL;
+    size_t copyBytes = 0;
+    int mode, i, b;
+    memset(&res, 0, sizeof res);
+    res.ok = 1;
+    for (b = 0; b < 4; ++b) mask |= 1u << kPicture[b];
+    if (!build(o, backend, scene, n, &w, &res) || !stats_of(w, &s, &res)) {
+        printf("%-6s %9u | %-4s failed: %s\n", kSceneNames[scene], n, backend_name(backend), res.error);
+        return;
+    }
+    sub = s.substepDt;
+    for (i = 0; i < o->warmup; ++i) swWorld_Step(w, sub * (float)o->substeps, (uint32_t)o->substeps);
+    for (mode = 0; mode < 3 && res.ok; ++mode) {
+        const double t0 = now_ms();
+        for (i = 0; i < o->steps && res.ok; ++i) {
+            if (!ok(swWorld_Step(w, sub * (float)o->substeps, (uint32_t)o->substeps), "swWorld_Step", &res) ||
+                !stats_of(w, &s, &res))
+                break;
+            if (mode == 1) { /* mapped: waits for the step's GPU work, then a packed copy like the other */
+                for (b = 0; b < 4; ++b) {
+                    swBufferView v;
+                    uint32_t k;
+                    if (!ok(swWorld_MapBuffer(w, kPicture[b], &v), "swWorld_MapBuffer", &res)) break;
+                    if (copyBytes < (size_t)v.count * kPictureBytes[b]) {
+                        copyBytes = (size_t)v.count * kPictureBytes[b] * 2;
+                        copy = (unsigned char*)realloc(copy, copyBytes);
+                    }
+                    for (k = 0; k < v.count; ++k)
+                        memcpy(copy + (size_t)k * kPictureBytes[b], (const char*)v.data + (size_t)k * v.stride,
+                               kPictureBytes[b]);
+                    swWorld_UnmapBuffer(w, kPicture[b]);
+                }
+            } else if (mode == 2) { /* asynchronous: take what landed, ask for this step's */
+                swReadbackInfo info;
+                int got = 0;
+                memset(&info, 0, sizeof info);
+                info.structSize = sizeof info;
+                while (ok(swWorld_PollReadback(w, &info, &got), "swWorld_PollReadback", &res) && got) {
+                    ++landed;
+                    for (b = 0; b < 4; ++b) {
+                        uint32_t count = 0;
+                        if (copyBytes < (size_t)info.particleCount * kPictureBytes[b]) {
+                            copyBytes = (size_t)info.particleCount * kPictureBytes[b] * 2;
+                            copy = (unsigned char*)realloc(copy, copyBytes);
+                        }
+                        swWorld_CopyReadback(w, kPicture[b], copy, info.particleCount, &count);
+                    }
+                }
+                if (swWorld_RequestReadback(w, mask) == SW_OK) ++requested;
+            }
+        }
+        ms[mode] = (now_ms() - t0) / o->steps;
+    }
+    if (res.ok)
+        printf("%-6s %9u | %-4s %10.3f %10.3f %10.3f | %+9.3f %+9.3f | %u of %u landed\n", kSceneNames[scene],
+               s.particleCount, backend_name(backend), ms[0], ms[1], ms[2], ms[1] - ms[0], ms[2] - ms[0], landed,
+               requested);
+    else
+        printf("%-6s %9u | %-4s failed: %s\n", kSceneNames[scene], n, backend_name(backend), res.error);
+    fflush(stdout);
+    free(copy);
+    swDestroyWorld(w);
+}
+
 int main(int argc, char** argv)
 {
     Options o = parse(argc, argv);
@@ -444,6 +534,20 @@ int main(int argc, char** argv)
     if (probe_backends(&o) == 0) {
         fprintf(stderr, "error: none of the backends asked for can be created here\n");
         return 1;
+    }
+    if (o.readback) {
+        printf("ms per step of %d substeps (%d steps each): a step alone, + swWorld_MapBuffer of positions, radius,\n"
+               "wetness and phase, + the asynchronous read-back of the same; then what each read-back adds\n",
+               o.substeps, o.steps);
+        printf("%-6s %9s | %-4s %10s %10s %10s | %9s %9s |\n", "scene", "particles", "", "step", "+mapped", "+async",
+               "mapped", "async");
+        for (i = 0; i < o.sizeCount; ++i)
+            for (k = 0; k < SCENE_COUNT; ++k)
+                if (o.scenes[k]) {
+                    int b;
+                    for (b = 0; b < o.backendCount; ++b) run_readback(&o, o.backends[b], (Scene)k, o.sizes[i]);
+                }
+        return 0;
     }
     print_header(&o);
     for (i = 0; i < o.sizeCount; ++i)

@@ -1233,6 +1233,62 @@ static void test_map_errors(const Scene* s)
     snapshot_free(&before);
 }
 
+/* The asynchronous read-back: bad arguments are refused and change nothing (neither the world nor
+ * what is in flight); on cpu a read-back lands at the first poll and holds the mapped buffers. */
+static void test_readback_errors(const Scene* s)
+{
+    swReadbackInfo info;
+    Snapshot before;
+    uint32_t n = 7, mask = 1u << SW_BUFFER_POSITIONS;
+    int landed = -1;
+    float* copy;
+    memset(&info, 0, sizeof info);
+    info.structSize = sizeof info;
+    snapshot_take(s, &before);
+    EXPECT_REFUSED(s, SW_ERROR_INVALID_ARGUMENT, swWorld_RequestReadback(s->world, 0));
+    EXPECT_REFUSED(s, SW_ERROR_INVALID_ARGUMENT, swWorld_RequestReadback(s->world, 1u));
+    EXPECT_REFUSED(s, SW_ERROR_INVALID_ARGUMENT, swWorld_RequestReadback(s->world, 0x80000000u));
+    EXPECT_REFUSED(s, SW_ERROR_NULL_POINTER, swWorld_PollReadback(s->world, NULL, &landed));
+    info.structSize = 4;
+    EXPECT_REFUSED(s, SW_ERROR_INVALID_ARGUMENT, swWorld_PollReadback(s->world, &info, &landed));
+    info.structSize = sizeof info;
+    EXPECT_REFUSED(s, SW_ERROR_NULL_POINTER, swWorld_CopyReadback(s->world, SW_BUFFER_POSITIONS, NULL, 0, NULL));
+    EXPECT_REFUSED(s, SW_ERROR_INVALID_ARGUMENT, swWorld_CopyReadback(s->world, (swBufferType)0, NULL, 0, &n));
+    EXPECT_ERR(SW_ERROR_NOT_READY, swWorld_CopyReadback(s->world, SW_BUFFER_POSITIONS, NULL, 0, &n));
+    CHECK(n == 7);
+    CHECK_OK(swWorld_PollReadback(s->world, &info, &landed));
+    CHECK(landed == 0 && info.inFlight == 0 && info.landed == 0 && info.bufferMask == 0);
+    /* two in flight, a third refused; they land in order at the polls */
+    CHECK_OK(swWorld_RequestReadback(s->world, mask));
+    CHECK_OK(swWorld_RequestReadback(s->world, mask | (1u << SW_BUFFER_IDS)));
+    EXPECT_ERR(SW_ERROR_NOT_READY, swWorld_RequestReadback(s->world, mask));
+    CHECK_OK(swWorld_PollReadback(s->world, &info, &landed));
+    CHECK(landed == 1 && info.inFlight == 1 && info.bufferMask == mask && info.landed == 1);
+    CHECK(info.particleCount == before.view[SW_BUFFER_POSITIONS].count);
+    EXPECT_ERR(SW_ERROR_NOT_MAPPED, swWorld_CopyReadback(s->world, SW_BUFFER_IDS, NULL, 0, &n));
+    CHECK_OK(swWorld_CopyReadback(s->world, SW_BUFFER_POSITIONS, NULL, 0, &n));
+    CHECK(n == info.particleCount);
+    copy = (float*)malloc((size_t)n * 12 + 12);
+    if (n > 0) EXPECT_ERR(SW_ERROR_CAPACITY, swWorld_CopyReadback(s->world, SW_BUFFER_POSITIONS, copy, n - 1, &n));
+    CHECK_OK(swWorld_CopyReadback(s->world, SW_BUFFER_POSITIONS, copy, n, &n));
+    {
+        uint32_t i;
+        int same = 1;
+        const float* mapped = (const float*)before.bytes[SW_BUFFER_POSITIONS];
+        const uint32_t words = before.view[SW_BUFFER_POSITIONS].stride / 4;
+        for (i = 0; i < n; ++i)
+            same &= memcmp(copy + 3 * (size_t)i, mapped + (size_t)i * words, 12) == 0;
+        CHECKF(same, "the read-back holds the positions swWorld_MapBuffer gives");
+    }
+    free(copy);
+    CHECK_OK(swWorld_PollReadback(s->world, &info, &landed));
+    CHECK(landed == 1 && info.inFlight == 0 && info.bufferMask == (mask | (1u << SW_BUFFER_IDS)) && info.landed == 2);
+    CHECK_OK(swWorld_PollReadback(s->world, &info, NULL));
+    CHECK(info.landed == 2);
+    expect_unchanged_(s, &before, "read-backs", __FILE__, __LINE__);
+    snapshot_free(&before);
+}
+
 /* swWorld_GetGLBuffer: every bad argument is refused and the out view is left as it was; on cpu
  * there are no GL buffers at all */
 static void test_gl_buffer_errors(const Scene* s)
@@ -1886,6 +1942,10 @@ static const LayoutField kLayoutFields[] = {
     LAYOUT_FIELD(swStats, renderer), LAYOUT_FIELD(swParamInfo, maxValue), LAYOUT_FIELD(swUnityDrawData, camera),
     LAYOUT_FIELD(swUnityDrawData, height), LAYOUT_FIELD(swUnityStepData, substeps),
     LAYOUT_FIELD(swUnityWorldStatus, reason), LAYOUT_FIELD(swUnityPluginInfo, lastEventError),
+    LAYOUT_FIELD(swRenderDef, engineCamera), LAYOUT_FIELD(swRenderDef, projection),
+    LAYOUT_FIELD(swRenderDef, linearOutput), LAYOUT_FIELD(swUnityDrawData, view),
+    LAYOUT_FIELD(swUnityDrawData, linearOutput), LAYOUT_FIELD(swReadbackInfo, time),
+    LAYOUT_FIELD(swReadbackInfo, landed),
 };
 
 static void test_struct_layouts(void)
@@ -1899,6 +1959,7 @@ static void test_struct_layouts(void)
         {"swColliderDef", sizeof(swColliderDef)}, {"swBufferView", sizeof(swBufferView)},
         {"swGLBufferView", sizeof(swGLBufferView)}, {"swStats", sizeof(swStats)},
         {"swCamera", sizeof(swCamera)}, {"swRenderDef", sizeof(swRenderDef)},
+        {"swReadbackInfo", sizeof(swReadbackInfo)},
         {"swUnityWorldId", sizeof(swUnityWorldId)}, {"swUnityStepData", sizeof(swUnityStepData)},
         {"swUnityCamera", sizeof(swUnityCamera)}, {"swUnityDrawData", sizeof(swUnityDrawData)},
         {"swUnityWorldStatus", sizeof(swUnityWorldStatus)}, {"swUnityPluginInfo", sizeof(swUnityPluginInfo)},
@@ -1998,6 +2059,7 @@ int main(void)
         test_collider_errors(&s);
         test_step_errors(&s);
         test_map_errors(&s);
+        test_readback_errors(&s);
         test_gl_buffer_errors(&s);
         CHECK_OK(swDestroyWorld(s.world));
     }

@@ -141,7 +141,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
         const std::vector<uint8_t> before = state(w);
         const char* call = "";
         swResult r = SW_OK;
-        const uint8_t which = in.u8() % 14;
+        const uint8_t which = in.u8() % 15;
         if (++g_calls % 1000000 == 0) std::fprintf(stderr, "capi_fuzz: %llu calls\n", (unsigned long long)g_calls);
         switch (which) {
             case 0:
@@ -290,6 +290,30 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
                 break;
             }
             case 12: call = "swWorld_ClearFlags"; r = swWorld_ClearFlags(w); break;
+            case 13: {  // a read-back of any mask; what lands now must be what a map shows
+                call = "swWorld_RequestReadback";
+                uint32_t mask = uint32_t(in.u8()) | uint32_t(in.u8()) << 8;
+                if (in.u8() & 1) mask |= 0x80000000u;
+                r = swWorld_RequestReadback(w, mask);
+                swReadbackInfo info{};
+                info.structSize = sizeof info;
+                int landed = 0;
+                const std::vector<uint8_t> now = state(w);
+                while (swWorld_PollReadback(w, &info, &landed) == SW_OK && landed) {
+                    for (uint32_t t = SW_BUFFER_POSITIONS; t < SW_BUFFER_COUNT_; ++t) {
+                        uint32_t n = 0;
+                        const swResult c = swWorld_CopyReadback(w, swBufferType(t), nullptr, 0, &n);
+                        if (c != ((info.bufferMask >> t) & 1u ? SW_OK : SW_ERROR_NOT_MAPPED))
+                            broken("a read-back's buffers are not its mask", call);
+                        if (c == SW_OK && n != info.particleCount) broken("a read-back's count differs", call);
+                        std::vector<uint8_t> bytes(size_t(n) * 12 + 1);
+                        if (c == SW_OK && swWorld_CopyReadback(w, swBufferType(t), bytes.data(), n, &n) != SW_OK)
+                            broken("a read-back's buffer cannot be copied", call);
+                    }
+                }
+                if (state(w) != now) broken("a read-back changed the world", call);
+                break;
+            }
             default: {  // calls with bad handles and NULLs
                 call = "bad handles";
                 const swWorldId stale{w.index1, w.generation + 1};

@@ -29,7 +29,7 @@ gtest_discover_tests(sandwater_gl_test DISCOVERY_MODE PRE_TEST TEST_FILTER "-GlW
 
 # The engine path through the public API: the test's own context handed to a gl world, and the
 # world's GL buffer drawn into the test's framebuffer.
-add_executable(sandwater_gl_engine_test engine_context_test.cpp)
+add_executable(sandwater_gl_engine_test engine_context_test.cpp readback_test.cpp)
 target_link_libraries(sandwater_gl_engine_test PRIVATE sandwater sandwater_glplatform OpenGL::EGL GTest::gtest_main)
 gtest_discover_tests(sandwater_gl_engine_test DISCOVERY_MODE PRE_TEST
                      PROPERTIES LABELS gl TIMEOUT 300)

@@ -12,7 +12,9 @@
 #include <EGL/eglext.h>
 #include <dlfcn.h>
 
+#include <chrono>
 #include <cmath>
+#include <thread>
 #include <cstdint>
 #include <cstdlib>
 #include <cstring>
@@ -451,6 +453,12 @@ TEST_F(UnityHostTest, OpenGLCoreHostCreatesStepsAndDrawsAGlWorldInItsOwnContext)
     st = status(sw, world);
     EXPECT_EQ(st.steps, 12u);
     EXPECT_EQ(st.stepsFailed, 0u) << st.lastErrorMessage;
+    // A gl world's snapshot is read back without stalling the render thread: it lands at an event
+    // after its copies finished on the GPU (at once on llvmpipe, most often). Events pump until then.
+    for (int k = 0; k < 5000 && std::abs(stats(sw, world).time - 12.0 / 60.0) > 1e-5; ++k) {
+        render(SW_UNITY_EVENT_PUMP);
+        std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    }
     const swStats after = stats(sw, world);
     EXPECT_NEAR(after.time, 12.0 / 60.0, 1e-5);
     EXPECT_EQ(after.sandCount, first.sandCount);

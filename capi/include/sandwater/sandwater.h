@@ -434,6 +434,45 @@ typedef struct swGLBufferView {
  *  SW_ERROR_BACKEND_UNAVAILABLE. */
 SW_API swResult swWorld_GetGLBuffer(swWorldId world, swBufferType type, swGLBufferView* outView);
 
+/* ---------------------------------------------------------------- asynchronous read-back
+ * Host copies of the particle buffers without waiting for the GPU, for an engine that draws from
+ * them under any graphics API (Direct3D, Vulkan, Metal: a structured buffer filled each frame).
+ * swWorld_MapBuffer on a gl world waits for the GPU to finish every step queued; a read-back does
+ * not: swWorld_RequestReadback queues copies of the chosen buffers on the GPU, behind the steps so
+ * far, and returns; swWorld_PollReadback says, never waiting, whether the oldest one has landed and
+ * makes it the current one; swWorld_CopyReadback copies a buffer out of the current one, packed.
+ * Two read-backs can be in flight (a double buffer), so the usual loop is, once a frame: poll, copy
+ * what landed, step, request. On the cpu backend a read-back is copied at the request and lands at
+ * the next poll. Requests, polls and copies change nothing in the world; destroying it drops what
+ * is in flight. Thread: the world's (a gl world's context is bound for the call, as for a step). */
+
+/** What the current read-back holds: swWorld_PollReadback's answer. */
+typedef struct swReadbackInfo {
+    uint32_t structSize;      /**< sizeof(swReadbackInfo) */
+    uint32_t bufferMask;      /**< bits (1u << swBufferType) it holds; 0: no read-back has landed yet */
+    uint32_t particleCount;   /**< particles in each of its buffers */
+    uint32_t inFlight;        /**< read-backs requested and not landed yet, 0..2 */
+    double time;              /**< the world's simulated time when it was requested, s */
+    uint64_t landed;          /**< read-backs landed so far in this world */
+} swReadbackInfo;
+
+/** Queues a read-back of the buffers in bufferMask (bits 1u << swBufferType, non-zero): copies of
+ *  the world's state as of now, landing later. Two already in flight: SW_ERROR_NOT_READY, nothing
+ *  queued (poll first). A buffer mapped: SW_ERROR_BUFFER_MAPPED. Out of (GPU) memory:
+ *  SW_ERROR_OUT_OF_MEMORY, nothing queued. */
+SW_API swResult swWorld_RequestReadback(swWorldId world, uint32_t bufferMask);
+/** If the oldest read-back in flight has landed (never waits), it becomes the current one and
+ *  *outLanded is 1, else 0 (the current one stays). *outInfo (structSize set by the caller) then
+ *  describes the current one. outLanded may be NULL. */
+SW_API swResult swWorld_PollReadback(swWorldId world, swReadbackInfo* outInfo, int* outLanded);
+/** Copies one buffer of the current read-back, packed: positions, velocities and angular velocities
+ *  3 floats per particle, wetness and radius 1 float, phase 1 byte, ids 1 uint32. *outCount gets the
+ *  particle count; destination NULL asks for the count alone. capacity (particles) below the count:
+ *  SW_ERROR_CAPACITY, nothing copied. A buffer not in the current read-back: SW_ERROR_NOT_MAPPED;
+ *  none landed yet: SW_ERROR_NOT_READY. */
+SW_API swResult swWorld_CopyReadback(swWorldId world, swBufferType type, void* destination, uint32_t capacity,
+                                     uint32_t* outCount);
+
 /** Raised in swStats.flags; they stay raised until swWorld_ClearFlags. */
 typedef enum swFlags {
     SW_FLAG_PARTICLE_CAPACITY = 1u << 0,  /**< an emitter stopped because the world was full */

@@ -61,6 +61,10 @@ public:
     }
     swBufferView map(swBufferType type) override;
     void unmap(swBufferType) override {}
+    int readbackStart(uint32_t slot, uint32_t mask) override;
+    bool readbackLanded(uint32_t slot) override;
+    void readbackTake(uint32_t slot, swBufferType type, std::vector<uint8_t>& out) override;
+    void readbackDrop(uint32_t slot) override;
     bool glBuffer(swBufferType type, swGLBufferView& out) override;
     bool passTimes(float* ms) override;
     ~GlBackend() override;
@@ -121,6 +125,18 @@ private:
 
     // Host copies for map(), one per buffer type so several can be mapped at once.
     std::vector<float> mapped4_[SW_BUFFER_COUNT_];
+    // Read-backs: per slot, one staging buffer holding copies of the source buffers the mask needs
+    // (positions vec4, velocities vec4, angular velocities vec4, info uvec2), back to back, and the
+    // fence after the copies.
+    enum Source { kPos, kVel, kOmega, kInfo, kSources };
+    struct Readback {
+        GlBuffer staging;
+        GLsync fence = nullptr;
+        uint32_t n = 0;
+        size_t offset[kSources] = {};  // bytes into staging; SIZE_MAX where not copied
+    };
+    Readback readback_[2];
+    std::vector<uint32_t> readbackWords_;
     std::vector<float> mappedF_[SW_BUFFER_COUNT_];
     std::vector<uint8_t> mappedPhase_;
     std::vector<uint32_t> mappedIds_, scratchU_;
@@ -276,6 +292,112 @@ void GlBackend::uploadColliders(const SimConstants& c) {
 GlBackend::~GlBackend() {
     GlBindScope bound(*ctx_, nullptr);
     if (bound.bound() && !queries_.empty()) gl_.DeleteQueries(GLsizei(queries_.size()), queries_.data());
+    if (bound.bound())
+        for (Readback& r : readback_)
+            if (r.fence) gl_.DeleteSync(r.fence);
+}
+
+// The source buffer of each read-back type, and which word of its elements (x, y, z of a vec4 or
+// the w alone; a uvec2's first or second word).
+namespace {
+struct ReadbackSource {
+    int source;      // GlBackend::Source
+    uint32_t first;  // the first word taken of each element
+    uint32_t words;  // how many
+};
+ReadbackSource readbackSource(uint32_t type) {
+    switch (type) {
+        case SW_BUFFER_POSITIONS: return {0, 0, 3};
+        case SW_BUFFER_RADIUS: return {0, 3, 1};
+        case SW_BUFFER_VELOCITIES: return {1, 0, 3};
+        case SW_BUFFER_WETNESS: return {1, 3, 1};
+        case SW_BUFFER_ANGULAR_VELOCITIES: return {2, 0, 3};
+        case SW_BUFFER_PHASE: return {3, 0, 1};
+        case SW_BUFFER_IDS: return {3, 1, 1};
+        default: return {-1, 0, 0};
+    }
+}
+}  // namespace
+
+int GlBackend::readbackStart(uint32_t slot, uint32_t mask) {
+    GlBindScope bound(*ctx_, nullptr);
+    if (!bound.bound()) return -1;
+    Readback& r = readback_[slot];
+    const StateSet& s = state_[cur_];
+    const GlBuffer* sources[kSources] = {&s.pos, &s.vel, &s.omega, &s.info};
+    const size_t elementBytes[kSources] = {16, 16, 16, 8};
+    bool wanted[kSources] = {};
+    for (uint32_t type = SW_BUFFER_POSITIONS; type < SW_BUFFER_COUNT_; ++type)
+        if ((mask >> type) & 1u) wanted[readbackSource(type).source] = true;
+    size_t bytes = 0;
+    for (int k = 0; k < kSources; ++k) {
+        r.offset[k] = wanted[k] ? bytes : SIZE_MAX;
+        if (wanted[k]) bytes += size_t(n_) * elementBytes[k];
+    }
+    while (gl_.GetError() != GL_NO_ERROR) {
+    }
+    if (r.staging.size() < bytes || !r.staging.id()) {
+        r.staging.allocate(gl_, std::max(bytes, r.staging.size() + r.staging.size() / 2));
+        if (gl_.GetError() == GL_OUT_OF_MEMORY) {
+            r.staging.reset();
+            return -1;
+        }
+    }
+    // Copies queued behind the steps so far (their shader writes made visible to buffer copies),
+    // then a fence; flushed so that it signals without anyone waiting on it.
+    GLint readBinding = 0, writeBinding = 0;  // the caller's context may be an engine's
+    gl_.GetIntegerv(GL_COPY_READ_BUFFER, &readBinding);
+    gl_.GetIntegerv(GL_COPY_WRITE_BUFFER, &writeBinding);
+    gl_.MemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
+    gl_.BindBuffer(GL_COPY_WRITE_BUFFER, r.staging.id());
+    for (int k = 0; k < kSources; ++k) {
+        if (!wanted[k] || n_ == 0) continue;
+        gl_.BindBuffer(GL_COPY_READ_BUFFER, sources[k]->id());
+        gl_.CopyBufferSubData(GL_COPY_READ_BUFFER, GL_COPY_WRITE_BUFFER, 0, GLintptr(r.offset[k]),
+                              GLsizeiptr(size_t(n_) * elementBytes[k]));
+    }
+    gl_.BindBuffer(GL_COPY_READ_BUFFER, GLuint(readBinding));
+    gl_.BindBuffer(GL_COPY_WRITE_BUFFER, GLuint(writeBinding));
+    if (r.fence) gl_.DeleteSync(r.fence);
+    r.fence = gl_.FenceSync(GL_SYNC_GPU_COMMANDS_COMPLETE, 0);
+    gl_.Flush();
+    r.n = n_;
+    return 1;
+}
+
+bool GlBackend::readbackLanded(uint32_t slot) {
+    Readback& r = readback_[slot];
+    if (!r.fence) return true;
+    GlBindScope bound(*ctx_, nullptr);
+    if (!bound.bound()) return false;
+    const GLenum state = gl_.ClientWaitSync(r.fence, 0, 0);  // a timeout of 0: a look, never a wait
+    return state == GL_ALREADY_SIGNALED || state == GL_CONDITION_SATISFIED || state == GL_WAIT_FAILED;
+}
+
+void GlBackend::readbackTake(uint32_t slot, swBufferType type, std::vector<uint8_t>& out) {
+    Readback& r = readback_[slot];
+    const ReadbackSource from = readbackSource(type);
+    const uint32_t size = packedBufferSize(type);
+    out.resize(size_t(r.n) * size);
+    if (from.source < 0 || r.offset[from.source] == SIZE_MAX || r.n == 0) return;
+    GlBindScope bound(*ctx_, nullptr);
+    if (!bound.bound()) return;
+    const uint32_t stride = from.source == kInfo ? 2 : 4;  // words per element
+    readbackWords_.resize(size_t(r.n) * stride);
+    r.staging.download(r.offset[from.source], readbackWords_.size() * 4, readbackWords_.data());  // landed: no wait
+    for (uint32_t i = 0; i < r.n; ++i) {
+        const uint32_t* element = &readbackWords_[size_t(i) * stride + from.first];
+        if (type == SW_BUFFER_PHASE) out[i] = uint8_t(element[0]);
+        else std::memcpy(out.data() + size_t(i) * size, element, size_t(from.words) * 4);
+    }
+}
+
+void GlBackend::readbackDrop(uint32_t slot) {
+    Readback& r = readback_[slot];
+    if (!r.fence) return;
+    GlBindScope bound(*ctx_, nullptr);
+    if (bound.bound()) gl_.DeleteSync(r.fence);
+    r.fence = nullptr;
 }
 
 void GlBackend::stamp(uint32_t pass) {

@@ -106,6 +106,8 @@ using GLsync = GLsyncObject*;
   X(void, BufferData, (GLenum target, GLsizeiptr size, const void* data, GLenum usage))            \
   X(void, BufferSubData, (GLenum target, GLintptr offset, GLsizeiptr size, const void* data))      \
   X(void, GetBufferSubData, (GLenum target, GLintptr offset, GLsizeiptr size, void* data))         \
+  X(void, CopyBufferSubData, (GLenum readTarget, GLenum writeTarget, GLintptr readOffset, GLintptr writeOffset, \
+                              GLsizeiptr size))                                                    \
   X(void*, MapBufferRange, (GLenum target, GLintptr offset, GLsizeiptr length, GLbitfield access)) \
   X(GLboolean, UnmapBuffer, (GLenum target))                                                       \
   X(void, ClearBufferData, (GLenum target, GLenum internalformat, GLenum format, GLenum type, const void* data)) \
