@@ -19,9 +19,12 @@
  *     that fails is dropped and counted, and its message is kept (swUnity_GetStatus).
  *   - SW_UNITY_EVENT_STEP and SW_UNITY_EVENT_DRAW run the queue, then step or draw the world.
  *   - Results go the other way as a snapshot: after the render thread changed a world (a step, or
- *     commands that ran) it copies the stats, and the buffers chosen with swUnity_SetReadback, into
- *     the hosted world under its lock. swUnity_GetStats and swUnity_CopyBuffer read that snapshot on
- *     any thread; they never touch the world, so they never wait for a step.
+ *     commands that ran) it takes the stats, and the buffers chosen with swUnity_SetReadback through
+ *     an asynchronous read-back (swWorld_RequestReadback), into the hosted world under its lock. A
+ *     cpu world's snapshot is there at once; a gl world's lands at the first event after its copies
+ *     finished on the GPU (the render thread never waits for them), stats and buffers together.
+ *     swUnity_GetStats and swUnity_CopyBuffer read that snapshot on any thread; they never touch
+ *     the world, so they never wait for a step.
  *   - Only the render thread calls the C API on the world, so "calls on one world must not overlap"
  *     holds by construction. Each hosted world has one lock, held only to move commands in and
  *     snapshots out (never across a step); events are serialised by one plugin-wide lock.
