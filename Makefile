@@ -4,7 +4,7 @@ VENV ?= build/venv
 PY := $(VENV)/bin/python
 JOBS ?= $(shell nproc)
 
-.PHONY: all deps build run capture test test-c test-long test-python test-sanitize test-sanitize-ci test-windows bench bench-peers fuzz clean
+.PHONY: all deps build run capture test test-c test-long test-python test-sanitize test-sanitize-ci test-windows unity-package-windows bench bench-peers fuzz clean
 
 all: build
 
@@ -109,6 +109,16 @@ test-windows:
 	cmake --preset windows
 	cmake --build --preset windows -j $(JOBS)
 	ctest --preset windows -j $(JOBS)
+
+# The Unity package with both libraries: the Windows DLL (built as for test-windows) beside the .so,
+# with its import settings (Plugins/x86_64/sandwater.dll.meta), then the package's layout test.
+unity-package-windows: build
+	@command -v x86_64-w64-mingw32-g++-posix >/dev/null || (apt-get update -q && apt-get install -y -q g++-mingw-w64-x86-64-posix)
+	cmake --preset windows
+	cmake --build --preset windows -j $(JOBS) --target sandwater
+	cmake --preset release -DSANDWATER_WINDOWS_DLL=$(CURDIR)/build/windows/bin/sandwater.dll
+	cmake --build --preset release --target unity_package
+	ctest --preset release -R unity_package_layout --output-on-failure
 
 # The libFuzzer harnesses of tests/fuzz (the C API, the snapshot loader) with AddressSanitizer and
 # UBSan, each for FUZZ_SECONDS from the committed corpus (copied to build/fuzz/corpus, where the

@@ -4,14 +4,20 @@
 # - a .meta beside every asset and folder (Unity ignores an asset without one in an immutable
 #   package), none without its asset, each with its own GUID (32 hex digits), folders marked so;
 #   inside Samples~ too (its contents are copied into Assets/ with their .meta files on import),
-#   not inside Documentation~ (never imported);
+#   not inside Documentation~ (never imported); each GUID the MD5 of "com.sandwater.sandwater:" and the
+#   asset's path in the package;
+# - the data draw's shaders: each .shader with a ShaderImporter .meta, each include with a
+#   ShaderIncludeImporter one, and SandWaterDataDraw.cs.meta's default references naming the shaders'
+#   GUIDs (the Editor fills the component's shader fields from them);
 # - the library's import settings: a native plugin for the Editor and Standalone on Linux x86_64,
 #   loaded at startup (so that it receives UnityPluginLoad and the graphics device events);
 # - package.json: the Unity version it targets, and each sample's folder present;
 # - CHANGELOG.md: an entry for the package's version.
 cmake_policy(SET CMP0057 NEW)  # if(IN_LIST) in script mode
 foreach(f package.json CHANGELOG.md Runtime/SandWater.asmdef Runtime/Native.cs Runtime/NativeUnity.cs
-          Runtime/World.cs Runtime/HostedWorld.cs Runtime/Unity/SandWaterEvents.cs Runtime/Unity/SandWaterCameraDraw.cs
+          Runtime/World.cs Runtime/HostedWorld.cs Runtime/SnapshotBuffers.cs Runtime/Unity/SandWaterEvents.cs
+          Runtime/Unity/SandWaterCameraDraw.cs Runtime/Unity/SandWaterDataDraw.cs Runtime/Shaders/SandWaterGrains.shader
+          Runtime/Shaders/SandWaterWater.shader Runtime/Shaders/SandWaterParticles.cginc
           Samples~/SandAndWater/SandWaterSample.cs Samples~/SandAndWater/README.md Documentation~/sandwater.md
           Plugins/x86_64/libsandwater.so)
   if(NOT EXISTS "${PACKAGE}/${f}")
@@ -58,6 +64,10 @@ foreach(e ${entries})
     if(g IN_LIST guids)
       message(FATAL_ERROR "${e}: its guid ${g} is another asset's too")
     endif()
+    string(MD5 fixed "com.sandwater.sandwater:${asset}")  # the package's rule: stable, and never another's
+    if(NOT g STREQUAL fixed)
+      message(FATAL_ERROR "${e}: its guid ${g} is not md5(\"com.sandwater.sandwater:${asset}\") = ${fixed}")
+    endif()
     list(APPEND guids "${g}")
     if(IS_DIRECTORY "${PACKAGE}/${asset}" AND NOT meta MATCHES "\nfolderAsset: yes\n")
       message(FATAL_ERROR "${e} is a folder's, without folderAsset: yes")
@@ -71,6 +81,37 @@ foreach(e ${entries})
 endforeach()
 list(LENGTH guids metas)
 
+# The shaders' importers, and the data draw's default references to them.
+file(GLOB_RECURSE shader_files RELATIVE "${PACKAGE}" "${PACKAGE}/*.shader" "${PACKAGE}/*.cginc" "${PACKAGE}/*.hlsl")
+foreach(f ${shader_files})
+  if(f MATCHES "^Documentation~")
+    continue()
+  endif()
+  file(READ "${PACKAGE}/${f}.meta" meta)
+  if(f MATCHES "\\.shader$")
+    set(importer "ShaderImporter:")
+  else()
+    set(importer "ShaderIncludeImporter:")
+  endif()
+  string(FIND "${meta}" "\n${importer}\n" at)
+  if(at LESS 0)
+    message(FATAL_ERROR "${f}.meta is not a ${importer} .meta: Unity would import ${f} as something else")
+  endif()
+endforeach()
+file(READ "${PACKAGE}/Runtime/Unity/SandWaterDataDraw.cs.meta" draw_meta)
+foreach(pair "grainShader:SandWaterGrains" "waterShader:SandWaterWater")
+  string(REPLACE ":" ";" pair "${pair}")
+  list(GET pair 0 field)
+  list(GET pair 1 shader)
+  file(READ "${PACKAGE}/Runtime/Shaders/${shader}.shader.meta" shader_meta)
+  string(REGEX MATCH "\nguid: ([0-9a-f]+)\n" unused "${shader_meta}")
+  set(want "  - ${field}: {fileID: 4800000, guid: ${CMAKE_MATCH_1}, type: 3}\n")
+  string(FIND "${draw_meta}" "${want}" at)
+  if(at LESS 0)
+    message(FATAL_ERROR "SandWaterDataDraw.cs.meta's defaultReferences lack '${field}' naming ${shader}.shader (${CMAKE_MATCH_1})")
+  endif()
+endforeach()
+
 # The library's import settings.
 file(READ "${PACKAGE}/Plugins/x86_64/libsandwater.so.meta" plugin)
 foreach(want "PluginImporter:" "isPreloaded: 1"
@@ -82,6 +123,27 @@ foreach(want "PluginImporter:" "isPreloaded: 1"
     message(FATAL_ERROR "libsandwater.so.meta lacks '${shown}': Unity would not load it as the Linux x86_64 plugin")
   endif()
 endforeach()
+
+# The Windows library, where the package carries one (SANDWATER_WINDOWS_DLL: make
+# unity-package-windows): a PE file, with the Windows x86_64 import settings.
+if(EXISTS "${PACKAGE}/Plugins/x86_64/sandwater.dll")
+  file(READ "${PACKAGE}/Plugins/x86_64/sandwater.dll" dll_head LIMIT 2 HEX)
+  if(NOT dll_head STREQUAL "4d5a")
+    message(FATAL_ERROR "Plugins/x86_64/sandwater.dll is not a Windows library (no MZ header)")
+  endif()
+  file(READ "${PACKAGE}/Plugins/x86_64/sandwater.dll.meta" dll_meta)
+  foreach(want "PluginImporter:" "isPreloaded: 1"
+          "Editor: Editor\n    second:\n      enabled: 1\n      settings:\n        CPU: x86_64\n        DefaultValueInitialized: true\n        OS: Windows"
+          "Standalone: Win64\n    second:\n      enabled: 1\n      settings:\n        CPU: x86_64"
+          "Standalone: Linux64\n    second:\n      enabled: 0")
+    string(FIND "${dll_meta}" "${want}" at)
+    if(at LESS 0)
+      string(REPLACE "\n" "\\n" shown "${want}")
+      message(FATAL_ERROR "sandwater.dll.meta lacks '${shown}': Unity would not load it as the Windows x86_64 plugin")
+    endif()
+  endforeach()
+  message(STATUS "the package carries sandwater.dll for Windows x86_64")
+endif()
 
 # package.json: the Unity version, the samples; CHANGELOG.md: this version.
 if(NOT json MATCHES "\"unity\"[ \t]*:[ \t]*\"20[0-9][0-9]\\.[0-9]+\"")

@@ -6,18 +6,28 @@ using System.Runtime.InteropServices;
 
 namespace SandWater
 {
-    public sealed class HostedWorld : IDisposable
+    public sealed class HostedWorld : IDisposable, ISnapshotSource
     {
         UnityWorldId id;
+        uint readbackMask;
 
         /// <summary>Checks def now; the world is created on the render thread at the next plugin event.</summary>
         public HostedWorld(WorldDef def)
         {
             SandWaterException.Check(NativeUnity.swUnity_CreateWorld(ref def, out id));
+            Params = def.@params;
         }
 
         /// <summary>Wraps a handle without creating a world (the tests: without Unity no plugin makes one).</summary>
         internal HostedWorld(UnityWorldId existing) { id = existing; }
+        internal HostedWorld(UnityWorldId existing, ModelParams knownParams) { id = existing; Params = knownParams; }
+
+        /// <summary>
+        /// The model parameters given at creation or by the last SetParams (queued: one the render thread
+        /// refuses is not undone here, see Status); null for a wrapped handle. The data draw reads
+        /// w_threshold and w_max here.
+        /// </summary>
+        public ModelParams? Params { get; private set; }
 
         public UnityWorldId Id { get { return id; } }
         public bool IsValid { get { return NativeUnity.swUnity_IsValid(id) != 0; } }
@@ -133,14 +143,34 @@ namespace SandWater
         }
 
         public void DestroyCollider(uint collider) { SandWaterException.Check(NativeUnity.swUnity_DestroyCollider(id, collider)); }
-        public void SetParams(ModelParams p) { SandWaterException.Check(NativeUnity.swUnity_SetParams(id, ref p)); }
+        public void SetParams(ModelParams p)
+        {
+            SandWaterException.Check(NativeUnity.swUnity_SetParams(id, ref p));
+            Params = p;
+        }
 
-        /// <summary>The buffers the render thread copies into the snapshot after each change.</summary>
+        /// <summary>The buffers the render thread copies into the snapshot after each change (replaces the mask).</summary>
         public void SetReadback(params BufferType[] types)
         {
             uint mask = 0;
             foreach (BufferType t in types) mask |= 1u << (int)t;
+            SetReadbackMask(mask);
+        }
+
+        /// <summary>The mask last set through this object (bits 1u &lt;&lt; BufferType); 0 at first.</summary>
+        public uint ReadbackMask { get { return readbackMask; } }
+
+        /// <summary>swUnity_SetReadback: takes effect at the render thread's next publish.</summary>
+        public void SetReadbackMask(uint mask)
+        {
             SandWaterException.Check(NativeUnity.swUnity_SetReadback(id, mask));
+            readbackMask = mask;
+        }
+
+        /// <summary>swUnity_CopyBuffer as it is (ISnapshotSource; SnapshotBuffers pins the arrays).</summary>
+        public Result CopyBuffer(BufferType type, IntPtr destination, uint capacity, out uint count)
+        {
+            return NativeUnity.swUnity_CopyBuffer(id, type, destination, capacity, out count);
         }
 
         /// <summary>The stats of the last snapshot (Result.NotReady before the render thread ran the world).</summary>

@@ -217,6 +217,10 @@ namespace SandWater
     [NativeStruct("swGLBufferView"), StructLayout(LayoutKind.Sequential)]
     public struct GLBufferView { public uint name, offset, count, stride; }
 
+    /// <summary>What the current asynchronous read-back holds (swWorld_PollReadback).</summary>
+    [NativeStruct("swReadbackInfo"), StructLayout(LayoutKind.Sequential)]
+    public struct ReadbackInfo { public uint structSize, bufferMask, particleCount, inFlight; public double time; public ulong landed; }
+
     [NativeStruct("swCamera"), StructLayout(LayoutKind.Sequential)]
     public struct RenderCamera { public Vec3 eye, target, up; public float fovYDegrees; }
 
@@ -328,6 +332,9 @@ namespace SandWater
         [DllImport(Library, CallingConvention = C)] public static extern Result swWorld_MapBuffer(WorldId world, BufferType type, out BufferView outView);
         [DllImport(Library, CallingConvention = C)] public static extern Result swWorld_UnmapBuffer(WorldId world, BufferType type);
         [DllImport(Library, CallingConvention = C)] public static extern Result swWorld_GetGLBuffer(WorldId world, BufferType type, out GLBufferView outView);
+        [DllImport(Library, CallingConvention = C)] public static extern Result swWorld_RequestReadback(WorldId world, uint bufferMask);
+        [DllImport(Library, CallingConvention = C)] public static extern Result swWorld_PollReadback(WorldId world, ref ReadbackInfo outInfo, out int outLanded);
+        [DllImport(Library, CallingConvention = C)] public static extern Result swWorld_CopyReadback(WorldId world, BufferType type, IntPtr destination, uint capacity, out uint outCount);
         [DllImport(Library, CallingConvention = C)] public static extern RenderDef swDefaultRenderDef();
         [DllImport(Library, CallingConvention = C)] public static extern Result swWorld_GetAutoCamera(WorldId world, float aspect, out RenderCamera outCamera);
         [DllImport(Library, CallingConvention = C)] public static extern Result swWorld_Render(WorldId world, ref RenderDef def, uint width, uint height);

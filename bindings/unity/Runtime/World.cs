@@ -293,6 +293,46 @@ namespace SandWater
             return view;
         }
 
+        // The asynchronous read-back (swWorld_RequestReadback): copies that land later without a wait.
+        /// <summary>Queues a read-back of the buffers in mask (bits 1 &lt;&lt; BufferType). False when two are in flight already.</summary>
+        public bool RequestReadback(uint mask)
+        {
+            Result r = Native.swWorld_RequestReadback(id, mask);
+            if (r == Result.NotReady) return false;
+            SandWaterException.Check(r);
+            return true;
+        }
+
+        /// <summary>Whether the oldest read-back in flight landed (it is then the current one); never waits.</summary>
+        public bool PollReadback(out ReadbackInfo info)
+        {
+            info = new ReadbackInfo();
+            info.structSize = (uint)Marshal.SizeOf(typeof(ReadbackInfo));
+            int landed;
+            SandWaterException.Check(Native.swWorld_PollReadback(id, ref info, out landed));
+            return landed != 0;
+        }
+
+        /// <summary>A buffer of the current read-back, packed, into destination (elements: floats for
+        /// positions (3 a particle) and the like, bytes for phase, uints for ids); returns the particle count.</summary>
+        public uint CopyReadback(BufferType type, Array destination)
+        {
+            uint count;
+            SandWaterException.Check(Native.swWorld_CopyReadback(id, type, IntPtr.Zero, 0, out count));
+            if (destination == null) return count;
+            uint perParticle = type == BufferType.Phase ? 1u : type == BufferType.Positions || type == BufferType.Velocities ||
+                                                                 type == BufferType.AngularVelocities ? 12u : 4u;
+            if ((long)Buffer.ByteLength(destination) < (long)count * perParticle)
+                throw new SandWaterException(Result.Capacity, "CopyReadback: the destination holds fewer than " + count + " particles");
+            GCHandle pin = GCHandle.Alloc(destination, GCHandleType.Pinned);
+            try
+            {
+                SandWaterException.Check(Native.swWorld_CopyReadback(id, type, pin.AddrOfPinnedObject(), count, out count));
+            }
+            finally { pin.Free(); }
+            return count;
+        }
+
         // Copies of the particle arrays at this moment (particle order changes every step; ids follow).
         public float[] CopyPositions() { return CopyFloats(BufferType.Positions, 3); }
         public float[] CopyVelocities() { return CopyFloats(BufferType.Velocities, 3); }

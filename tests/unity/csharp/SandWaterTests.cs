@@ -1,7 +1,9 @@
 // The C# bindings under Mono, against the built libsandwater (no Unity): every mirrored struct's
 // size and field offsets against the library's own (swGetStructLayout / swGetFieldOffset), a cpu
 // world with sand and a faucet stepped and read back, and errors coming back as exceptions that
-// carry the library's message. Ends with "N passed, N failed"; exit status 0 only if none failed.
+// carry the library's message; the Unity components against the stand-in (the plugin's draw, the
+// data draw from a fake snapshot, which draw is picked). Ends with "N passed, N failed"; exit status
+// 0 only if none failed.
 using System;
 using System.Collections.Generic;
 using System.Linq;
@@ -446,6 +448,38 @@ static class SandWaterTests
 
     // Collider.Force and Torque: zero before the first step; sand resting on a box (its only floor)
     // pushes it down with the sand's weight; a destroyed collider is stale.
+    // The asynchronous read-back through the C# World: on cpu it lands at the first poll and holds
+    // what the copies give; a third request with two in flight is refused without throwing.
+    static void Readback()
+    {
+        using (var world = new World(SmallWorld()))
+        {
+            world.AddSandBox(new Vec3(0.02f, 0f, 0.02f), new Vec3(0.18f, 0.06f, 0.18f));
+            ReadbackInfo info;
+            Check(!world.PollReadback(out info) && info.landed == 0 && info.bufferMask == 0, "nothing in flight, nothing landed");
+            Throws(Result.NotReady, "no read-back", () => world.CopyReadback(BufferType.Positions, null), "copy before any landed");
+            float[] positions = world.CopyPositions();
+            uint[] ids = world.CopyIds();
+            uint mask = (1u << (int)BufferType.Positions) | (1u << (int)BufferType.Ids);
+            Check(world.RequestReadback(mask), "a first request");
+            Check(world.RequestReadback(1u << (int)BufferType.Radius), "a second request");
+            Check(!world.RequestReadback(mask), "a third, with two in flight, is refused");
+            Check(world.PollReadback(out info), "a cpu read-back lands at the first poll");
+            Check(info.bufferMask == mask && info.particleCount == (uint)ids.Length && info.inFlight == 1 && info.landed == 1,
+                  "its info: mask " + info.bufferMask + ", count " + info.particleCount + ", in flight " + info.inFlight);
+            var landedPositions = new float[positions.Length];
+            var landedIds = new uint[ids.Length];
+            Check(world.CopyReadback(BufferType.Positions, landedPositions) == (uint)ids.Length, "positions copied");
+            Check(world.CopyReadback(BufferType.Ids, landedIds) == (uint)ids.Length, "ids copied");
+            Check(landedPositions.SequenceEqual(positions) && landedIds.SequenceEqual(ids), "the read-back is the state copied");
+            Throws(Result.NotMapped, "not in the current read-back", () => world.CopyReadback(BufferType.Radius, null),
+                   "radius is in the next one");
+            Throws(Result.Capacity, "fewer than", () => world.CopyReadback(BufferType.Positions, new float[3]), "too small");
+            Check(world.PollReadback(out info) && info.bufferMask == (1u << (int)BufferType.Radius) && info.landed == 2,
+                  "the second lands next");
+        }
+    }
+
     static void ColliderForce()
     {
         using (var world = new World(SmallWorld()))
@@ -502,6 +536,399 @@ static class SandWaterTests
         }
     }
 
+    // A snapshot as swUnity_CopyBuffer gives it, from arrays (sandwater_unity.h): NotReady until the
+    // first publish; a buffer not in the mask at the last publish NotMapped; a capacity below the count
+    // Capacity, nothing copied. beforeCopy runs at the start of each call: a publish by the render
+    // thread between two copies.
+    sealed class FakeSnapshot : ISnapshotSource
+    {
+        public uint mask, snapshotMask;
+        public int maskSets, copies;
+        public bool published;
+        public float[] positions = new float[0], radius = new float[0], wetness = new float[0];
+        public byte[] phase = new byte[0];
+        public Action<BufferType> beforeCopy;
+
+        public uint ReadbackMask { get { return mask; } }
+        public void SetReadbackMask(uint m) { mask = m; ++maskSets; }
+
+        // n particles: every third water, one in seven (from the fifth) of no known phase, the rest sand.
+        public void Publish(int n, int seed = 0, bool water = true)
+        {
+            positions = new float[3 * n]; radius = new float[n]; wetness = new float[n]; phase = new byte[n];
+            for (int i = 0; i < n; ++i)
+            {
+                int k = i + seed;
+                positions[3 * i] = 0.01f * k; positions[3 * i + 1] = 0.5f + 0.002f * k; positions[3 * i + 2] = -0.003f * k;
+                phase[i] = (byte)(water && i % 3 == 0 ? Phase.Fluid : i % 7 == 5 ? 0 : Phase.Sand);
+                radius[i] = phase[i] == (byte)Phase.Fluid ? 0.005f : 0.01f - 0.0001f * (k % 7);
+                wetness[i] = 0.1f * (k % 11);
+            }
+            published = true;
+            snapshotMask = mask;
+        }
+
+        public Result CopyBuffer(BufferType type, IntPtr destination, uint capacity, out uint count)
+        {
+            count = 0;
+            if (beforeCopy != null) beforeCopy(type);
+            if (!published) return Result.NotReady;
+            if ((snapshotMask & (1u << (int)type)) == 0) return Result.NotMapped;
+            count = (uint)phase.Length;
+            if (destination == IntPtr.Zero) return Result.Ok;
+            if (capacity < count) return Result.Capacity;
+            ++copies;
+            switch (type)
+            {
+                case BufferType.Positions: Marshal.Copy(positions, 0, destination, positions.Length); break;
+                case BufferType.Radius: Marshal.Copy(radius, 0, destination, radius.Length); break;
+                case BufferType.Wetness: Marshal.Copy(wetness, 0, destination, wetness.Length); break;
+                case BufferType.Phase: Marshal.Copy(phase, 0, destination, phase.Length); break;
+                default: return Result.NotMapped;
+            }
+            return Result.Ok;
+        }
+
+        // What the draws should get: the grains in the snapshot's order, then the water in its order.
+        public List<SnapshotParticle> Expected()
+        {
+            var sand = new List<SnapshotParticle>();
+            var water = new List<SnapshotParticle>();
+            for (int i = 0; i < phase.Length; ++i)
+            {
+                var p = new SnapshotParticle { x = positions[3 * i], y = positions[3 * i + 1], z = positions[3 * i + 2],
+                                               radius = radius[i], wetness = wetness[i], phase = phase[i] };
+                if (phase[i] == (byte)Phase.Sand) sand.Add(p);
+                else if (phase[i] == (byte)Phase.Fluid) water.Add(p);
+            }
+            sand.AddRange(water);
+            return sand;
+        }
+
+        public int Count(Phase ph) { return phase.Count(b => b == (byte)ph); }
+    }
+
+    static bool Same(SnapshotParticle a, SnapshotParticle b)
+    {
+        return a.x == b.x && a.y == b.y && a.z == b.z && a.radius == b.radius && a.wetness == b.wetness && a.phase == b.phase;
+    }
+
+    // The first n of `got` are `want`, element for element.
+    static bool SameParticles(Array got, List<SnapshotParticle> want)
+    {
+        var g = got as SnapshotParticle[];
+        if (g == null || g.Length < want.Count) return false;
+        for (int i = 0; i < want.Count; ++i) if (!Same(g[i], want[i])) return false;
+        return true;
+    }
+
+    // SnapshotBuffers against a fake snapshot: its readback asked for once (other bits kept), nothing
+    // before a snapshot or while its buffers are not in it, the four streams interleaved and partitioned
+    // (grains then water, each in the snapshot's order), arrays doubled only when outgrown, and a
+    // publish between two copies caught.
+    static void SnapshotUpload()
+    {
+        Check(Marshal.SizeOf(typeof(SnapshotParticle)) == SnapshotBuffers.Stride && SnapshotBuffers.Stride == 24,
+              "SnapshotParticle is 24 bytes, the stride: " + Marshal.SizeOf(typeof(SnapshotParticle)));
+        Check(Marshal.OffsetOf(typeof(SnapshotParticle), "radius").ToInt64() == 12 &&
+              Marshal.OffsetOf(typeof(SnapshotParticle), "wetness").ToInt64() == 16 &&
+              Marshal.OffsetOf(typeof(SnapshotParticle), "phase").ToInt64() == 20, "float3 position, radius at 12, wetness at 16, phase at 20");
+        Check(SnapshotBuffers.ReadbackMask == ((1u << 1) | (1u << 3) | (1u << 4) | (1u << 5)),
+              "the mask names positions (1), wetness (3), radius (4), phase (5): 0x" + SnapshotBuffers.ReadbackMask.ToString("x"));
+
+        var src = new FakeSnapshot { mask = 1u << (int)BufferType.Ids };
+        var b = new SnapshotBuffers(src);
+        Check(!b.Refresh() && b.LastResult == Result.NotReady && b.Count == 0, "no snapshot yet: nothing, NotReady: " + b.LastResult);
+        Check(src.mask == (SnapshotBuffers.ReadbackMask | (1u << (int)BufferType.Ids)) && src.maskSets == 1,
+              "the readback asked for, the source's own bit kept: 0x" + src.mask.ToString("x"));
+        b.Refresh();
+        Check(src.maskSets == 1, "the readback asked for once: " + src.maskSets);
+
+        src.mask = 1u << (int)BufferType.Ids;  // someone replaced the mask, and a snapshot was published with it
+        src.Publish(10);
+        Check(!b.Refresh() && b.LastResult == Result.NotMapped && b.Count == 0, "a snapshot without the buffers: nothing, NotMapped");
+        Check(src.maskSets == 2 && (src.mask & SnapshotBuffers.ReadbackMask) == SnapshotBuffers.ReadbackMask,
+              "a mask that lost the buffers: asked for again");
+
+        src.Publish(10);
+        Check(b.Refresh() && b.LastResult == Result.Ok, "a snapshot: something to draw");
+        List<SnapshotParticle> want = src.Expected();
+        Check(b.SandCount == src.Count(Phase.Sand) && b.FluidCount == src.Count(Phase.Fluid) && b.SandCount == 5 && b.FluidCount == 4 &&
+              b.Count == 9, "10 particles: 5 grains, 4 water, one of no phase left out: " + b.SandCount + ", " + b.FluidCount);
+        Check(SameParticles(b.Particles, want), "grains then water, each in the snapshot's order, every field the snapshot's");
+        Check(b.Particles[0].x == src.positions[3] && b.Particles[0].y == src.positions[4] && b.Particles[0].z == src.positions[5] &&
+              b.Particles[0].radius == src.radius[1] && b.Particles[0].wetness == src.wetness[1] && b.Particles[0].phase == 2u,
+              "the first grain is particle 1: its position, radius, wetness, phase 2");
+        Check(b.Particles[5].x == src.positions[0] && b.Particles[5].phase == 1u && b.Particles[6].x == src.positions[9],
+              "the water follows the grains: particle 0, then 3");
+        Check(b.Capacity == SnapshotBuffers.InitialCapacity && b.Particles.Length == 1024, "capacity 1024 at first: " + b.Capacity);
+        Near(b.CentreMin.x, 0.0, 1e-7, "centres from x = 0");
+        Near(b.CentreMax.x, 0.09, 1e-6, "to x = 0.09");
+        Near(b.CentreMin.z, -0.027, 1e-6, "z down to -0.027");
+        Near(b.MaxRadius, 0.01, 1e-7, "the largest radius");
+
+        src.Publish(0);
+        Check(!b.Refresh() && b.LastResult == Result.Ok && b.Count == 0 && b.SandCount == 0, "an empty snapshot: nothing to draw");
+
+        SnapshotParticle[] first = b.Particles;
+        src.Publish(1500);
+        Check(b.Refresh() && b.Capacity == 2048 && b.Particles.Length == 2048 && b.Particles != first, "1500 particles: doubled to 2048");
+        Check(SameParticles(b.Particles, src.Expected()), "1500 particles copied after the growth");
+        SnapshotParticle[] second = b.Particles;
+        src.Publish(1000, 3);
+        Check(b.Refresh() && b.Capacity == 2048 && b.Particles == second, "1000 particles: the same arrays");
+        Check(SameParticles(b.Particles, src.Expected()), "1000 particles copied");
+        src.Publish(5000);
+        Check(b.Refresh() && b.Capacity == 8192, "5000 particles: doubled twice to 8192: " + b.Capacity);
+        Check(SnapshotBuffers.GrownCapacity(0, 1) == 1024 && SnapshotBuffers.GrownCapacity(1024, 1024) == 1024 &&
+              SnapshotBuffers.GrownCapacity(1024, 1025) == 2048 && SnapshotBuffers.GrownCapacity(4096, 100) == 4096,
+              "GrownCapacity doubles from 1024, only when needed");
+
+        // A publish between the positions and the radius: the counts differ, the copy is made again.
+        src.Publish(40);
+        bool once = true;
+        src.beforeCopy = t => { if (t == BufferType.Radius && once) { once = false; src.Publish(41, 7); } };
+        Check(b.Refresh() && b.Count == src.Expected().Count && SameParticles(b.Particles, src.Expected()),
+              "a publish between two copies: copied again, all from the newer snapshot");
+        // A publish that outgrows the arrays during the copy: Capacity, then room made and copied again.
+        once = true;
+        src.beforeCopy = t => { if (t == BufferType.Wetness && once) { once = false; src.Publish(9000); } };
+        Check(b.Refresh() && b.Capacity == 16384 && SameParticles(b.Particles, src.Expected()),
+              "a snapshot outgrowing the arrays between two copies: grown to 16384 and copied: " + b.Capacity);
+        src.beforeCopy = null;
+
+        // A hosted world is a source: without Unity the plugin is not loaded (as UnityParts), so its
+        // error is kept and nothing is drawn or thrown.
+        var hosted = new SnapshotBuffers(new HostedWorld(new UnityWorldId { index1 = 77, generation = 3 }));
+        Check(!hosted.Refresh() && hosted.LastResult == Result.BackendUnavailable && hosted.Count == 0,
+              "a hosted world without the plugin: nothing, BackendUnavailable: " + hosted.LastResult);
+    }
+
+    static Matrix4x4 Recorded(ProceduralDraw d, string name) { return (Matrix4x4)d.properties[name]; }
+
+    // SandWaterDataDraw against the fake snapshot and the stand-in's recording GraphicsBuffer, Material
+    // and Graphics.DrawProcedural: nothing before a snapshot; then per frame one upload of grains then
+    // water into one Structured buffer (stride 24) and two draws of 6 vertices per particle, the
+    // grains' and the water's, bound to that buffer, each with its first particle, the origin's space
+    // (z mirrored) and the wetness ramp's parameters; the buffer doubled only when outgrown, released
+    // when outgrown, disabled or destroyed; a missing shader warned once.
+    static void DataDraw()
+    {
+        Graphics.procedural.Clear();
+        GraphicsBuffer.created.Clear();
+        UnityEngine.Object.destroyed.Clear();
+        Debug.warnings.Clear();
+        Shader.missing.Clear();
+        SystemInfo.graphicsDeviceType = GraphicsDeviceType.Direct3D11;
+
+        var go = new GameObject { layer = 8 };
+        go.transform.localToWorldMatrix = Rigid(90.0, 1f, 0.5f, 2f);
+        var draw = go.AddComponent<SandWaterDataDraw>();
+        Message(draw, "LateUpdate");
+        Check(Graphics.procedural.Count == 0 && GraphicsBuffer.created.Count == 0, "no source: nothing drawn, no buffer");
+
+        var src = new FakeSnapshot();
+        draw.Source = src;
+        Message(draw, "LateUpdate");
+        Check(Graphics.procedural.Count == 0 && GraphicsBuffer.created.Count == 0 && draw.ParticleBuffer == null,
+              "no snapshot yet: nothing drawn, no buffer");
+        Check(draw.Buffers != null && draw.Buffers.LastResult == Result.NotReady, "the reason kept: NotReady");
+        Check((src.mask & SnapshotBuffers.ReadbackMask) == SnapshotBuffers.ReadbackMask && src.maskSets == 1, "the readback asked for");
+
+        src.Publish(10);
+        Message(draw, "LateUpdate");
+        List<SnapshotParticle> want = src.Expected();
+        GraphicsBuffer buffer = draw.ParticleBuffer;
+        Check(GraphicsBuffer.created.Count == 1 && buffer == GraphicsBuffer.created[0], "one GraphicsBuffer");
+        Check(buffer.target == GraphicsBuffer.Target.Structured && buffer.stride == 24 && buffer.count == 1024,
+              "Structured, stride 24, 1024 particles: " + buffer.target + ", " + buffer.stride + ", " + buffer.count);
+        Check(buffer.setDataCalls == 1 && SameParticles(buffer.contents, want), "the snapshot's grains then water set into it");
+        Check(Graphics.procedural.Count == 2, "two draws: " + Graphics.procedural.Count);
+        if (Graphics.procedural.Count != 2) return;
+        ProceduralDraw grains = Graphics.procedural[0], water = Graphics.procedural[1];
+        Check(grains.shader == "SandWater/Grains" && grains.material == draw.GrainMaterial && grains.topology == MeshTopology.Triangles &&
+              grains.vertexCount == 6 && grains.instanceCount == 5, "grains: SandWater/Grains, 6 vertices x 5 grains: " +
+              grains.shader + ", " + grains.vertexCount + " x " + grains.instanceCount);
+        Check(water.shader == "SandWater/Water" && water.material == draw.WaterMaterial && water.topology == MeshTopology.Triangles &&
+              water.vertexCount == 6 && water.instanceCount == 4, "water: SandWater/Water, 6 vertices x 4 particles: " + water.instanceCount);
+        Check(grains.properties["_SandWaterParticles"] == buffer && water.properties["_SandWaterParticles"] == buffer,
+              "both bound to the particles' buffer");
+        Check((float)grains.properties["_FirstParticle"] == 0f && (float)water.properties["_FirstParticle"] == 5f,
+              "the grains from 0, the water from 5");
+        Check((float)grains.properties["_RadiusScale"] == 1f && (float)water.properties["_RadiusScale"] == 1.5f,
+              "grains at their radius, water at 1.5 times its");
+        var wet = (Vector4)grains.properties["_WetParams"];
+        Check(wet.x == 0.5f && wet.y == 1f, "no parameters known: the ramp's defaults (0.5, 1): " + wet.x + ", " + wet.y);
+        var absorption = (Vector4)water.properties["_Absorption"];
+        Check(absorption.x > absorption.y && absorption.y > absorption.z && absorption.z > 0f, "water absorbs red most, blue least");
+        Check(grains.camera == null && grains.castShadows == ShadowCastingMode.Off && !grains.receiveShadows && grains.layer == 8 &&
+              water.layer == 8, "every camera, no shadows, the GameObject's layer");
+
+        // The simulation's space: the origin's transform with z mirrored (SandWaterEvents.SimulationToWorld).
+        Matrix4x4 toWorld = Recorded(grains, "_SimulationToWorld");
+        double maxError = 0;
+        foreach (var p in new[] { new[] { 0.0, 0.0, 0.0 }, new[] { 0.3, 0.1, 0.7 }, new[] { -0.2, 0.9, 0.4 } })
+        {
+            double[] expected = Apply(go.transform.localToWorldMatrix, p[0], p[1], -p[2]);
+            double[] got = Apply(toWorld, p[0], p[1], p[2]);
+            for (int k = 0; k < 4; ++k) maxError = Math.Max(maxError, Math.Abs(got[k] - expected[k]));
+        }
+        Near(maxError, 0, 1e-6, "_SimulationToWorld is the origin's transform times the z mirror");
+        Check(Recorded(water, "_SimulationToWorld").Equals(toWorld), "the water's the same");
+        // The bounds hold every sphere where Unity sees it.
+        bool inside = true;
+        foreach (SnapshotParticle p in want)
+        {
+            double[] w = Apply(go.transform.localToWorldMatrix, p.x, p.y, -p.z);
+            double r = p.radius * 1.5;
+            Vector3 lo = grains.bounds.min, hi = grains.bounds.max;
+            inside &= w[0] - r >= lo.x - 1e-5 && w[0] + r <= hi.x + 1e-5 && w[1] - r >= lo.y - 1e-5 && w[1] + r <= hi.y + 1e-5 &&
+                      w[2] - r >= lo.z - 1e-5 && w[2] + r <= hi.z + 1e-5;
+        }
+        Check(inside && grains.bounds.size.x < 0.2f, "the bounds hold every sphere in Unity's world, and little more: " +
+              grains.bounds.size.x + " x " + grains.bounds.size.y + " x " + grains.bounds.size.z);
+
+        // Each frame: the copy and the two draws again, into the same buffer.
+        Graphics.procedural.Clear();
+        src.Publish(10, 4);
+        Message(draw, "LateUpdate");
+        Check(Graphics.procedural.Count == 2 && draw.ParticleBuffer == buffer && buffer.setDataCalls == 2 &&
+              SameParticles(buffer.contents, src.Expected()), "the next frame: the new snapshot into the same buffer, drawn again");
+
+        // Growth: a new buffer, twice as large, only when outgrown; the old one released.
+        Graphics.procedural.Clear();
+        src.Publish(1500);
+        Message(draw, "LateUpdate");
+        GraphicsBuffer grown = draw.ParticleBuffer;
+        Check(grown != buffer && buffer.released && grown.count == 2048 && !grown.released && GraphicsBuffer.created.Count == 2,
+              "1500 particles: a buffer of 2048, the old one released: " + grown.count);
+        Check(SameParticles(grown.contents, src.Expected()) && Graphics.procedural[0].instanceCount == src.Count(Phase.Sand) &&
+              Graphics.procedural[1].instanceCount == src.Count(Phase.Fluid) && (float)Graphics.procedural[1].properties["_FirstParticle"] ==
+              src.Count(Phase.Sand), "1500 particles: all set, drawn as " + Graphics.procedural[0].instanceCount + " grains and " +
+              Graphics.procedural[1].instanceCount + " water");
+        Graphics.procedural.Clear();
+        src.Publish(1900);
+        Message(draw, "LateUpdate");
+        Check(draw.ParticleBuffer == grown && GraphicsBuffer.created.Count == 2 && Graphics.procedural[0].properties["_SandWaterParticles"] == grown,
+              "1900 particles: the same buffer");
+
+        // Only grains, no water draw; water off; an empty snapshot; a camera.
+        Graphics.procedural.Clear();
+        src.Publish(12, 0, false);
+        Message(draw, "LateUpdate");
+        Check(Graphics.procedural.Count == 1 && Graphics.procedural[0].shader == "SandWater/Grains" &&
+              Graphics.procedural[0].instanceCount == src.Count(Phase.Sand), "only grains: one draw");
+        Graphics.procedural.Clear();
+        src.Publish(12);
+        draw.drawWater = false;
+        Message(draw, "LateUpdate");
+        Check(Graphics.procedural.Count == 1 && Graphics.procedural[0].shader == "SandWater/Grains", "drawWater off: the grains only");
+        draw.drawWater = true;
+        Graphics.procedural.Clear();
+        src.Publish(0);
+        Message(draw, "LateUpdate");
+        Check(Graphics.procedural.Count == 0, "an empty snapshot: nothing drawn");
+        var cam = new Camera { transform = new Transform() };
+        draw.targetCamera = cam;
+        src.Publish(12);
+        Message(draw, "LateUpdate");
+        Check(Graphics.procedural.Count == 2 && Graphics.procedural.All(d => d.camera == cam), "targetCamera: drawn into it only");
+        draw.targetCamera = null;
+
+        // The world's own parameters for the ramp, where it knows them.
+        ModelParams mp = ModelParams.Default();
+        mp.w_threshold = 0.3f;
+        mp.w_max = 0.8f;
+        draw.World = new HostedWorld(new UnityWorldId { index1 = 4, generation = 1 }, mp);
+        Vector4 fromWorld = draw.WetParams();
+        Check(fromWorld.x == 0.3f && fromWorld.y == 0.8f, "the world's w_threshold and w_max: " + fromWorld.x + ", " + fromWorld.y);
+        draw.World = new HostedWorld(new UnityWorldId { index1 = 4, generation = 1 });
+        draw.wetThreshold = 0.4f;
+        Check(draw.WetParams().x == 0.4f && draw.WetParams().y == 1f, "a world that does not know them: the fields");
+        Graphics.procedural.Clear();
+        Message(draw, "LateUpdate");
+        Check(Graphics.procedural.Count == 0 && draw.Buffers.Source == draw.World, "another source: copied from it (nothing, here)");
+        draw.Source = src;
+
+        // Disabled: the buffer released; enabled again: a new one at the next frame; destroyed: released, materials destroyed.
+        Message(draw, "LateUpdate");
+        GraphicsBuffer live = draw.ParticleBuffer;
+        draw.enabled = false;
+        Check(live.released && draw.ParticleBuffer == null, "disabled: the buffer released");
+        draw.enabled = true;
+        Graphics.procedural.Clear();
+        Message(draw, "LateUpdate");
+        Check(draw.ParticleBuffer != null && draw.ParticleBuffer != live && Graphics.procedural.Count == 2, "enabled again: a new buffer, drawn");
+        live = draw.ParticleBuffer;
+        Material grainMaterial = draw.GrainMaterial, waterMaterial = draw.WaterMaterial;
+        Message(draw, "OnDestroy");
+        Check(live.released && draw.ParticleBuffer == null, "destroyed: the buffer released");
+        Check(UnityEngine.Object.destroyed.Contains(grainMaterial) && UnityEngine.Object.destroyed.Contains(waterMaterial),
+              "destroyed: both materials destroyed");
+        Check(GraphicsBuffer.created.All(g => g.released), "every buffer made was released");
+
+        // A missing shader: warned once, nothing drawn (grains), or no water.
+        Shader.missing.Add("SandWater/Grains");
+        var lost = new GameObject().AddComponent<SandWaterDataDraw>();
+        lost.Source = src;
+        Graphics.procedural.Clear();
+        Message(lost, "LateUpdate");
+        Message(lost, "LateUpdate");
+        Check(Graphics.procedural.Count == 0 && Debug.warnings.Count == 1 && Debug.warnings[0].Contains("SandWater/Grains"),
+              "no grain shader: nothing drawn, one warning: " + string.Join(" | ", Debug.warnings.ToArray()));
+        Shader.missing.Clear();
+        Shader.missing.Add("SandWater/Water");
+        var dry = new GameObject().AddComponent<SandWaterDataDraw>();
+        dry.Source = src;
+        Message(dry, "LateUpdate");
+        Check(Graphics.procedural.Count == 1 && Graphics.procedural[0].shader == "SandWater/Grains" && Debug.warnings.Count == 2,
+              "no water shader: the grains only, warned");
+        Shader.missing.Clear();
+        Message(lost, "OnDestroy");
+        Message(dry, "OnDestroy");
+        SystemInfo.graphicsDeviceType = GraphicsDeviceType.OpenGLCore;
+    }
+
+    // Which draw: the plugin's (SandWaterCameraDraw) under OpenGL Core only, the data draw under every
+    // other API; AttachPreferred adds or enables that one, gives it the world and parks the other.
+    static void DrawChoice()
+    {
+        foreach (GraphicsDeviceType api in new[] { GraphicsDeviceType.Direct3D11, GraphicsDeviceType.Direct3D12, GraphicsDeviceType.Vulkan,
+                                                   GraphicsDeviceType.Metal, GraphicsDeviceType.OpenGLES3 })
+            Check(!SandWaterDataDraw.PluginDrawWorksUnder(api), "no plugin draw under " + api);
+        Check(SandWaterDataDraw.PluginDrawWorksUnder(GraphicsDeviceType.OpenGLCore), "the plugin draws under OpenGLCore");
+        SystemInfo.graphicsDeviceType = GraphicsDeviceType.Vulkan;
+        Check(SandWaterDataDraw.Preferred, "Vulkan: the data draw is preferred");
+        SystemInfo.graphicsDeviceType = GraphicsDeviceType.OpenGLCore;
+        Check(!SandWaterDataDraw.Preferred, "OpenGLCore: the plugin draw is");
+
+        Camera.main = null;
+        Camera.onPreRender = null;
+        var world = new HostedWorld(new UnityWorldId { index1 = 6, generation = 2 });
+        var go = new GameObject();
+        MonoBehaviour chosen = SandWaterDataDraw.AttachPreferred(go, world, GraphicsDeviceType.Direct3D11);
+        var data = go.GetComponent<SandWaterDataDraw>();
+        Check(chosen is SandWaterDataDraw && chosen == data && data.World == world && data.enabled &&
+              go.GetComponent<SandWaterCameraDraw>() == null, "Direct3D11: a data draw added, with the world");
+        Check(SandWaterDataDraw.AttachPreferred(go, world, GraphicsDeviceType.Metal) == data &&
+              SandWaterDataDraw.AttachPreferred(go, world, GraphicsDeviceType.Vulkan) == data, "Metal, Vulkan: the same data draw");
+
+        chosen = SandWaterDataDraw.AttachPreferred(go, world, GraphicsDeviceType.OpenGLCore);
+        var plugin = go.GetComponent<SandWaterCameraDraw>();
+        Check(chosen is SandWaterCameraDraw && chosen == plugin && plugin.World == world && plugin.enabled && plugin.Commands != null,
+              "OpenGLCore: a camera draw added (and enabled), with the world");
+        Check(!data.enabled && data.World == null, "OpenGLCore: the data draw disabled, without the world");
+
+        SystemInfo.graphicsDeviceType = GraphicsDeviceType.Direct3D12;
+        chosen = SandWaterDataDraw.AttachPreferred(go, world);
+        Check(chosen == data && data.enabled && data.World == world && !plugin.enabled && plugin.World == null,
+              "the running API (Direct3D12): the data draw again, the camera draw disabled");
+        Check(Camera.onPreRender == null, "the disabled camera draw left no render callback");
+        SystemInfo.graphicsDeviceType = GraphicsDeviceType.OpenGLCore;
+        Message(plugin, "OnDestroy");
+        Message(data, "OnDestroy");
+    }
+
     static int Main()
     {
         try
@@ -509,11 +936,15 @@ static class SandWaterTests
             StructLayouts();
             WorldRoundTrip();
             ColliderForce();
+            Readback();
             Snapshots();
             UnityParts();
             DrawDataLayout();
             CameraDraw();
             EventHelpers();
+            SnapshotUpload();
+            DataDraw();
+            DrawChoice();
         }
         catch (Exception e)
         {

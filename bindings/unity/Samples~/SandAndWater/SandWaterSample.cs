@@ -1,16 +1,16 @@
 // A sample component: a sand bed under a faucet, stepped each frame on the render thread and drawn
-// in the camera's frame after its opaque pass (SandWaterCameraDraw, added with it: depth-tested
-// against the scene, so the scene's objects hide it and it hides them). Add it to an empty
-// GameObject; the GameObject's transform is the simulation box's corner (the box fills [0, size]
-// of its space). Under OpenGL Core the world runs on the gl backend in Unity's context; under any
-// other graphics API it runs on cpu and the draw reports that it is unavailable (see Status in the
-// inspector's debug view or the log).
+// in the camera's frame, depth-tested against the scene (the scene's objects hide it and it hides
+// them). Add it to an empty GameObject; the GameObject's transform is the simulation box's corner
+// (the box fills [0, size] of its space). The draw is picked for the graphics API
+// (SandWaterDataDraw.AttachPreferred): under OpenGL Core the plugin's renderer (SandWaterCameraDraw,
+// after the opaque pass) and the world on the gl backend in Unity's context; under Direct3D, Vulkan
+// or Metal the world runs on cpu and SandWaterDataDraw draws its snapshot with Unity's shaders.
 using UnityEngine;
 using UnityEngine.Rendering;
 
 namespace SandWater.Unity
 {
-    [AddComponentMenu("SandWater/Sand and Water (sample)"), RequireComponent(typeof(SandWaterCameraDraw))]
+    [AddComponentMenu("SandWater/Sand and Water (sample)")]
     public sealed class SandWaterSample : MonoBehaviour
     {
         public Backend backend = Backend.Auto;
@@ -26,7 +26,8 @@ namespace SandWater.Unity
 
         HostedWorld world;
         CommandBuffer stepCommands;
-        SandWaterCameraDraw draw;
+        SandWaterCameraDraw cameraDraw;  // one of the two, the other null
+        SandWaterDataDraw dataDraw;
         float nextLog;
 
         void OnEnable()
@@ -44,10 +45,11 @@ namespace SandWater.Unity
             world.AddSandBox(SandWaterEvents.ToSimulation(new Vector3(sandMin.x, sandMin.y, sandMax.z)),
                              SandWaterEvents.ToSimulation(new Vector3(sandMax.x, sandMax.y, sandMin.z)));
             world.AddFaucet(SandWaterEvents.ToSimulation(faucetPosition), new Vec3(0f, -1f, 0f), 1f, 3f * particleRadius, faucetRate);
-            world.SetReadback(BufferType.Positions);
             stepCommands = new CommandBuffer { name = "SandWater step" };
-            draw = GetComponent<SandWaterCameraDraw>();  // its origin: this transform
-            draw.World = world;
+            // Its origin: this transform. The data draw asks for the snapshot's buffers it reads itself.
+            MonoBehaviour draw = SandWaterDataDraw.AttachPreferred(gameObject, world);
+            cameraDraw = draw as SandWaterCameraDraw;
+            dataDraw = draw as SandWaterDataDraw;
         }
 
         void Update()
@@ -57,7 +59,9 @@ namespace SandWater.Unity
             SandWaterEvents.IssueStep(stepCommands, world, Mathf.Min(Time.deltaTime, 1f / 30f));
             Graphics.ExecuteCommandBuffer(stepCommands);
 
-            draw.targetCamera = targetCamera;  // null: the main camera; the draw is issued when it renders
+            // null: the plugin's draw goes into the main camera when it renders, the data draw into every camera.
+            if (cameraDraw != null) cameraDraw.targetCamera = targetCamera;
+            if (dataDraw != null) dataDraw.targetCamera = targetCamera;
 
             if (logStats && Time.time >= nextLog)
             {
@@ -66,9 +70,10 @@ namespace SandWater.Unity
                 if (s.state == UnityWorldState.Ready && s.steps > 0)
                 {
                     Stats stats = world.GetStats();
+                    string drawn = dataDraw != null ? "data draw (" + (dataDraw.Buffers == null ? "no copy yet" : dataDraw.Buffers.LastResult.ToString()) + ")"
+                                 : s.lastDrawResult == Result.Ok ? "ok" : s.lastDrawMessage;
                     Debug.Log("SandWater: " + stats.sandCount + " grains (" + stats.wetCount + " wet), " + stats.fluidCount +
-                              " fluid, backend " + s.backend + " (" + s.reason + "); draw: " +
-                              (s.lastDrawResult == Result.Ok ? "ok" : s.lastDrawMessage));
+                              " fluid, backend " + s.backend + " (" + s.reason + "); draw: " + drawn);
                 }
                 else
                 {
@@ -79,7 +84,8 @@ namespace SandWater.Unity
 
         void OnDisable()
         {
-            if (draw != null) draw.World = null;
+            if (cameraDraw != null) cameraDraw.World = null;
+            if (dataDraw != null) dataDraw.World = null;
             if (world != null) world.Dispose();  // destroyed on the render thread at the next event
             SandWaterEvents.IssuePump();
             world = null;
