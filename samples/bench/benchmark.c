@@ -17,7 +17,7 @@
  * swWorld_MapBuffer of the four (which waits for the GPU to finish the step); a step with the
  * asynchronous read-back (swWorld_PollReadback and swWorld_CopyReadback of what landed, then
  * swWorld_RequestReadback after the step: no wait). Each loop is timed whole, one after the other
- * on the same world.
+ * on the same world, and so is the time spent in the read-back calls alone.
  *
  * Sizes the SPEC reports: 16k, 64k, 256k and 1M (--sizes 16k,64k,256k,1M); the default leaves out
  * 1M, which takes minutes per case on a small machine. Each timed step is
@@ -460,7 +460,7 @@ static void run_readback(const Options* o, swBackend backend, Scene scene, uint3
     swWorldId w;
     swStats s;
     float sub;
-    double ms[3] = {0, 0, 0};
+    double ms[3] = {0, 0, 0}, inCalls[3] = {0, 0, 0};
     uint32_t landed = 0, requested = 0, mask = 0;
     unsigned char* copy = NULL;
     size_t copyBytes = 0;
@@ -480,6 +480,7 @@ static void run_readback(const Options* o, swBackend backend, Scene scene, uint3
             if (!ok(swWorld_Step(w, sub * (float)o->substeps, (uint32_t)o->substeps), "swWorld_Step", &res) ||
                 !stats_of(w, &s, &res))
                 break;
+            const double r0 = now_ms();
             if (mode == 1) { /* mapped: waits for the step's GPU work, then a packed copy like the other */
                 for (b = 0; b < 4; ++b) {
                     swBufferView v;
@@ -512,13 +513,14 @@ static void run_readback(const Options* o, swBackend backend, Scene scene, uint3
                 }
                 if (swWorld_RequestReadback(w, mask) == SW_OK) ++requested;
             }
+            inCalls[mode] += now_ms() - r0;
         }
         ms[mode] = (now_ms() - t0) / o->steps;
+        inCalls[mode] /= o->steps;
     }
     if (res.ok)
-        printf("%-6s %9u | %-4s %10.3f %10.3f %10.3f | %+9.3f %+9.3f | %u of %u landed\n", kSceneNames[scene],
-               s.particleCount, backend_name(backend), ms[0], ms[1], ms[2], ms[1] - ms[0], ms[2] - ms[0], landed,
-               requested);
+        printf("%-6s %9u | %-4s %10.3f %10.3f %10.3f | %9.3f %9.3f | %u of %u landed\n", kSceneNames[scene],
+               s.particleCount, backend_name(backend), ms[0], ms[1], ms[2], inCalls[1], inCalls[2], landed, requested);
     else
         printf("%-6s %9u | %-4s failed: %s\n", kSceneNames[scene], n, backend_name(backend), res.error);
     fflush(stdout);
@@ -537,10 +539,11 @@ int main(int argc, char** argv)
     }
     if (o.readback) {
         printf("ms per step of %d substeps (%d steps each): a step alone, + swWorld_MapBuffer of positions, radius,\n"
-               "wetness and phase, + the asynchronous read-back of the same; then what each read-back adds\n",
+               "wetness and phase, + the asynchronous read-back of the same; then the ms a step spent in each\n"
+               "read-back's calls (the mapped one waits there for the GPU; the asynchronous one never waits)\n",
                o.substeps, o.steps);
         printf("%-6s %9s | %-4s %10s %10s %10s | %9s %9s |\n", "scene", "particles", "", "step", "+mapped", "+async",
-               "mapped", "async");
+               "in map", "in async");
         for (i = 0; i < o.sizeCount; ++i)
             for (k = 0; k < SCENE_COUNT; ++k)
                 if (o.scenes[k]) {
