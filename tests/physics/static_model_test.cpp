@@ -120,9 +120,12 @@ class StaticModel : public BackendTest<> {};
 // and a released column spreads to a flatter deposit than the angle of repose (Lube et al. 2004;
 // the dry blocks of packing_test.cpp). The 14R heap (882 grains, 14 s) runs in `make test` on
 // every backend (gl: `long`), the 20R one (2500 grains, 18 s, two to six minutes on cpu) in
-// `make test-long`. Measured on cpu: 34.5 degrees at 14R (30.1 and 32.0 with seeds 2 and 3), 31.2
-// at 20R. At 10R across (325 grains) the same protocol measures 23-30 degrees over three
-// seeds, below real sand: left open in issue 11.
+// `make test-long`. Measured on cpu (2026-12-21, world seeds 1 (the default), 2, 3): 32.2, 27.0 and
+// 31.0 degrees at 14R, so the 14R test holds for the default seed but not for every seed; 31.2 at
+// 20R (default seed, 2026-12-19). At 10R across (325 grains): 24.2, 27.1, 26.5 degrees, below real
+// sand: left open in issue 11. At 10R neither more friction (mu_s 1.0: 20.5-25.8), more rolling
+// resistance (mu_r 0.8: 20.4-34.5) nor more damping (k_d x2: 22.1-32.2, x4: 21.8-27.6) moves the
+// angle beyond the spread between seeds.
 class DryHeap : public BackendTest<> {
 protected:
     void heapAcross(float grainsAcross) {
