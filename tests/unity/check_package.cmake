@@ -112,17 +112,22 @@ foreach(pair "grainShader:SandWaterGrains" "waterShader:SandWaterWater")
   endif()
 endforeach()
 
+# A native library's import settings: its .meta under Plugins/x86_64 holds every text of the list.
+function(check_plugin_meta meta platform)
+  file(READ "${PACKAGE}/Plugins/x86_64/${meta}" text)
+  foreach(want "PluginImporter:" "isPreloaded: 1" ${ARGN})
+    string(FIND "${text}" "${want}" at)
+    if(at LESS 0)
+      string(REPLACE "\n" "\\n" shown "${want}")
+      message(FATAL_ERROR "${meta} lacks '${shown}': Unity would not load it as the ${platform} x86_64 plugin")
+    endif()
+  endforeach()
+endfunction()
+
 # The library's import settings.
-file(READ "${PACKAGE}/Plugins/x86_64/libsandwater.so.meta" plugin)
-foreach(want "PluginImporter:" "isPreloaded: 1"
-        "Editor: Editor\n    second:\n      enabled: 1\n      settings:\n        CPU: x86_64\n        DefaultValueInitialized: true\n        OS: Linux"
-        "Standalone: Linux64\n    second:\n      enabled: 1\n      settings:\n        CPU: x86_64")
-  string(FIND "${plugin}" "${want}" at)
-  if(at LESS 0)
-    string(REPLACE "\n" "\\n" shown "${want}")
-    message(FATAL_ERROR "libsandwater.so.meta lacks '${shown}': Unity would not load it as the Linux x86_64 plugin")
-  endif()
-endforeach()
+check_plugin_meta(libsandwater.so.meta Linux
+  "Editor: Editor\n    second:\n      enabled: 1\n      settings:\n        CPU: x86_64\n        DefaultValueInitialized: true\n        OS: Linux"
+  "Standalone: Linux64\n    second:\n      enabled: 1\n      settings:\n        CPU: x86_64")
 
 # The Windows library, where the package carries one (SANDWATER_WINDOWS_DLL: make
 # unity-package-windows): a PE file, with the Windows x86_64 import settings.
@@ -131,17 +136,10 @@ if(EXISTS "${PACKAGE}/Plugins/x86_64/sandwater.dll")
   if(NOT dll_head STREQUAL "4d5a")
     message(FATAL_ERROR "Plugins/x86_64/sandwater.dll is not a Windows library (no MZ header)")
   endif()
-  file(READ "${PACKAGE}/Plugins/x86_64/sandwater.dll.meta" dll_meta)
-  foreach(want "PluginImporter:" "isPreloaded: 1"
-          "Editor: Editor\n    second:\n      enabled: 1\n      settings:\n        CPU: x86_64\n        DefaultValueInitialized: true\n        OS: Windows"
-          "Standalone: Win64\n    second:\n      enabled: 1\n      settings:\n        CPU: x86_64"
-          "Standalone: Linux64\n    second:\n      enabled: 0")
-    string(FIND "${dll_meta}" "${want}" at)
-    if(at LESS 0)
-      string(REPLACE "\n" "\\n" shown "${want}")
-      message(FATAL_ERROR "sandwater.dll.meta lacks '${shown}': Unity would not load it as the Windows x86_64 plugin")
-    endif()
-  endforeach()
+  check_plugin_meta(sandwater.dll.meta Windows
+    "Editor: Editor\n    second:\n      enabled: 1\n      settings:\n        CPU: x86_64\n        DefaultValueInitialized: true\n        OS: Windows"
+    "Standalone: Win64\n    second:\n      enabled: 1\n      settings:\n        CPU: x86_64"
+    "Standalone: Linux64\n    second:\n      enabled: 0")
   message(STATUS "the package carries sandwater.dll for Windows x86_64")
 endif()
 
