@@ -77,8 +77,8 @@ bench-peers: build
 # conformance tests, the snapshot test, the Unity host test and the cpu physics tests not labelled long: the physics
 # run ten to thirty times slower than in release, most of an hour), then each fuzz harness of
 # tests/fuzz for SANITIZE_FUZZ_SECONDS with the driver of fuzz_main.cpp (the committed corpus,
-# then mutations of it; libFuzzer's coverage-guided runs are make fuzz, below). Any report of
-# either sanitizer fails the lane. .ci/run runs test-sanitize-ci, its CI-sized form: no physics.
+# then mutations of it; libFuzzer's coverage-guided runs are make fuzz, below; 0 seconds: none). Any
+# report of either sanitizer fails the lane. .ci/run runs test-sanitize-ci, its CI-sized form below.
 SANITIZE_FUZZ_SECONDS ?= 30
 SANITIZE_TESTS ?= capi_conformance|capi_snapshot|unity_host\.|/cpu
 SANITIZE_TARGETS ?= capi_conformance_c capi_conformance_cpp capi_snapshot fuzz_capi_replay fuzz_snapshot_replay \
@@ -88,16 +88,22 @@ test-sanitize: deps
 	env $(CCACHE) cmake --preset asan
 	env $(CCACHE) cmake --build --preset asan -j $(JOBS) --target $(SANITIZE_TARGETS)
 	SANDWATER_TEST_BACKENDS=cpu $(SANITIZE_ENV) ctest --preset asan -j $(JOBS) -R '$(SANITIZE_TESTS)' -LE long
+ifneq ($(SANITIZE_FUZZ_SECONDS),0)
 	@echo "test-sanitize: each fuzz harness for $(SANITIZE_FUZZ_SECONDS) s under both sanitizers"
 	cd build/asan && $(SANITIZE_ENV) SANDWATER_BACKEND= ./tests/fuzz/fuzz_capi_replay --seconds $(SANITIZE_FUZZ_SECONDS) \
 	  ../../tests/fuzz/corpus/capi & capi=$$!; \
 	cd build/asan && $(SANITIZE_ENV) SANDWATER_BACKEND= ./tests/fuzz/fuzz_snapshot_replay --seconds $(SANITIZE_FUZZ_SECONDS) \
 	  ../../tests/fuzz/corpus/snapshot; snapshot=$$?; wait $$capi; capi=$$?; test $$capi -eq 0 -a $$snapshot -eq 0
+endif
 
+# The lane in CI's size: the asan preset's conformance tests and Unity host test (no physics), then
+# libFuzzer's coverage-guided runs of both harnesses (make fuzz: clang, installed if missing) for 20 s
+# each from the committed corpus, in place of the replay driver's runs.
 SANITIZE_CI_TESTS = capi_conformance|unity_host\.
-SANITIZE_CI_TARGETS = capi_conformance_c capi_conformance_cpp fuzz_capi_replay fuzz_snapshot_replay sandwater_unity_host_test
+SANITIZE_CI_TARGETS = capi_conformance_c capi_conformance_cpp sandwater_unity_host_test
 test-sanitize-ci:
-	$(MAKE) test-sanitize SANITIZE_TESTS='$(SANITIZE_CI_TESTS)' SANITIZE_TARGETS='$(SANITIZE_CI_TARGETS)' SANITIZE_FUZZ_SECONDS=20
+	$(MAKE) test-sanitize SANITIZE_TESTS='$(SANITIZE_CI_TESTS)' SANITIZE_TARGETS='$(SANITIZE_CI_TARGETS)' SANITIZE_FUZZ_SECONDS=0
+	$(MAKE) fuzz FUZZ_SECONDS=20
 
 # Windows x86_64: the windows preset cross-compiles build/windows/bin/sandwater.dll with MinGW-w64
 # (the cpu backend, the C API and the Unity entry points; no gl backend: it needs EGL) and the C API
