@@ -78,7 +78,7 @@ bench-peers: build
 # run ten to thirty times slower than in release, most of an hour), then each fuzz harness of
 # tests/fuzz for SANITIZE_FUZZ_SECONDS with the driver of fuzz_main.cpp (the committed corpus,
 # then mutations of it; libFuzzer's coverage-guided runs are make fuzz, below; 0 seconds: none). Any
-# report of either sanitizer fails the lane. .ci/run runs test-sanitize-ci, its CI-sized form below.
+# report of either sanitizer fails the lane. .ci/run runs test-sanitize-ci instead (below).
 SANITIZE_FUZZ_SECONDS ?= 30
 SANITIZE_TESTS ?= capi_conformance|capi_snapshot|unity_host\.|/cpu
 SANITIZE_TARGETS ?= capi_conformance_c capi_conformance_cpp capi_snapshot fuzz_capi_replay fuzz_snapshot_replay \
@@ -96,14 +96,20 @@ ifneq ($(SANITIZE_FUZZ_SECONDS),0)
 	  ../../tests/fuzz/corpus/snapshot; snapshot=$$?; wait $$capi; capi=$$?; test $$capi -eq 0 -a $$snapshot -eq 0
 endif
 
-# The lane in CI's size: the asan preset's conformance tests and Unity host test (no physics), then
-# libFuzzer's coverage-guided runs of both harnesses (make fuzz: clang, installed if missing) for 20 s
-# each from the committed corpus, in place of the replay driver's runs.
+# The lane in CI's size, in one clang build (the fuzz preset: AddressSanitizer and the whole of
+# UBSan, the library instrumented for coverage): the C API conformance tests and the Unity host test,
+# then libFuzzer's coverage-guided runs of both harnesses for 20 s each from the committed corpus
+# (run_fuzzers.sh, as make fuzz). clang is installed where missing. Its sanitizer runtime is a shared
+# library outside the loader's path: LD_LIBRARY_PATH names its folder for the tests.
 SANITIZE_CI_TESTS = capi_conformance|unity_host\.
-SANITIZE_CI_TARGETS = capi_conformance_c capi_conformance_cpp sandwater_unity_host_test
+SANITIZE_CI_TARGETS = fuzz_capi fuzz_snapshot capi_conformance_c capi_conformance_cpp sandwater_unity_host_test
 test-sanitize-ci:
-	$(MAKE) test-sanitize SANITIZE_TESTS='$(SANITIZE_CI_TESTS)' SANITIZE_TARGETS='$(SANITIZE_CI_TARGETS)' SANITIZE_FUZZ_SECONDS=0
-	$(MAKE) fuzz FUZZ_SECONDS=20
+	@command -v clang++ >/dev/null || (apt-get update -q && apt-get install -y -q clang)
+	cmake --preset fuzz
+	cmake --build --preset fuzz -j $(JOBS) --target $(SANITIZE_CI_TARGETS)
+	LD_LIBRARY_PATH=$$(dirname $$(clang++ -print-file-name=libclang_rt.asan-x86_64.so)) $(SANITIZE_ENV) \
+	  ctest --test-dir build/fuzz -j $(JOBS) -R '$(SANITIZE_CI_TESTS)' --output-on-failure
+	FUZZ_SECONDS=20 bash tests/fuzz/run_fuzzers.sh
 
 # Windows x86_64: the windows preset cross-compiles build/windows/bin/sandwater.dll with MinGW-w64
 # (the cpu backend, the C API and the Unity entry points; no gl backend: it needs EGL) and the C API
