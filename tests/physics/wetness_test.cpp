@@ -286,6 +286,49 @@ TEST_P(Wetness, LargerKpSpreadsWaterFaster) {
     EXPECT_LT(fast.deepestWetY, slow.deepestWetY - kR) << "water did not go deeper with the larger k_p";
 }
 
+// Fluid whose water rounds to no water unit (added with 1e-12, inside the allowed (0, w_fluid]) is
+// removed at the next substep, in a world with sand or without: the gl backend skips absorb's
+// transfer stages where there are no grains, but still removes fluid that came in dry (and only
+// that: water is conserved, the rest stays), as the cpu's absorb does; dry fluid added later is
+// removed as well.
+TEST_P(Wetness, FluidWithoutWaterIsRemovedWithOrWithoutSand) {
+    for (bool sand : {false, true}) {
+        World world(worldDef(backend()));
+        ASSERT_TRUE(world.valid()) << swGetLastError();
+        if (sand) {
+            swBoxDef bed = swDefaultBoxDef();
+            bed.lo = vec3(0.6f, 0.0f, 0.6f);
+            bed.hi = vec3(0.7f, 0.04f, 0.7f);
+            SW_ASSERT_OK(swWorld_AddSandBox(world.id(), &bed, nullptr));
+        }
+        swBoxDef water = swDefaultBoxDef();
+        water.lo = vec3(0.1f, 0.0f, 0.1f);
+        water.hi = vec3(0.2f, 0.05f, 0.2f);
+        SW_ASSERT_OK(swWorld_AddWaterBox(world.id(), &water, nullptr));
+        auto addDry = [&](float x) {
+            const float p[6] = {x, 0.3f, 0.5f, x + 0.05f, 0.3f, 0.5f}, wetness[2] = {1e-12f, 1e-12f};
+            swParticlesDef d = swDefaultParticlesDef();
+            d.phase = SW_PHASE_FLUID;
+            d.count = 2;
+            d.positions = p;
+            d.wetness = wetness;
+            SW_ASSERT_OK(swWorld_AddParticles(world.id(), &d, nullptr));
+        };
+        addDry(0.4f);
+        const swStats before = stats(world.id());
+        SW_ASSERT_OK(swWorld_Step(world.id(), 1.0f / 60.0f, 0));
+        swStats after = stats(world.id());
+        EXPECT_EQ(after.fluidCount, before.fluidCount - 2) << backendName(backend()) << (sand ? ", with sand" : "")
+                                                            << ": the two dry particles are gone, no other";
+        EXPECT_NEAR(after.waterTotal, before.waterTotal, 1e-9) << "they carried no water";
+        addDry(0.45f);  // later, again
+        SW_ASSERT_OK(swWorld_Step(world.id(), 1.0f / 60.0f, 0));
+        const swStats later = stats(world.id());
+        EXPECT_EQ(later.fluidCount, after.fluidCount) << "dry fluid added later is removed too";
+        SW_ASSERT_OK(swWorld_Step(world.id(), 1.0f / 60.0f, 0));
+        EXPECT_EQ(stats(world.id()).fluidCount, later.fluidCount) << "and nothing else goes";
+    }
+}
 
 // The twins at what a user gets: the default model and parameters, the default packing, frames of
 // 1/60 s with the automatic substeps.

@@ -88,7 +88,7 @@ private:
     void bindState(const StateSet& s) const;
     bool allocate(GlBuffer& buffer, size_t bytes, std::string* message);
     void moveState(const Program& p, uint32_t stage, const GlBuffer& order);
-    void transfer(uint32_t mode, uint32_t lastStage);
+    void transfer(uint32_t mode, uint32_t firstStage, uint32_t lastStage);
     void removeAbsorbed();
     void clearFlags() const {
         const uint32_t zero = 0;
@@ -117,6 +117,9 @@ private:
     uint32_t cells_ = 0;
     bool absorbed_ = false;  // absorb ran this substep: compact has work to check
     bool maybeOverwet_ = true;  // false once the stats saw no giver of spread and no water came in since
+    // Fluid without water may exist: only particles come in so (an add, a snapshot); absorb, which
+    // is the only pass that takes water from fluid, needs grains to do it.
+    bool maybeDryFluid_ = true;
     uint32_t overwetUnits_ = 0; // the w_threshold (in water units) of that count
     model::Uniforms constants_{};
     // GPU timestamps: query names, and which pass each one starts, since the last passTimes().
@@ -452,6 +455,7 @@ void GlBackend::append(const NewParticles& in, const SimConstants& c) {
         info[2 * a + 1] = in.ids[a];
         fluid_ += fluid ? 1u : 0u;
         if (!fluid && units > toWaterUnits(c.u.w_threshold)) maybeOverwet_ = true;
+        if (fluid && units == 0) maybeDryFluid_ = true;
     }
     StateSet& s = state_[cur_];
     s.pos.upload(size_t(n_) * 16, pos.size() * 4, pos.data());
@@ -572,7 +576,7 @@ void GlBackend::forces(const SimConstants& c) {
 
 // ------------------------------------------------------------------ passes: absorb, spread
 
-void GlBackend::transfer(uint32_t mode, uint32_t lastStage) {
+void GlBackend::transfer(uint32_t mode, uint32_t firstStage, uint32_t lastStage) {
     bindState(state_[cur_]);
     ssbo(SW_BIND_ROLE, role_);
     ssbo(SW_BIND_OFFER, offer_);
@@ -580,7 +584,7 @@ void GlBackend::transfer(uint32_t mode, uint32_t lastStage) {
     ssbo(SW_BIND_NBR, nbr_);
     ssbo(SW_BIND_CELL_START, cellStart_);
     ssbo(SW_BIND_KEEP_T, keep_);
-    for (uint32_t stage = 0; stage <= lastStage; ++stage) {
+    for (uint32_t stage = firstStage; stage <= lastStage; ++stage) {
         use(transfer_, stage, mode);
         dispatch(transfer_, n_);
     }
@@ -591,7 +595,14 @@ void GlBackend::absorb(const SimConstants&) {
     GlBindScope bound(*ctx_, nullptr);
     stamp(SW_PASS_ABSORB);
     if (n_ == 0 || fluid_ == 0) return;
-    transfer(0, 4);  // roles, count, gather, settle, keep
+    if (fluid_ == n_) {  // no grains: nothing is absorbed, so the cpu's pass marks only fluid come in dry
+        if (!maybeDryFluid_) return;
+        transfer(0, 4, 4);  // keep alone, once
+        maybeDryFluid_ = false;
+        absorbed_ = true;
+        return;
+    }
+    transfer(0, 0, 4);  // roles, count, gather, settle, keep
     absorbed_ = true;
     maybeOverwet_ = true;
 }
@@ -603,7 +614,7 @@ void GlBackend::spread(const SimConstants& c) {
     // Only overwet grains give: none can exist unless the last stats saw one or water came in since.
     if (toWaterUnits(c.u.w_threshold) != overwetUnits_) maybeOverwet_ = true;  // the threshold moved
     if (n_ == 0 || rate <= 0.0 || fluid_ == n_ || !maybeOverwet_) return;
-    transfer(1, 3);
+    transfer(1, 0, 3);
 }
 
 // ------------------------------------------------------------------ pass: integrate
@@ -731,6 +742,7 @@ void GlBackend::loadState(const ParticleState& s, const SimConstants&) {
     }
     n_ = n;
     maybeOverwet_ = true;
+    maybeDryFluid_ = true;
     absorbed_ = false;
     if (isStatic() && n > 0) {
         // Each grain's contacts into its slots, in the snapshot's order, as many as fit.
