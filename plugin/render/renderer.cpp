@@ -678,9 +678,11 @@ bool Renderer::render(const Scene& scene, const ParticleSource& particles, uint8
     bindTexture(SW_RENDER_TEX_FLUID_DEPTH, fluidDepth_[0]);
     bindTexture(SW_RENDER_TEX_THICKNESS, thicknessTex_);
     gl_.UseProgram(composite_.id);
-    draw_.Uniform1i(composite_.loc(gl_, "uFlipY"), 0);
+    const bool intoFrame = scene.engine && !rgba;  // an engine's own framebuffer: its origin and encoding
+    draw_.Uniform1i(composite_.loc(gl_, "uFlipY"), intoFrame && guard.upperLeftOrigin() ? 1 : 0);
     draw_.Uniform1i(composite_.loc(gl_, "uReversed"), scene.depthConvention == SW_DEPTH_REVERSED_Z ? 1 : 0);
-    draw_.Uniform1i(composite_.loc(gl_, "uLinear"), 0);
+    draw_.Uniform1i(composite_.loc(gl_, "uLinear"), intoFrame && scene.linearOutput ? 1 : 0);
+    draw_.Uniform1i(composite_.loc(gl_, "uBehindIsBackground"), scene.engine && rgba ? 1 : 0);
     if (scene.engine) {
         if (rgba) {  // an image of the engine's frame: the background and an empty depth buffer first
             const float far = scene.depthConvention == SW_DEPTH_REVERSED_Z ? 0.0f : 1.0f;
@@ -693,13 +695,9 @@ bool Renderer::render(const Scene& scene, const ParticleSource& particles, uint8
             draw_.DepthMask(GL_TRUE);
             draw_.ClearBufferfv(GL_COLOR, 0, background);
             draw_.ClearBufferfv(GL_DEPTH, 0, &far);
-        } else {
-            draw_.Uniform1i(composite_.loc(gl_, "uFlipY"), guard.upperLeftOrigin() ? 1 : 0);
-            const bool linear = scene.linearOutput;
-            draw_.Uniform1i(composite_.loc(gl_, "uLinear"), linear ? 1 : 0);
-            if (linear && guard.srgbWrites()) draw_.Enable(GL_FRAMEBUFFER_SRGB);  // the engine's own encoding
+        } else if (scene.linearOutput && guard.srgbWrites()) {
+            draw_.Enable(GL_FRAMEBUFFER_SRGB);  // the engine's own encoding
         }
-        draw_.Uniform1i(composite_.loc(gl_, "uBehindIsBackground"), rgba ? 1 : 0);
         // An image is exact over its background; a frame refracts a copy of the engine's colour if given.
         compositeEngine(scene, rgba || scene.sceneColourTexture != 0, rgba ? 0 : GLuint(scene.sceneColourTexture));
     } else {

@@ -339,6 +339,14 @@ protected:
         hostGl.reset();
         EXPECT_EQ(sw.close(), 0) << dlerror();
     }
+    // The host's OpenGL context, current; where none can be made the test is skipped (failed where
+    // SANDWATER_GL_REQUIRED=1), which the caller sees as IsSkipped() or HasFatalFailure().
+    void startHostGl() {
+        hostGl = std::make_unique<HostGl>();
+        if (hostGl->create()) return;
+        if (glRequired()) FAIL() << "SANDWATER_GL_REQUIRED=1 but: " << hostGl->error;
+        GTEST_SKIP() << "no OpenGL 4.3 context: " << hostGl->error;
+    }
     FakeUnity& makeUnity(int renderer) {
         unityHost = std::make_unique<FakeUnity>(renderer);
         return *unityHost;
@@ -351,12 +359,9 @@ protected:
 // ------------------------------------------------------------------ the OpenGL Core host
 
 TEST_F(UnityHostTest, OpenGLCoreHostCreatesStepsAndDrawsAGlWorldInItsOwnContext) {
-    hostGl = std::make_unique<HostGl>();
+    startHostGl();
+    if (IsSkipped() || HasFatalFailure()) return;
     HostGl& gl = *hostGl;
-    if (!gl.create()) {
-        if (glRequired()) FAIL() << "SANDWATER_GL_REQUIRED=1 but: " << gl.error;
-        GTEST_SKIP() << "no OpenGL 4.3 context: " << gl.error;
-    }
     UnityRenderingEvent render = sw.GetRenderEventFunc();
     UnityRenderingEventAndData renderWithData = sw.GetRenderEventAndDataFunc();
     ASSERT_NE(render, nullptr);
@@ -631,12 +636,9 @@ TEST_F(UnityHostTest, OpenGLCoreHostCreatesStepsAndDrawsAGlWorldInItsOwnContext)
 // empty depth buffer. Sand in front of the quad must cover it, sand behind it must stay hidden, and
 // the same sand beside the quad must show.
 TEST_F(UnityHostTest, InUnitysFrameSandInFrontOfTheScenesQuadCoversItAndSandBehindItIsHidden) {
-    hostGl = std::make_unique<HostGl>();
+    startHostGl();
+    if (IsSkipped() || HasFatalFailure()) return;
     HostGl& gl = *hostGl;
-    if (!gl.create()) {
-        if (glRequired()) FAIL() << "SANDWATER_GL_REQUIRED=1 but: " << gl.error;
-        GTEST_SKIP() << "no OpenGL 4.3 context: " << gl.error;
-    }
     FakeUnity& unity = makeUnity(kUnityGfxRendererOpenGLCore);
     sw.UnityPluginLoad(&unity.interfaces);
     UnityRenderingEventAndData renderWithData = sw.GetRenderEventAndDataFunc();

@@ -140,6 +140,7 @@ private:
     };
     Readback readback_[2];
     std::vector<uint32_t> readbackWords_;
+    int readbackHeld_ = -1;  // slot * kSources + source whose staged words readbackWords_ holds; -1: none
     std::vector<float> mappedF_[SW_BUFFER_COUNT_];
     std::vector<uint8_t> mappedPhase_;
     std::vector<uint32_t> mappedIds_, scratchU_;
@@ -325,6 +326,7 @@ ReadbackSource readbackSource(uint32_t type) {
 int GlBackend::readbackStart(uint32_t slot, uint32_t mask) {
     GlBindScope bound(*ctx_, nullptr);
     if (!bound.bound()) return -1;
+    if (readbackHeld_ / kSources == int(slot)) readbackHeld_ = -1;  // its staging is about to change
     Readback& r = readback_[slot];
     const StateSet& s = state_[cur_];
     const GlBuffer* sources[kSources] = {&s.pos, &s.vel, &s.omega, &s.info};
@@ -386,8 +388,12 @@ void GlBackend::readbackTake(uint32_t slot, swBufferType type, std::vector<uint8
     GlBindScope bound(*ctx_, nullptr);
     if (!bound.bound()) return;
     const uint32_t stride = from.source == kInfo ? 2 : 4;  // words per element
-    readbackWords_.resize(size_t(r.n) * stride);
-    r.staging.download(r.offset[from.source], readbackWords_.size() * 4, readbackWords_.data());  // landed: no wait
+    const int held = int(slot) * kSources + from.source;
+    if (readbackHeld_ != held) {  // positions and radius share a source, as velocities and wetness do
+        readbackWords_.resize(size_t(r.n) * stride);
+        r.staging.download(r.offset[from.source], readbackWords_.size() * 4, readbackWords_.data());  // landed: no wait
+        readbackHeld_ = held;
+    }
     for (uint32_t i = 0; i < r.n; ++i) {
         const uint32_t* element = &readbackWords_[size_t(i) * stride + from.first];
         if (type == SW_BUFFER_PHASE) out[i] = uint8_t(element[0]);
@@ -397,6 +403,7 @@ void GlBackend::readbackTake(uint32_t slot, swBufferType type, std::vector<uint8
 
 void GlBackend::readbackDrop(uint32_t slot) {
     Readback& r = readback_[slot];
+    readbackHeld_ = -1;  // the slot's next read-back stages other words
     if (!r.fence) return;
     GlBindScope bound(*ctx_, nullptr);
     if (bound.bound()) gl_.DeleteSync(r.fence);
