@@ -182,7 +182,19 @@ public:
     /// call that has changed the world can still refresh its stats when memory runs out.
     virtual void reduce(const SimConstants& c, Reduction& r) = 0;
     virtual void reserveReduce(uint32_t /*particles*/, uint32_t /*colliders*/) {}
-    /// The whole state between steps (ParticleState), for a snapshot.
+    /// Before a step of `substeps` changes anything (World::step): makes every allocation its
+    /// substeps need that does not depend on how they go (the grid, the timer queries, the scan's
+    /// levels), and what a rollback's loadState needs, so that a step that runs out of memory does
+    /// so here, having changed nothing. Throws std::bad_alloc.
+    virtual void prepareStep(const SimConstants& /*c*/, uint32_t /*substeps*/) {}
+    /// Where a substep may still allocate after prepareStep (the cpu's neighbour lists and contact
+    /// history grow with the contacts): keeps a copy of the state between steps and returns true;
+    /// rollback then puts it back, bit for bit, allocating nothing (World::step, when a substep
+    /// runs out of memory). Where no substep allocates after prepareStep: false, and no copy.
+    /// checkpoint throws std::bad_alloc, having changed nothing.
+    virtual bool checkpoint() { return false; }
+    virtual void rollback(const SimConstants& /*c*/) noexcept {}
+    /// The whole state between steps (ParticleState), for a snapshot. Reuses `out`'s storage.
     virtual void saveState(ParticleState& out) = 0;
     /// Replaces every particle with `state` (checked: plugin/core/world.cpp), as if the world
     /// had been stepped to it: the next substep continues bit for bit as the saved world's would on

@@ -460,32 +460,25 @@ bool World::step(float dt, uint32_t substeps, std::string& message) {
     // gl: one context switch for the whole step; without the context nothing can run.
     if (!backend_->bind(&message)) return false;
     const uint32_t n = substeps ? substeps : std::max<uint32_t>(1, uint32_t(std::ceil(dt / stableSubstep() - 1e-4f)));
-    std::fill(passMs_, passMs_ + SW_PASS_COUNT, 0.0f);
     const float sub = dt / float(n);
-    const uint64_t before = substepsTotal_;
+    // Allocate first, commit after: what the substeps need, and the copy that a step which runs
+    // out of memory part-way puts back. Out of memory here has changed nothing.
     try {
-        for (uint32_t i = 0; i < n; ++i) substep(sub);
+        backend_->prepareStep(constants_, n);
+        checkpoint();
     } catch (...) {
-        // Out of memory part-way (nothing else throws here). The world stands after the substeps
-        // that completed, consistent, every unit of water accounted for (the cpu backend allocates
-        // before it changes anything in a substep, and a failed emit commits nothing: its
-        // particles come in the next substep); its time and stats say so, and the gl context is
-        // let go. tests/capi/out_of_memory_test.cpp checks this at every allocation.
-        const uint64_t done = substepsTotal_ - before;
-        time_ += double(sub) * double(done);
-        lastSubsteps_ = uint32_t(done);
-        try {
-            refreshReduction();
-        } catch (...) {  // the stats of the last good reduction stand
-        }
         backend_->unbind();
         throw;
     }
-    time_ += double(dt);
-    lastSubsteps_ = n;
-    refreshReduction();
-    // The colliders' loads: the sums over the substeps, over their count, is the mean force.
-    {
+    std::fill(passMs_, passMs_ + SW_PASS_COUNT, 0.0f);
+    bool stepped = false;
+    try {
+        for (uint32_t i = 0; i < n; ++i) substep(sub);
+        stepped = true;
+        time_ += double(dt);
+        lastSubsteps_ = n;
+        refreshReduction();
+        // The colliders' loads: the sums over the substeps, over their count, is the mean force.
         const double scale = 1.0 / (double(SW_LOAD_UNITS) * double(n));
         uint32_t k = 0;
         colliders_.forEachLive([&](SlotId, Collider& col) {
@@ -498,6 +491,25 @@ bool World::step(float dt, uint32_t substeps, std::string& message) {
             col.torque = Vec3(float(v[3]), float(v[4]), float(v[5]));
             ++k;
         });
+    } catch (...) {
+        // Out of memory part-way (nothing else throws here): the world as before the step, bit
+        // for bit (tests/capi/out_of_memory_test.cpp fails every allocation site a step reaches).
+        if (undo_.particlesSaved) {
+            rollback();
+        } else if (!stepped) {
+            // Not reached by any allocation (such a backend's substeps allocate nothing after
+            // prepareStep); were it reached, the world would stand after the substeps that
+            // completed, consistent, every unit of water accounted for, its time and stats saying so.
+            const uint64_t done = substepsTotal_ - undo_.substepsTotal;
+            time_ += double(sub) * double(done);
+            lastSubsteps_ = uint32_t(done);
+            try {
+                refreshReduction();
+            } catch (...) {  // the stats of the last good reduction stand
+            }
+        }
+        backend_->unbind();
+        throw;
     }
     float gpuMs[SW_PASS_COUNT];
     if (backend_->passTimes(gpuMs))  // the GPU's own clock; emit stays the host's (it is host work)
@@ -505,6 +517,52 @@ bool World::step(float dt, uint32_t substeps, std::string& message) {
     backend_->unbind();
     lastStepMs_ = msSince(t0);
     return true;
+}
+
+void World::checkpoint() {
+    StepUndo& u = undo_;
+    u.time = time_;
+    u.waterEmitted = waterEmitted_;
+    u.substepsTotal = substepsTotal_;
+    u.lastSubsteps = lastSubsteps_;
+    u.flags = flags_;
+    u.nextId = nextId_;
+    u.lastStepMs = lastStepMs_;
+    std::copy(passMs_, passMs_ + SW_PASS_COUNT, u.passMs);
+    u.faucets.clear();
+    faucets_.forEachLive([&](SlotId, Faucet& f) { u.faucets.push_back(FaucetState{&f, f.pending, f.emitted, f.cursor, f.rng}); });
+    u.colliders.clear();
+    colliders_.forEachLive([&](SlotId, Collider& c) { u.colliders.push_back(ColliderUndo{&c, c.def, c.shape, c.force, c.torque}); });
+    u.reduction = reduction_;
+    u.particlesSaved = backend_->checkpoint();
+}
+
+void World::rollback() noexcept {
+    StepUndo& u = undo_;
+    time_ = u.time;
+    waterEmitted_ = u.waterEmitted;
+    substepsTotal_ = u.substepsTotal;
+    lastSubsteps_ = u.lastSubsteps;
+    flags_ = u.flags;
+    nextId_ = u.nextId;
+    lastStepMs_ = u.lastStepMs;
+    std::copy(u.passMs, u.passMs + SW_PASS_COUNT, passMs_);
+    for (const FaucetState& f : u.faucets) {
+        f.faucet->pending = f.pending;
+        f.faucet->emitted = f.emitted;
+        f.faucet->cursor = f.cursor;
+        f.faucet->rng = f.rng;
+    }
+    for (const ColliderUndo& c : u.colliders) {
+        c.collider->def = c.def;
+        c.collider->shape = c.shape;
+        c.collider->force = c.force;
+        c.collider->torque = c.torque;
+    }
+    std::swap(reduction_, u.reduction);
+    // The particles, and with them the backend's flags and the colliders' load sums since the
+    // last reduction (zero: the reduction cleared them).
+    backend_->rollback(constants_);
 }
 
 void World::gatherColliders(float dt) {

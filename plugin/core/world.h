@@ -218,6 +218,31 @@ private:
         Pcg32 rng;
     };
     std::vector<FaucetState> emitting_;
+    // What a step puts back if it runs out of memory part-way (World::step): the world's counters
+    // and stats, each faucet's stream, each kinematic collider's pose and every collider's load as
+    // they were; the backend keeps its own copy of the particles where its substeps may allocate
+    // (Backend::checkpoint). Kept between steps for its storage: taking it allocates only where the
+    // world has grown, and putting it back allocates nothing.
+    struct ColliderUndo {
+        Collider* collider;
+        swColliderDef def;
+        ColliderShape shape;
+        Vec3 force, torque;
+    };
+    struct StepUndo {
+        double time = 0, waterEmitted = 0;
+        uint64_t substepsTotal = 0;
+        uint32_t lastSubsteps = 0, flags = 0, nextId = 0;
+        float lastStepMs = 0;
+        float passMs[SW_PASS_COUNT] = {};
+        std::vector<FaucetState> faucets;
+        std::vector<ColliderUndo> colliders;
+        Reduction reduction;
+        bool particlesSaved = false;
+    };
+    StepUndo undo_;
+    void checkpoint();         // throws std::bad_alloc, having changed nothing
+    void rollback() noexcept;  // the world as at the checkpoint
     swGLContext glContext_ = SW_GL_CONTEXT_OWN;
     swGLGetProcAddress glGetProcAddress_ = nullptr;
     // Declared after backend_, so destroyed before it: it frees GL objects in the backend's context.

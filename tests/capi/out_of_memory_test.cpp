@@ -13,9 +13,11 @@
 // promises:
 //   - the call returns SW_ERROR_OUT_OF_MEMORY, nothing else, and the program does not crash;
 //   - swCreateWorld and the adds change nothing (the counts, the water, the next ids);
-//   - a step stands after the substeps it completed: the stats tell the truth (the particles in
-//     the buffers, every unit of water accounted for: total = added + emitted, all finite), and
-//     the next step, with memory back, succeeds (a step after a failed one used to crash).
+//   - a step changes nothing, bit for bit (the world's snapshot), failing at any of its substeps
+//     (it used to keep the substeps it completed); the stats tell the truth (the particles in the
+//     buffers, every unit of water accounted for: total = added + emitted, all finite); and the
+//     next step, with memory back, succeeds (a step after a failed one used to crash) and makes the
+//     world that a twin stepped with memory to spare makes.
 // Only the library's own allocations fail (those called from libsandwater's code): others in the
 // process, OpenGL's llvmpipe among them, are C and C++ that do not expect an exception to pass
 // through them (a failure thrown through Mesa's EGL leaves its lock held). A plain executable, not
@@ -184,6 +186,15 @@ void checkTruthful(swWorldId w, const char* when) {
           "%s: water total %.9f != added %.9f + emitted %.9f", when, s.waterTotal, s.waterAdded, s.waterEmitted);
 }
 
+// The world's snapshot: everything a step reads and writes (swWorld_SaveToMemory).
+std::vector<uint8_t> snapshotOf(swWorldId w) {
+    uint64_t size = 0;
+    if (swWorld_SaveToMemory(w, nullptr, 0, &size) != SW_OK) return {};
+    std::vector<uint8_t> bytes(size);
+    if (swWorld_SaveToMemory(w, bytes.data(), size, &size) != SW_OK) return {};
+    return bytes;
+}
+
 bool sameCounts(const swStats& a, const swStats& b) {
     return a.particleCount == b.particleCount && a.waterTotal == b.waterTotal && a.waterAdded == b.waterAdded &&
            a.waterEmitted == b.waterEmitted && a.substepsTotal == b.substepsTotal && a.time == b.time;
@@ -314,17 +325,37 @@ void testBackend(swBackend backend) {
                 if (r != SW_OK) CHECK(lastId(w) == idBefore + 1, "%s, failure %ld: an id was used up", name, k);
             });
     }
-    // swWorld_Step, on a warm world and on a cold one (whose first step makes the grid).
+    // swWorld_Step, on a warm world and on a cold one (whose first step makes the grid): a step
+    // that fails changes nothing, bit for bit (the world's snapshot is the one from before it), and
+    // the step after it, with memory back, makes the world that the step would have made had it
+    // never failed (the snapshot of a twin world stepped once with memory to spare).
     for (int warm = 0; warm < 2; ++warm) {
         std::snprintf(name, sizeof name, "%s swWorld_Step (%s)", bn, warm ? "warm" : "first step");
+        std::vector<uint8_t> before, stepped;
+        {
+            swWorldId twin = busyWorld(backend, warm ? 2 : 0);
+            CHECK(swWorld_Step(twin, 1.0f / 60.0f, 0) == SW_OK, "%s: the twin's step: %s", name, swGetLastError());
+            stepped = snapshotOf(twin);
+            swDestroyWorld(twin);
+        }
         everySite(
-            name, [&] { return busyWorld(backend, warm ? 2 : 0); },
+            name,
+            [&] {
+                swWorldId w = busyWorld(backend, warm ? 2 : 0);
+                before = snapshotOf(w);
+                return w;
+            },
             [&](swWorldId w) { return swWorld_Step(w, 1.0f / 60.0f, 0); },
-            [&](swWorldId w, swResult, long) {
+            [&](swWorldId w, swResult r, long k) {
                 checkTruthful(w, name);
-                const swResult again = swWorld_Step(w, 1.0f / 60.0f, 0);
-                CHECK(again == SW_OK, "%s: the step after a failed one: %s", name, swGetLastError());
-                checkTruthful(w, name);
+                if (r != SW_OK) {
+                    CHECK(snapshotOf(w) == before, "%s, failure %ld: the failed step changed the world", name, k);
+                    const swResult again = swWorld_Step(w, 1.0f / 60.0f, 0);
+                    CHECK(again == SW_OK, "%s: the step after a failed one: %s", name, swGetLastError());
+                    checkTruthful(w, name);
+                }
+                CHECK(snapshotOf(w) == stepped, "%s, failure %ld: the world differs from its twin's, stepped "
+                      "with memory to spare", name, k);
             });
     }
 }

@@ -384,7 +384,9 @@ SW_API swResult swCollider_GetForce(swColliderId collider, swVec3* outForce, swV
 /* ---------------------------------------------------------------- stepping */
 
 /** Advances the world by dt seconds (0 < dt <= 1). substeps = 0 chooses the count from the CFL and
- *  contact-duration rules (see swWorld_GetStats().substepDt); otherwise exactly that many (<= 100000). */
+ *  contact-duration rules (see swWorld_GetStats().substepDt); otherwise exactly that many (<= 100000).
+ *  Out of memory at any substep: SW_ERROR_OUT_OF_MEMORY and the world exactly as before the call (a
+ *  step allocates first and keeps a copy of what it changes, which it puts back). */
 SW_API swResult swWorld_Step(swWorldId world, float dt, uint32_t substeps);
 
 /* ---------------------------------------------------------------- reading state */

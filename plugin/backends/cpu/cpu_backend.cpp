@@ -50,7 +50,13 @@ uint64_t CpuBackend::bytesAllocated() const {
         for (const std::vector<Contact>& b : buffer) lists += b.capacity() * sizeof(Contact);
     for (const std::vector<PairResult>& b : contactResults_) lists += b.capacity() * sizeof(PairResult);
     for (const std::vector<uint32_t>& b : owners_) lists += b.capacity() * sizeof(uint32_t);
-    return uint64_t(bytesPerParticle()) * cap_ + uint64_t(cellStart_.capacity() + cellCursor_.capacity()) * 4 + lists;
+    // A step's rollback copy (checkpoint): what the world held at the last step.
+    const Undo& u = undo_;
+    uint64_t undo = (u.pos.capacity() + u.vel.capacity() + u.omega.capacity() + u.listFrom.capacity()) * sizeof(F4) +
+                    (u.radius.capacity() + u.water.capacity() + u.id.capacity() + u.contactBlock.capacity() +
+                     u.contactBegin.capacity() + u.contactLen.capacity()) * 4 + u.phase.capacity();
+    for (const std::vector<Contact>& b : u.contacts) undo += b.capacity() * sizeof(Contact);
+    return uint64_t(bytesPerParticle()) * cap_ + uint64_t(cellStart_.capacity() + cellCursor_.capacity()) * 4 + lists + undo;
 }
 
 void CpuBackend::append(const NewParticles& in, const SimConstants& c) {

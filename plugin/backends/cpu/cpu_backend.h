@@ -36,6 +36,9 @@ public:
     void compact(const SimConstants& c) override;
 
     void reduce(const SimConstants& c, Reduction& r) override;
+    void prepareStep(const SimConstants& c, uint32_t substeps) override;
+    bool checkpoint() override;
+    void rollback(const SimConstants& c) noexcept override;
     void saveState(ParticleState& out) override;
     void loadState(const ParticleState& state, const SimConstants& c) override;
     swBufferView map(swBufferType type) override;
@@ -149,6 +152,19 @@ private:
     std::vector<uint32_t> contactBlock_, contactBegin_, contactLen_, ownersBegin_, ownersLen_;
     std::vector<uint32_t> nextContactBlock_, nextContactBegin_, nextContactLen_;  // this substep's, until committed
     uint32_t contactFront_ = 0;
+    // The state between steps as checkpoint saw it, for rollback: the particle arrays, the lists'
+    // state (the lists themselves are made again from listFrom, as loadState does) and the
+    // contact history's front. Its storage is kept from step to step.
+    struct Undo {
+        uint32_t n = 0, contactFront = 0, listLife = 0, sinceSkinTry = 0;
+        bool listsValid = false;
+        float listReach = 0, listSkin = 0;
+        std::vector<F4> pos, vel, omega, listFrom;
+        std::vector<float> radius;
+        std::vector<uint32_t> water, id, contactBlock, contactBegin, contactLen;
+        std::vector<uint8_t> phase;
+        std::vector<std::vector<Contact>> contacts;  // contacts_[contactFront] by block
+    } undo_;
     // Scratch for reordering.
     std::vector<F4> scratch4_;
     std::vector<float> scratchF_;

@@ -4,6 +4,7 @@
 // lists of the last rebuild serve, filtered by the distance in every pass (forNeighbours).
 #include "backends/cpu/neighbours.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 
@@ -47,7 +48,16 @@ void CpuBackend::gridDimsFor(const SimConstants& c, float cellSize, uint32_t dim
 void CpuBackend::allocateGrid(const SimConstants& c, float cellSize) {
     const size_t cells = gridCells(c, cellSize);
     if (cellStart_.size() == cells + 1) return;
+    // Within the capacity of an earlier grid (the lists' two cell sizes, with a skin and without):
+    // no allocation, so that a step's rollback, which may go back to the other size, cannot fail.
+    if (cellStart_.capacity() >= cells + 1 && cellCursor_.capacity() >= cells) {
+        cellStart_.resize(cells + 1);
+        cellCursor_.resize(cells);
+        return;
+    }
     std::vector<uint32_t> start(cells + 1, 0), cursor(cells, 0);  // both or neither (this can run out of memory)
+    start.reserve(std::max(cellStart_.capacity(), cells + 1));    // keeps the larger of the two sizes
+    cursor.reserve(std::max(cellCursor_.capacity(), cells));
     cellStart_.swap(start);
     cellCursor_.swap(cursor);
 }

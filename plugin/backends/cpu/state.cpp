@@ -9,7 +9,7 @@ namespace sw {
 
 void CpuBackend::saveState(ParticleState& s) {
     const uint32_t n = n_;
-    s = ParticleState{};
+    // Every field is set below, into the storage `s` already has (a step's rollback copy keeps it).
     s.position.resize(3 * size_t(n));
     s.velocity.resize(3 * size_t(n));
     s.omega.resize(3 * size_t(n));
@@ -31,6 +31,7 @@ void CpuBackend::saveState(ParticleState& s) {
     s.listLife = listLife_;
     s.sinceSkinTry = sinceSkinTry_;
     s.contactCount.assign(n, 0u);
+    s.contacts.clear();
     if (maxContacts_ == 0) return;
     // The owner (lower id) keeps each pair; its partner's side is the negation (static_contact.glsl).
     // Each grain lists its own pairs and walls first, then the pairs its partners own, in the
@@ -135,6 +136,85 @@ void CpuBackend::loadState(const ParticleState& s, const SimConstants& c) {
     // substep whatever the flag says (listsStillHold), so the flag is kept as saved; lists of this
     // reach are made again.
     listsValid_ = s.listsValid && s.listFrom.size() == 3 * size_t(n);
+    if (listsValid_ && listReach_ == c.u.cellSize) restoreLists(c);
+    flags_.store(0);
+    for (size_t k = 0; k < loadWords_; ++k) load_[k].store(0);
+}
+
+// Before a step: nothing to allocate ahead (the grid and lists grow as the substeps need; a
+// failure there is rolled back).
+void CpuBackend::prepareStep(const SimConstants&, uint32_t) {}
+
+// A copy of what a step changes: the particles in their order now, the lists' state and the
+// contact history's front (its blocks by value). Allocates only where the world has grown since
+// the last checkpoint.
+bool CpuBackend::checkpoint() {
+    Undo& u = undo_;
+    const uint32_t n = n_;
+    auto save = [n](auto& to, const auto& from) { to.assign(from.begin(), from.begin() + n); };
+    save(u.pos, pos_);
+    save(u.vel, vel_);
+    save(u.omega, omega_);
+    save(u.listFrom, listFrom_);
+    save(u.radius, radius_);
+    save(u.water, water_);
+    save(u.id, id_);
+    save(u.phase, phase_);
+    if (maxContacts_ > 0) {
+        save(u.contactBlock, contactBlock_);
+        save(u.contactBegin, contactBegin_);
+        save(u.contactLen, contactLen_);
+        const std::vector<std::vector<Contact>>& front = contacts_[contactFront_];
+        if (u.contacts.size() < front.size()) u.contacts.resize(front.size());
+        for (size_t b = 0; b < front.size(); ++b) u.contacts[b].assign(front[b].begin(), front[b].end());
+    }
+    u.n = n;
+    u.contactFront = contactFront_;
+    u.listsValid = listsValid_;
+    u.listReach = listReach_;
+    u.listSkin = listSkin_;
+    u.listLife = listLife_;
+    u.sinceSkinTry = sinceSkinTry_;
+    return true;
+}
+
+// The checkpoint's state back, allocating nothing: the arrays are copied into their own storage
+// (sized for the capacity), each contact block swapped back into place, and the lists of the last
+// rebuild made again from listFrom as loadState makes them (the grid keeps the capacity of both
+// its sizes, and each block of lists already held those lists once). The next substep continues
+// bit for bit as if the failed step had not been.
+void CpuBackend::rollback(const SimConstants& c) noexcept {
+    Undo& u = undo_;
+    const uint32_t n = u.n;
+    std::copy_n(u.pos.begin(), n, pos_.begin());
+    std::copy_n(u.vel.begin(), n, vel_.begin());
+    std::copy_n(u.omega.begin(), n, omega_.begin());
+    std::copy_n(u.listFrom.begin(), n, listFrom_.begin());
+    std::copy_n(u.radius.begin(), n, radius_.begin());
+    std::copy_n(u.id.begin(), n, id_.begin());
+    std::copy_n(u.phase.begin(), n, phase_.begin());
+    for (uint32_t i = 0; i < n; ++i) {
+        setWater(i, u.water[i]);
+        acc_[i] = F4{0, 0, 0, 0};
+        spinAcc_[i] = F4{0, 0, 0, 0};
+        density_[i] = 0;
+        pressure_[i] = 0;
+        dead_[i] = 0;
+    }
+    n_ = n;
+    if (maxContacts_ > 0) {
+        std::copy_n(u.contactBlock.begin(), n, contactBlock_.begin());
+        std::copy_n(u.contactBegin.begin(), n, contactBegin_.begin());
+        std::copy_n(u.contactLen.begin(), n, contactLen_.begin());
+        contactFront_ = u.contactFront;
+        std::vector<std::vector<Contact>>& front = contacts_[contactFront_];
+        for (size_t b = 0; b < front.size() && b < u.contacts.size(); ++b) front[b].swap(u.contacts[b]);
+    }
+    listReach_ = u.listReach;
+    listSkin_ = u.listSkin;
+    listLife_ = u.listLife;
+    sinceSkinTry_ = u.sinceSkinTry;
+    listsValid_ = u.listsValid;
     if (listsValid_ && listReach_ == c.u.cellSize) restoreLists(c);
     flags_.store(0);
     for (size_t k = 0; k < loadWords_; ++k) load_[k].store(0);

@@ -52,6 +52,7 @@ public:
     void integrate(const SimConstants& c) override;
     void compact(const SimConstants& c) override;
     void reduce(const SimConstants& c, Reduction& r) override;
+    void prepareStep(const SimConstants& c, uint32_t substeps) override;
     void saveState(ParticleState& out) override;
     void loadState(const ParticleState& state, const SimConstants& c) override;
     void reserveReduce(uint32_t particles, uint32_t colliders) override {
@@ -408,6 +409,28 @@ void GlBackend::readbackDrop(uint32_t slot) {
     GlBindScope bound(*ctx_, nullptr);
     if (bound.bound()) gl_.DeleteSync(r.fence);
     r.fence = nullptr;
+}
+
+// Everything a step's passes allocate, made before the first of them (they then allocate nothing,
+// so a step never runs out of memory part-way): the timestamps of `substeps` (one a pass and one
+// at each substep's end), the grid, the prefix sum's levels for the grid and for compaction.
+void GlBackend::prepareStep(const SimConstants& c, uint32_t substeps) {
+    constexpr size_t kStampsPerSubstep = SW_PASS_COUNT - SW_PASS_BUILD_GRID + 1;
+    const size_t stamps = std::min<size_t>(size_t(1) << 16, stampPass_.size() + kStampsPerSubstep * substeps);
+    GlBindScope bound(*ctx_, nullptr);
+    stampPass_.reserve(stamps);
+    if (queries_.size() < stamps) {
+        const size_t k = queries_.size();
+        queries_.resize(stamps);
+        gl_.GenQueries(GLsizei(stamps - k), &queries_[k]);
+    }
+    const uint32_t cells = c.u.gridDims.x * c.u.gridDims.y * c.u.gridDims.z;
+    if (cells != cells_ || cellStart_.size() == 0) {
+        bytes_ -= cellStart_.size();
+        allocate(cellStart_, (size_t(cells) + 1) * 4, nullptr);
+        cells_ = cells;
+    }
+    scan_.reserve(std::max(cells + 1, cap_));
 }
 
 void GlBackend::stamp(uint32_t pass) {

@@ -187,6 +187,17 @@ void GlPrefixSum::scanLevel(GLuint in, GLuint out, uint32_t count, size_t level)
   dispatchBlocks(addOffsets_, addCountLoc_, addGroupOffsetLoc_, count, blocks);
 }
 
+void GlPrefixSum::reserve(uint32_t count) {
+  if (!gl_) return;
+  for (size_t level = 0;; ++level) {  // the levels scanLevel makes for `count`
+    const uint32_t blocks = static_cast<uint32_t>((uint64_t{count} + SW_SCAN_BLOCK_SIZE - 1) / SW_SCAN_BLOCK_SIZE);
+    if (blockSums_.size() <= level) blockSums_.resize(level + 1);
+    if (blockSums_[level].size() < blocks * sizeof(uint32_t)) blockSums_[level].allocate(*gl_, blocks * sizeof(uint32_t));
+    if (blocks <= 1) return;
+    count = blocks;
+  }
+}
+
 void GlPrefixSum::scan(GLuint in, GLuint out, uint32_t count) {
   totalBuffer_ = 0;
   if (count == 0 || !gl_) return;

@@ -76,6 +76,10 @@ class GlPrefixSum {
   // storage, buffer updates and indirect commands. count 0 does nothing.
   void scan(GLuint in, GLuint out, uint32_t count);
 
+  // Makes the levels a scan of up to `count` values needs, so that such a scan allocates nothing
+  // (a step's prepareStep). Throws std::bad_alloc.
+  void reserve(uint32_t count);
+
   // The buffer whose first uint is the total (the sum of all `count` inputs) of the last scan,
   // valid until the next scan. For count 0 it returns buffer 0.
   GLuint totalBuffer() const { return totalBuffer_; }
