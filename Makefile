@@ -97,18 +97,23 @@ ifneq ($(SANITIZE_FUZZ_SECONDS),0)
 endif
 
 # The lane in CI's size, in one clang build (the fuzz preset: AddressSanitizer and the whole of
-# UBSan, the library instrumented for coverage): the C API conformance tests and the Unity host test,
-# then libFuzzer's coverage-guided runs of both harnesses for 20 s each from the committed corpus
-# (run_fuzzers.sh, as make fuzz). clang is installed where missing. Its sanitizer runtime is a shared
-# library outside the loader's path: LD_LIBRARY_PATH names its folder for the tests.
-SANITIZE_CI_TESTS = capi_conformance|unity_host\.
-SANITIZE_CI_TARGETS = fuzz_capi fuzz_snapshot capi_conformance_c capi_conformance_cpp sandwater_unity_host_test
+# UBSan, the library instrumented for coverage): the C API conformance tests, the Unity host test and
+# the cpu physics tests that take under half a second in release (SANITIZE_CI_PHYSICS: every pass of
+# both models, contacts, bridges, wetness, packing, the finite-state faults, determinism; 24 tests,
+# about 55 s on two cores), then libFuzzer's coverage-guided runs of both harnesses for 20 s each
+# from the committed corpus (run_fuzzers.sh, as make fuzz). clang is installed where missing. Its
+# sanitizer runtime is a shared library outside the loader's path: LD_LIBRARY_PATH names its folder
+# for the tests.
+SANITIZE_CI_PHYSICS = (Finite|Bridge|DemCollision|Slope|Packing|SaturatedSand|StaticModel)\..*/cpu|Wetness\.(FluidWithout|LargerKp|OverwetSandWets).*/cpu|SphFluid\.FreeWater.*/cpu|WaterBudget\.WaterIsConservedAndNoGrain.*/cpu_paper|Determinism\..*/cpu_static
+SANITIZE_CI_TESTS = capi_conformance|unity_host\.|$(SANITIZE_CI_PHYSICS)
+SANITIZE_CI_TARGETS = fuzz_capi fuzz_snapshot capi_conformance_c capi_conformance_cpp sandwater_unity_host_test \
+  sandwater_physics
 test-sanitize-ci:
 	@command -v clang++ >/dev/null || (apt-get update -q && apt-get install -y -q clang)
 	cmake --preset fuzz
 	cmake --build --preset fuzz -j $(JOBS) --target $(SANITIZE_CI_TARGETS)
 	LD_LIBRARY_PATH=$$(dirname $$(clang++ -print-file-name=libclang_rt.asan-x86_64.so)) $(SANITIZE_ENV) \
-	  ctest --test-dir build/fuzz -j $(JOBS) -R '$(SANITIZE_CI_TESTS)' --output-on-failure
+	  SANDWATER_TEST_BACKENDS=cpu ctest --test-dir build/fuzz -j $(JOBS) -R '$(SANITIZE_CI_TESTS)' --output-on-failure
 	FUZZ_SECONDS=20 bash tests/fuzz/run_fuzzers.sh
 
 # Windows x86_64: the windows preset cross-compiles build/windows/bin/sandwater.dll with MinGW-w64

@@ -913,6 +913,13 @@ static void test_box_errors(const Scene* s)
     EXPECT_REFUSED(s, SW_ERROR_INVALID_ARGUMENT, swWorld_AddWaterBox(s->world, &b, &added));
     b.structSize = sizeof b - 4;
     EXPECT_REFUSED(s, SW_ERROR_INVALID_ARGUMENT, swWorld_AddSandBox(s->world, &b, &added));
+    /* A packing that is none of the enum's (under UBSan, 7 in a C++ reader of an enum without a
+     * 32-bit sentinel was undefined behaviour) */
+    b = box(0.3f, 0.3f, 0.3f, 0.4f, 0.4f, 0.4f);
+    b.packing = (swPacking)7;
+    EXPECT_REFUSED(s, SW_ERROR_INVALID_ARGUMENT, swWorld_AddSandBox(s->world, &b, &added));
+    b.packing = SW_PACKING_FORCE_U32;
+    EXPECT_REFUSED(s, SW_ERROR_INVALID_ARGUMENT, swWorld_AddSandBox(s->world, &b, &added));
 
     for (i = 0; i < (int)(sizeof floatFields / sizeof floatFields[0]); ++i) {
         b = box(0.3f, 0.3f, 0.3f, 0.4f, 0.4f, 0.4f);

@@ -102,12 +102,13 @@ TEST_P(Determinism, RunsAreBitwiseIdenticalForAnyThreadCount) {
     EXPECT_GT(first.stats.wetCount + first.stats.overwetCount, 0u) << "no grain got wet";
     EXPECT_GT(first.stats.waterEmitted, 0.0);
     expectBitwiseEqual(first, runMixedScene(backend(), 1, model), "second run, 1 thread");
+    // The gl backend has no worker threads (a def's threadCount does not reach it): its runs on
+    // two and three would be a third and a fourth repeat of the one above.
+    if (backend() != SW_BACKEND_CPU) return;
     const Snapshot two = runMixedScene(backend(), 2, model), three = runMixedScene(backend(), 3, model);
     std::printf("determinism (%s): %u particles; worker threads resolved: %u, %u, %u\n", backendName(backend()),
                 first.count, first.threads, two.threads, three.threads);
-    if (backend() == SW_BACKEND_CPU) {
-        EXPECT_EQ(two.threads, 2u) << "the 2-thread run did not run on 2 threads";
-    }
+    EXPECT_EQ(two.threads, 2u) << "the 2-thread run did not run on 2 threads";
     expectBitwiseEqual(first, two, "2 threads");
     expectBitwiseEqual(first, three, "3 threads");
 }

@@ -274,7 +274,11 @@ typedef enum swPacking {
     /** The simple cubic lattice of spacing 2R: columns of grains exactly on top of each other, which
      *  nothing in the model disturbs (a dry block of it stands like a brick). For tests that need
      *  known positions. */
-    SW_PACKING_LATTICE = 1
+    SW_PACKING_LATTICE = 1,
+    /** Not a packing: makes the enum 32 bits wide, so that any value a caller stores in the field is
+     *  one of the type's (the library refuses it; without this a C++ reader of 7 had undefined
+     *  behaviour, which UBSan reported in the packing test). */
+    SW_PACKING_FORCE_U32 = 0x7FFFFFFF
 } swPacking;
 
 /** A box filled with particles: grains at spacing 2R (sand), fluid at spacing R (water). The count
