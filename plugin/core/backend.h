@@ -143,6 +143,9 @@ struct ParticleState {
     float listReach = 0, listSkin = 0;
     uint32_t listLife = 0, sinceSkinTry = 0;
     std::vector<float> listFrom;
+    /// How many of the particles (the first ones) the last rebuild listed; those after them came
+    /// in since (an emitter's) and have no list of the rebuild. UINT32_MAX: all of them.
+    uint32_t listGrid = UINT32_MAX;
     uint32_t size() const { return uint32_t(phase.size()); }
 };
 

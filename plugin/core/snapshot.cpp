@@ -257,6 +257,7 @@ void encodeSnapshot(const Snapshot& s, std::vector<uint8_t>& out) {
     w.u32(p.sinceSkinTry);
     w.u8(p.listFrom.empty() ? 0 : 1);
     w.floats(p.listFrom);
+    w.u32(p.listGrid);  // version 2
     // The header.
     const uint64_t payload = out.size() - kSnapshotHeaderBytes;
     std::memcpy(out.data(), kMagic, 8);
@@ -450,6 +451,7 @@ bool decodeSnapshot(const uint8_t* data, size_t size, Snapshot& s, std::string& 
     p.listLife = r.u32();
     p.sinceSkinTry = r.u32();
     if (r.u8() != 0) r.floats(p.listFrom, 3 * uint64_t(n));
+    p.listGrid = version >= 2 ? r.u32() : UINT32_MAX;  // version 1: lists of every particle
     if (!r.ok()) {
         std::snprintf(buf, sizeof buf, "damaged: %s end before their counts say", r.what());
         return refuse(buf);

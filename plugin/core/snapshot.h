@@ -22,7 +22,7 @@
 
 namespace sw {
 
-constexpr uint32_t kSnapshotVersion = 1;
+constexpr uint32_t kSnapshotVersion = 2;  // 2: the lists' listGrid
 constexpr size_t kSnapshotHeaderBytes = 32;
 
 struct SnapshotFaucet {

@@ -176,6 +176,7 @@ bool World::restore(const Snapshot& s, std::string& message) {
         if (!finite3(r.spring) || !finite3(r.roll)) return refuse("a grain's contact history is not finite");
     if (!(std::isfinite(p.listReach) && std::isfinite(p.listSkin) && p.listReach >= 0.0f && p.listSkin >= 0.0f))
         return refuse("its neighbour lists' reach is not finite");
+    if (p.listGrid != UINT32_MAX && p.listGrid > n) return refuse("its neighbour lists name more particles than it holds");
     // Water is never lost or made: what the particles hold is what was added and emitted.
     const double held = double(units) * kWaterUnit, counted = s.waterAdded + s.waterEmitted;
     if (!(std::fabs(held - counted) <= 1e-6 * (1.0 + counted))) {

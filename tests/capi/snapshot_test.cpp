@@ -357,6 +357,43 @@ bool refused(const std::vector<uint8_t>& bytes, const char* what, size_t at) {
     return ok;
 }
 
+// A snapshot of version 1 (before the neighbour lists' listGrid, the last 4 bytes of version 2's
+// payload) still loads, and its world continues as the saved one: its lists covered every particle.
+void testVersionOne() {
+    swResult code;
+    swWorldId w = makeWorld(SW_BACKEND_CPU, SW_MODEL_DEFAULT, 200, &code);
+    swBoxDef box = swDefaultBoxDef();
+    box.lo = v3(0.1f, 0.0f, 0.1f);
+    box.hi = v3(0.16f, 0.04f, 0.16f);
+    swWorld_AddSandBox(w, &box, nullptr);
+    run(w, 3);
+    std::vector<uint8_t> v1 = save(w);
+    CHECK(v1.size() > 32 && v1[8] == 2, "this library writes version 2 (%u)", unsigned(v1.size() > 8 ? v1[8] : 0));
+    const uint32_t grid = uint32_t(v1[v1.size() - 4]) | uint32_t(v1[v1.size() - 3]) << 8 |
+                          uint32_t(v1[v1.size() - 2]) << 16 | uint32_t(v1[v1.size() - 1]) << 24;
+    CHECK(grid == statsOf(w).particleCount, "a resting world's lists list all %u particles (%u)",
+          statsOf(w).particleCount, grid);
+    v1.resize(v1.size() - 4);
+    v1[8] = 1;
+    const uint64_t payload = v1.size() - 32;
+    uint64_t sum = 0xcbf29ce484222325ULL;  // FNV-1a over the payload
+    for (size_t i = 32; i < v1.size(); ++i) sum = (sum ^ v1[i]) * 0x100000001b3ULL;
+    for (int k = 0; k < 8; ++k) {
+        v1[16 + k] = uint8_t(payload >> (8 * k));
+        v1[24 + k] = uint8_t(sum >> (8 * k));
+    }
+    swWorldId loaded{};
+    CHECK(swLoadWorldFromMemory(nullptr, v1.data(), v1.size(), &loaded) == SW_OK, "a version 1 snapshot: %s",
+          swGetLastError());
+    if (swWorld_IsValid(loaded)) {
+        run(w, 5);
+        run(loaded, 5);
+        CHECK(save(loaded) == save(w), "the world of a version 1 snapshot continues as the saved one");
+        swDestroyWorld(loaded);
+    }
+    swDestroyWorld(w);
+}
+
 void testDamage() {
     swResult code;
     swWorldId w = makeWorld(SW_BACKEND_CPU, SW_MODEL_DEFAULT, 200, &code);
@@ -383,8 +420,8 @@ void testDamage() {
     longer.push_back(0);
     refused(longer, "a byte appended", good.size());
     std::vector<uint8_t> newer = good;
-    newer[8] = 2;
-    refused(newer, "version 2", 8);
+    newer[8] = uint8_t(good[8] + 1);  // the version this library writes, plus one
+    refused(newer, "a newer version", 8);
     CHECK(std::strstr(swGetLastError(), "newer") != nullptr, "a newer version's message: %s", swGetLastError());
     const std::vector<uint8_t> png = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n', 0, 0, 0, 13};
     refused(png, "a PNG file", 0);
@@ -433,5 +470,6 @@ int main() {
     }
     testFileAndIds();
     testDamage();
+    testVersionOne();
     return swcheck::report();
 }

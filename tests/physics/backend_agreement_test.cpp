@@ -152,6 +152,30 @@ Outcome runListsScene(swBackend backend, swModel model, int substeps) {
     return stepAndFinish(world.id(), substeps);
 }
 
+// The stream scene, 0.2 x 0.3 x 0.2 m: a resting bed of 10 x 4 x 10 grains on the floor (the
+// lattice packing, so that it stays put to a few microns), a block of 3 x 3 x 3 fluid particles
+// falling into it from just above at 2 m/s and 2 x 1 x 2 grains thrown across its top at 1.5 m/s:
+// a stream past a bed, as the main job's faucet pours. The falling fluid is fewer than one in
+// eight, so the cpu backend keeps the bed's lists of its last rebuild and gives the fast ones, and
+// the particles near them, lists of each substep (listsAround), renumbering the bed's as the dry
+// grains soak up some of the blob; the thrown grains make a rebuild each time they have moved half
+// the skin (a fast grain always does), so lists of both kinds alternate. gl rebuilds every list
+// every substep.
+Outcome runStreamScene(swBackend backend, swModel model, int substeps) {
+    World world(sceneDef(backend, model, 9, vec3(0.2f, 0.3f, 0.2f)));
+    EXPECT_TRUE(world.valid()) << swGetLastError();
+    if (!world.valid()) return Outcome{};
+    swBoxDef bed = boxDef(vec3(0, 0, 0), vec3(0.2f, 8 * kR, 0.2f), 0.0f, vec3(0, 0, 0));
+    bed.packing = SW_PACKING_LATTICE;
+    EXPECT_EQ(swWorld_AddSandBox(world.id(), &bed, nullptr), SW_OK) << swGetLastError();
+    swBoxDef thrown = boxDef(vec3(0.02f, 8.5f * kR, 0.08f), vec3(0.06f, 10.5f * kR, 0.12f), 0.0f, vec3(1.5f, -0.5f, 0));
+    thrown.packing = SW_PACKING_LATTICE;
+    EXPECT_EQ(swWorld_AddSandBox(world.id(), &thrown, nullptr), SW_OK) << swGetLastError();
+    const swBoxDef water = boxDef(vec3(0.085f, 8.5f * kR, 0.085f), vec3(0.115f, 11.5f * kR, 0.115f), 0.0f, vec3(0, -2.0f, 0));
+    EXPECT_EQ(swWorld_AddWaterBox(world.id(), &water, nullptr), SW_OK) << swGetLastError();
+    return stepAndFinish(world.id(), substeps);
+}
+
 // The long scene, 0.3 x 0.5 x 0.3 m: a column of 8 x 8 x 16 = 1024 jittered dry grains (16R
 // across, 32R tall, standing on the floor, nothing holding it) collapses while a faucet 0.1 m above
 // its top pours 5000 particles/s on it through a nozzle of radius 5R. 2000 substeps of 125 us
@@ -326,6 +350,48 @@ TEST_P(BackendAgreement, ListsKeptAcrossSubstepsSeeEveryPair) {
     // sits between, with room for another GPU's rounding.
     EXPECT_LT(p99, 3e-4 * h);
     EXPECT_NEAR(other.stats.waterTotal, cpu.stats.waterTotal, 1e-6 * cpu.stats.waterTotal);
+}
+
+// The stream scene, 100 substeps: between rebuilds the cpu backend keeps the resting bed's lists
+// and lists the fast fluid and its neighbours afresh each substep; gl lists everything each
+// substep. The pairs the fast ones make with the bed must all be seen: per particle, the two agree
+// to rounding, while the fast ones have gone far past the skin. (A cpu that kept the bed's lists
+// without listing the fast ones absorbed other particles than gl: 427 left against 423; one that
+// did not renumber the grid after an absorption differed by 0.018 h.)
+TEST_P(BackendAgreement, ListsAroundAFewFastParticlesSeeEveryPair) {
+    const int substeps = 100;
+    const Outcome start = runStreamScene(SW_BACKEND_CPU, model(), 0);
+    const Outcome cpu = runStreamScene(SW_BACKEND_CPU, model(), substeps);
+    const Outcome other = runStreamScene(backend(), model(), substeps);
+    ASSERT_FALSE(cpu.byId.empty());
+    ASSERT_EQ(other.byId.size(), cpu.byId.size()) << "the same particles absorbed on both";
+    EXPECT_LT(cpu.stats.fluidCount, start.stats.fluidCount) << "no water soaked in: no list was renumbered";
+    const float h = cpu.info.h;
+    std::vector<double> dx;
+    double fastest = 0.0, bedMoved = 0.0;
+    for (size_t k = 0; k < cpu.byId.size(); ++k) {
+        const Particle& a = cpu.byId[k];
+        const Particle& b = other.byId[k];
+        ASSERT_EQ(a.id, b.id);
+        dx.push_back(std::hypot(double(a.x[0] - b.x[0]), double(a.x[1] - b.x[1]), double(a.x[2] - b.x[2])));
+        const auto s0 = std::lower_bound(start.byId.begin(), start.byId.end(), a,
+                                         [](const Particle& p, const Particle& q) { return p.id < q.id; });
+        ASSERT_TRUE(s0 != start.byId.end() && s0->id == a.id);
+        const double moved = std::hypot(double(a.x[0] - s0->x[0]), double(a.x[1] - s0->x[1]), double(a.x[2] - s0->x[2]));
+        fastest = std::max(fastest, moved);
+        if (a.id < 400) bedMoved = std::max(bedMoved, moved);  // the bed was added first
+    }
+    const double p99 = quantile(dx, 0.99), worst = quantile(dx, 1.0);
+    std::printf("lists around the fast, %s vs cpu, model %s, %d substeps: %zu particles; |dx| 99th percentile %.3g h, "
+                "max %.3g h; the fast moved up to %.3g R, the bed up to %.3g R\n",
+                backendName(backend()), modelName(model()), substeps, dx.size(), p99 / h, worst / h,
+                fastest / kR, bedMoved / kR);
+    // The fast ones crossed the skin (0.15 R) many times over; the bed was hit, where it was hit
+    // by about half the skin (those grains join the fast ones), elsewhere hardly at all.
+    EXPECT_GT(fastest, 1.5 * kR);
+    EXPECT_GT(bedMoved, 0.01 * kR);
+    EXPECT_LT(p99, 3e-4 * h);
+    EXPECT_LT(worst, 3e-3 * h);
 }
 
 // Two runs on the other backend are bitwise identical: particles, order, velocities and wetness

@@ -14,6 +14,8 @@ CpuBackend::CpuBackend(uint32_t capacity, uint32_t threadCount, uint32_t maxCont
     cell_.resize(cap_); perm_.resize(cap_);
     listBlock_.resize(cap_); listBegin_.resize(cap_); listLen_.resize(cap_); listFrom_.resize(cap_);
     listPartial_.resize(cap_);
+    fast_.resize(cap_); inAround_.resize(cap_); aroundPartial_.resize(cap_);
+    aroundBlock_.resize(cap_); aroundBegin_.resize(cap_); aroundLen_.resize(cap_);
     newIndex_.resize(cap_);
     const size_t blocks = (size_t(cap_) + kListBlock - 1) / kListBlock;
     listBlocks_.resize(blocks);
@@ -39,13 +41,16 @@ CpuBackend::CpuBackend(uint32_t capacity, uint32_t threadCount, uint32_t maxCont
 uint32_t CpuBackend::bytesPerParticle() const {
     // Every per-particle array above, scratch included. The neighbour lists' entries and the
     // contact history are not here: their number varies (bytesAllocated counts them).
-    return uint32_t(7 * sizeof(F4) + 5 * sizeof(float) + (14 + (maxContacts_ > 0 ? 8 : 0)) * sizeof(uint32_t) +
-                    sizeof(uint64_t) + 5 * sizeof(uint8_t));
+    return uint32_t(7 * sizeof(F4) + 5 * sizeof(float) + (17 + (maxContacts_ > 0 ? 8 : 0)) * sizeof(uint32_t) +
+                    sizeof(uint64_t) + 8 * sizeof(uint8_t));
 }
 
 uint64_t CpuBackend::bytesAllocated() const {
     uint64_t lists = 0;
     for (const std::vector<uint32_t>& b : listBlocks_) lists += b.capacity() * sizeof(uint32_t);
+    for (const std::vector<uint32_t>& b : aroundBlocks_) lists += b.capacity() * sizeof(uint32_t);
+    lists += (fastIdx_.capacity() + aroundIdx_.capacity()) * sizeof(uint32_t) +
+             (fastCells_.capacity() + nearPairs_.capacity()) * sizeof(std::pair<uint32_t, uint32_t>);
     for (const auto& buffer : contacts_)
         for (const std::vector<Contact>& b : buffer) lists += b.capacity() * sizeof(Contact);
     for (const std::vector<PairResult>& b : contactResults_) lists += b.capacity() * sizeof(PairResult);
@@ -78,8 +83,17 @@ void CpuBackend::append(const NewParticles& in, const SimConstants& c) {
         dead_[i] = 0;
         radius_[i] = in.phase[a] == SW_PHASE_FLUID ? c.u.fluidRadius : m.grainRadius(wet_[i]);
     }
+    // The lists of the last rebuild still hold for the particles they list; the new ones have
+    // none and count as fast until the next rebuild (listsHold, listsAround).
+    for (uint32_t a = 0; a < k; ++a) {
+        const uint32_t i = n_ + a;
+        listFrom_[i] = pos_[i];
+        listBlock_[i] = 0;
+        listBegin_[i] = 0;
+        listLen_[i] = 0;
+        listPartial_[i] = 0;
+    }
     n_ += k;
-    listsValid_ = false;
 }
 
 void CpuBackend::reserveLoads(uint32_t colliders) {

@@ -62,16 +62,38 @@ private:
     // a cell held more than SW_MAX_PER_CELL (only its first ones were visited).
     template <class Fn>
     bool scanCells(uint32_t i, float reach2, Fn&& fn) const;
-    // True when the lists of the last rebuild still hold every pair within the reach: nothing was
-    // added since, the reach is the same, and no particle has moved half the skin.
-    bool listsStillHold(const SimConstants& c);
+    // Whether the lists of the last rebuild still hold every pair within the reach: kAll when
+    // the reach is the same and no particle has moved half the skin or come in since; kAround when
+    // a few fluid particles have (no more than one in kFewFast, marked in fast_ and listed in
+    // fastIdx_), no grain has, and the world holds sand: the lists hold for every pair of the others, and those near the fast
+    // ones get lists of this substep (listsAround); kNone otherwise (a rebuild).
+    enum class Hold { kNone, kAround, kAll };
+    Hold listsHold(const SimConstants& c);
+    // Lists of this substep, around the fast particles (a falling stream past a resting bed): each
+    // fast particle, and each other within the grid's reach (cellSize) of one now, gets a list of
+    // every particle within its reach now, found in the rebuild's grid (the others have moved less
+    // than half the skin, so they are in the 27 cells around) and among the fast ones (by their
+    // cells now). The rest keep the lists of the rebuild: no fast particle is within their reach.
+    void listsAround(const SimConstants& c);
+    void dropAround();  // the lists of this substep forgotten (before a rebuild or compaction)
+    // Particle i's list: this substep's where it has one, the rebuild's otherwise.
+    void listOf(uint32_t i, const uint32_t*& list, uint32_t& count) const {
+        if (around_ && inAround_[i]) {
+            list = aroundBlocks_[aroundBlock_[i]].data() + aroundBegin_[i];
+            count = aroundLen_[i];
+        } else {
+            list = listBlocks_[listBlock_[i]].data() + listBegin_[i];
+            count = listLen_[i];
+        }
+    }
+    bool partialList(uint32_t i) const { return around_ && inAround_[i] ? aroundPartial_[i] != 0 : listPartial_[i] != 0; }
     // The grid of cells cellSize wide over the domain: its cell count, its dimensions, its arrays
     // sized (allocateGrid), and each particle's cell and the cells' starts from the positions now
     // (countCells, true where a cell holds more than SW_MAX_PER_CELL).
     size_t gridCells(const SimConstants& c, float cellSize) const;
     void gridDimsFor(const SimConstants& c, float cellSize, uint32_t dims[3]) const;
     void allocateGrid(const SimConstants& c, float cellSize);
-    bool countCells(const SimConstants& c, float cellSize);
+    bool countCells(const SimConstants& c, float cellSize, uint32_t count);  // the first `count` particles
     // A loaded state's lists: those its last rebuild made, rebuilt from the positions then.
     void restoreLists(const SimConstants& c);
     template <class T>
@@ -97,8 +119,11 @@ private:
     // end in its own vector: particle i's are listBlocks_[listBlock_[i]][listBegin_[i] .. +
     // listLen_[i]]. Compact keeps them: each survivor takes its list's place with it, and its
     // entries are renumbered in place (the removed dropped), so absorbed water costs no rebuild.
-    // A skin pays only where lists outlive a few substeps: where they did not (a fast stream, an
-    // emitter or absorption changing the count every few substeps), the next rebuilds have none
+    // A few fast fluid particles (no more than one in kFewFast: a stream falling past a resting bed)
+    // do not make a rebuild: they and the particles near them get lists of each substep
+    // (listsAround) while the rest keep theirs. A skin pays only where lists outlive a few
+    // substeps: where they did not (an emitter changing the count every few substeps, a whole
+    // world in motion), the next rebuilds have none
     // (cells and lists of the reach itself, rebuilt every substep, no distance filter), and a skin
     // is tried again every kSkinRetry rebuilds.
     static constexpr float kSkin = 0.15f;  // in R
@@ -110,7 +135,21 @@ private:
     // 1 where a particle's list met a crowded cell and may lack some neighbours (the pair may be in
     // one list only): such particles exchange no water (transferWater).
     std::vector<uint8_t> listPartial_;
-    std::vector<F4> listFrom_;  // each particle's position at the last rebuild
+    std::vector<F4> listFrom_;  // each particle's position at the last rebuild (or where it came in since)
+    // The particles the last rebuild listed and put in its grid: the first gridCount_ (compaction
+    // keeps the order). Those after came in since (appended: an emitter's): they have no list of
+    // the rebuild and count as fast (listsAround lists them each substep) until the next rebuild.
+    uint32_t gridCount_ = 0;
+    // Lists around fast particles (listsAround), for one substep: fast_ marks the particles that
+    // moved half the skin (fastIdx_ lists them), fastCells_ holds (cell now, index) of each, sorted;
+    // inAround_ marks those with a list of this substep (aroundIdx_ lists them, in index order), kept
+    // by blocks of kListBlock of aroundIdx_ in aroundBlocks_.
+    static constexpr uint32_t kFewFast = 8;  // at most one particle in kFewFast fast, or a rebuild
+    bool around_ = false;
+    std::vector<uint8_t> fast_, inAround_, aroundPartial_;
+    std::vector<uint32_t> fastIdx_, aroundIdx_, aroundBlock_, aroundBegin_, aroundLen_;
+    std::vector<std::pair<uint32_t, uint32_t>> fastCells_, nearPairs_;  // nearPairs_: (slow j, fast i) within reach
+    std::vector<std::vector<uint32_t>> aroundBlocks_;
     bool listsValid_ = false;
     float listReach_ = 0.0f, listSkin_ = 0.0f;
     // Substeps the lists have served; rebuilds without a skin (the first rebuild tries one).
@@ -156,7 +195,7 @@ private:
     // state (the lists themselves are made again from listFrom, as loadState does) and the
     // contact history's front. Its storage is kept from step to step.
     struct Undo {
-        uint32_t n = 0, contactFront = 0, listLife = 0, sinceSkinTry = 0;
+        uint32_t n = 0, contactFront = 0, listLife = 0, sinceSkinTry = 0, gridCount = 0;
         bool listsValid = false;
         float listReach = 0, listSkin = 0;
         std::vector<F4> pos, vel, omega, listFrom;

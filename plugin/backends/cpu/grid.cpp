@@ -1,7 +1,9 @@
 // Pass build_grid (grid.comp, move.comp stage 0 and neighbour_lists.comp in the gl backend): when
-// the neighbour lists no longer hold (listsStillHold), each particle's cell, a stable counting sort
+// the neighbour lists no longer hold (listsHold), each particle's cell, a stable counting sort
 // by cell, every particle array put in that order, and new lists; otherwise nothing moves and the
-// lists of the last rebuild serve, filtered by the distance in every pass (forNeighbours).
+// lists of the last rebuild serve, filtered by the distance in every pass (forNeighbours), with
+// lists of this substep for the few particles that moved past half the skin and those near them
+// (listsAround).
 #include "backends/cpu/neighbours.h"
 
 #include <algorithm>
@@ -10,27 +12,162 @@
 
 namespace sw {
 
-bool CpuBackend::listsStillHold(const SimConstants& c) {
-    if (!listsValid_ || listReach_ != c.u.cellSize || listSkin_ <= 0.0f) return false;
-    // The largest displacement since the rebuild: a max, so the same for any thread count.
-    std::atomic<uint32_t> worst{0};  // the bits of a non-negative float order as the float
+CpuBackend::Hold CpuBackend::listsHold(const SimConstants& c) {
+    if (!listsValid_ || listReach_ != c.u.cellSize || listSkin_ <= 0.0f) return Hold::kNone;
+    // Who has moved half the skin since the rebuild: two particles each within half the skin of
+    // where they were cannot have closed the skin. A flag each, then their list in index order: the
+    // same for any thread count.
+    const float half = 0.5f * listSkin_, half2 = half * half;
+    std::atomic<uint32_t> fastCount{0}, fastGrains{0}, grainCount{0};
     pool_.parallelFor(n_, [&](uint32_t b, uint32_t e) {
-        float m = 0.0f;
+        uint32_t count = 0, fastSand = 0, sand = 0;
         for (uint32_t i = b; i < e; ++i) {
             const model::vec3 d = v3(pos_[i]) - v3(listFrom_[i]);
-            m = std::max(m, dot(d, d));
+            const bool fast = i >= gridCount_ || !(dot(d, d) < half2);  // NaN too
+            const bool grain = phase_[i] == SW_PHASE_SAND;
+            fast_[i] = fast ? 1 : 0;
+            count += fast ? 1u : 0u;
+            fastSand += fast && grain ? 1u : 0u;
+            sand += grain ? 1u : 0u;
         }
-        uint32_t bits;
-        std::memcpy(&bits, &m, sizeof bits);
-        uint32_t seen = worst.load(std::memory_order_relaxed);
-        while (bits > seen && !worst.compare_exchange_weak(seen, bits, std::memory_order_relaxed)) {}
+        fastCount.fetch_add(count, std::memory_order_relaxed);
+        fastGrains.fetch_add(fastSand, std::memory_order_relaxed);
+        grainCount.fetch_add(sand, std::memory_order_relaxed);
     });
-    float moved2;
-    const uint32_t bits = worst.load();
-    std::memcpy(&moved2, &bits, sizeof moved2);
-    // Two particles each within half the skin of where they were cannot have closed the skin.
-    const float half = 0.5f * listSkin_;
-    return moved2 < half * half;  // false for NaN
+    const uint32_t fast = fastCount.load();
+    if (fast == 0) return Hold::kAll;
+    // Lists around the fast ones only for a little fluid moving past sand that holds still (a
+    // stream on a bed): a grain that moved half the skin makes a rebuild, and so does any motion in
+    // a world of fluid alone, so that those scenes sum in the order of a rebuild as before (a
+    // lattice block's symmetry holds bit for bit only so; a sloshing tank's speed after 3 s moved
+    // from 0.022 to 0.032 m/s with lists around its fast particles).
+    if (fast > n_ / kFewFast || fastGrains.load() > 0 || grainCount.load() == 0) return Hold::kNone;
+    fastIdx_.clear();
+    for (uint32_t i = 0; i < n_; ++i)
+        if (fast_[i]) fastIdx_.push_back(i);
+    return Hold::kAround;
+}
+
+void CpuBackend::dropAround() {
+    if (!around_) return;
+    for (uint32_t i : aroundIdx_) inAround_[i] = 0;
+    around_ = false;
+}
+
+void CpuBackend::listsAround(const SimConstants& c) {
+    const float cellSize = listReach_ + listSkin_;
+    const uint32_t nx = gridDims_[0], ny = gridDims_[1], nz = gridDims_[2];
+    const float lo[3] = {c.u.domainMin.x, c.u.domainMin.y, c.u.domainMin.z};
+    auto cellNow = [&](uint32_t i, int out[3]) {
+        const F4& x = pos_[i];
+        out[0] = int(model::axisCell(x.x, lo[0], cellSize, nx));
+        out[1] = int(model::axisCell(x.y, lo[1], cellSize, ny));
+        out[2] = int(model::axisCell(x.z, lo[2], cellSize, nz));
+    };
+    auto cellIndex = [&](int x, int y, int z) { return uint32_t(x) + nx * (uint32_t(y) + ny * uint32_t(z)); };
+    // The fast particles by their cells now.
+    fastCells_.clear();
+    for (uint32_t i : fastIdx_) {
+        int cc[3];
+        cellNow(i, cc);
+        fastCells_.push_back({cellIndex(cc[0], cc[1], cc[2]), i});
+    }
+    std::sort(fastCells_.begin(), fastCells_.end());
+    // fn(j) for each particle of the rebuild's grid (not fast: their places there are old) in the
+    // 27 cells around cc, in grid order, each cell up to its first SW_MAX_PER_CELL; then each fast
+    // particle in those cells now, by cell and index (withFast). True where a cell was crowded.
+    auto around = [&](const int cc[3], bool withFast, auto&& fn) {
+        bool crowded = false;
+        for (int z = std::max(cc[2] - 1, 0); z <= std::min(cc[2] + 1, int(nz) - 1); ++z)
+            for (int y = std::max(cc[1] - 1, 0); y <= std::min(cc[1] + 1, int(ny) - 1); ++y)
+                for (int x = std::max(cc[0] - 1, 0); x <= std::min(cc[0] + 1, int(nx) - 1); ++x) {
+                    const uint32_t cell = cellIndex(x, y, z);
+                    const uint32_t cb = cellStart_[cell], ce = cellStart_[cell + 1];
+                    crowded |= ce - cb > SW_MAX_PER_CELL;
+                    for (uint32_t j = cb; j < std::min(ce, cb + SW_MAX_PER_CELL); ++j)
+                        if (!fast_[j]) fn(j);
+                }
+        if (!withFast) return crowded;
+        for (int z = std::max(cc[2] - 1, 0); z <= std::min(cc[2] + 1, int(nz) - 1); ++z)
+            for (int y = std::max(cc[1] - 1, 0); y <= std::min(cc[1] + 1, int(ny) - 1); ++y)
+                for (int x = std::max(cc[0] - 1, 0); x <= std::min(cc[0] + 1, int(nx) - 1); ++x) {
+                    const uint32_t cell = cellIndex(x, y, z);
+                    auto it = std::lower_bound(fastCells_.begin(), fastCells_.end(), std::make_pair(cell, 0u));
+                    for (; it != fastCells_.end() && it->first == cell; ++it) fn(it->second);
+                }
+        return crowded;
+    };
+    // Who gets a list of this substep: the fast, and every particle within the grid's reach of one
+    // (the largest of the reaches) now, with the fast ones near it (nearFast_, by the particle's
+    // place in aroundIdx_, each's in index order). A particle left out has no fast one within its
+    // reach, and its other neighbours are in its rebuild's list.
+    const float reach2 = c.u.cellSize * c.u.cellSize;
+    nearPairs_.clear();
+    for (uint32_t i : fastIdx_) {
+        inAround_[i] = 1;
+        int cc[3];
+        cellNow(i, cc);
+        const model::vec3 xi = v3(pos_[i]);
+        around(cc, false, [&](uint32_t j) {
+            const model::vec3 d = xi - v3(pos_[j]);
+            if (!(dot(d, d) < reach2)) return;
+            inAround_[j] = 1;
+            nearPairs_.push_back({j, i});
+        });
+    }
+    aroundIdx_.clear();
+    for (uint32_t i = 0; i < n_; ++i)
+        if (inAround_[i]) aroundIdx_.push_back(i);
+    around_ = true;
+    // The pairs by their slow particle, in the fast ones' order (a stable sort).
+    std::stable_sort(nearPairs_.begin(), nearPairs_.end(),
+                     [](const std::pair<uint32_t, uint32_t>& a, const std::pair<uint32_t, uint32_t>& b) { return a.first < b.first; });
+    // Their lists (no skin: they serve this substep): a fast particle's, every particle within its
+    // reach now; another's, its rebuild's list without the fast ones, then the fast ones near it.
+    const uint32_t count = uint32_t(aroundIdx_.size());
+    const uint32_t blocks = (count + kListBlock - 1) / kListBlock;
+    if (aroundBlocks_.size() < blocks) aroundBlocks_.resize(blocks);
+    pool_.parallelFor(blocks, [&](uint32_t bb, uint32_t be) {
+        for (uint32_t block = bb; block < be; ++block) {
+            std::vector<uint32_t>& out = aroundBlocks_[block];
+            out.clear();
+            const uint32_t first = block * kListBlock, last = std::min(count, (block + 1) * kListBlock);
+            auto pair = std::lower_bound(nearPairs_.begin(), nearPairs_.end(), std::make_pair(aroundIdx_[first], 0u),
+                                         [](const std::pair<uint32_t, uint32_t>& a, const std::pair<uint32_t, uint32_t>& b) {
+                                             return a.first < b.first;
+                                         });
+            for (uint32_t k = first; k < last; ++k) {
+                const uint32_t i = aroundIdx_[k];
+                const size_t begin = out.size();
+                bool crowded;
+                if (fast_[i]) {
+                    const float reach = listReach(i, c), r2 = reach * reach;
+                    const model::vec3 xi = v3(pos_[i]);
+                    int cc[3];
+                    cellNow(i, cc);
+                    crowded = around(cc, true, [&](uint32_t j) {
+                        const model::vec3 d = xi - v3(pos_[j]);
+                        if (j != i && dot(d, d) < r2) out.push_back(j);
+                    });
+                    if (crowded && out.size() - begin > SW_MAX_LISTED) out.resize(begin + SW_MAX_LISTED);
+                } else {
+                    const uint32_t* list = listBlocks_[listBlock_[i]].data() + listBegin_[i];
+                    for (uint32_t q = 0; q < listLen_[i]; ++q)
+                        if (!fast_[list[q]]) out.push_back(list[q]);
+                    for (; pair != nearPairs_.end() && pair->first == i; ++pair) out.push_back(pair->second);
+                    crowded = listPartial_[i] != 0;
+                }
+                // In the order of the arrays, as every list of a rebuild is (its scan of the 27
+                // cells visits them in index order): the same order of sums around a fast particle
+                // as anywhere else, so a symmetric arrangement (the lattice) stays symmetric.
+                std::sort(out.begin() + long(begin), out.end());
+                aroundBlock_[i] = block;
+                aroundBegin_[i] = uint32_t(begin);
+                aroundLen_[i] = uint32_t(out.size() - begin);
+                aroundPartial_[i] = crowded ? 1 : 0;
+            }
+        }
+    }, 2);
 }
 
 size_t CpuBackend::gridCells(const SimConstants& c, float cellSize) const {
@@ -62,12 +199,12 @@ void CpuBackend::allocateGrid(const SimConstants& c, float cellSize) {
     cellCursor_.swap(cursor);
 }
 
-bool CpuBackend::countCells(const SimConstants& c, float cellSize) {
+bool CpuBackend::countCells(const SimConstants& c, float cellSize, uint32_t count) {
     gridDimsFor(c, cellSize, gridDims_);
     const uint32_t nx = gridDims_[0], ny = gridDims_[1], nz = gridDims_[2];
     const size_t cells = size_t(nx) * ny * nz;
     const float lo[3] = {c.u.domainMin.x, c.u.domainMin.y, c.u.domainMin.z};
-    pool_.parallelFor(n_, [&](uint32_t b, uint32_t e) {
+    pool_.parallelFor(count, [&](uint32_t b, uint32_t e) {
         for (uint32_t i = b; i < e; ++i) {
             const F4& x = pos_[i];
             const uint32_t cx = model::axisCell(x.x, lo[0], cellSize, nx);
@@ -79,14 +216,17 @@ bool CpuBackend::countCells(const SimConstants& c, float cellSize) {
     // Count per cell, then the exclusive prefix sum: cellStart_[k] is where cell k begins.
     std::fill(cellStart_.begin(), cellStart_.end(), 0u);
     bool crowded = false;
-    for (uint32_t i = 0; i < n_; ++i) crowded |= ++cellStart_[cell_[i] + 1] > SW_MAX_PER_CELL;
+    for (uint32_t i = 0; i < count; ++i) crowded |= ++cellStart_[cell_[i] + 1] > SW_MAX_PER_CELL;
     for (size_t k = 0; k < cells; ++k) cellStart_[k + 1] += cellStart_[k];
     return crowded;
 }
 
 void CpuBackend::buildGrid(const SimConstants& c) {
-    if (listsStillHold(c)) {
+    dropAround();
+    const Hold hold = listsHold(c);
+    if (hold != Hold::kNone) {
         ++listLife_;
+        if (hold == Hold::kAround) listsAround(c);
         return;
     }
     // From here the particles move: the old lists no longer hold until new ones are built (an
@@ -102,7 +242,8 @@ void CpuBackend::buildGrid(const SimConstants& c) {
     else if (!(listSkin_ > 0.0f)) ++sinceSkinTry_;  // counted between rebuilds without a skin
     listSkin_ = skinWidth;
     listLife_ = 1;
-    if (countCells(c, cellSize)) flags_.fetch_or(SW_FLAG_CROWDED_CELL, std::memory_order_relaxed);
+    gridCount_ = n_;
+    if (countCells(c, cellSize, n_)) flags_.fetch_or(SW_FLAG_CROWDED_CELL, std::memory_order_relaxed);
     std::copy(cellStart_.begin(), cellStart_.end() - 1, cellCursor_.begin());
     for (uint32_t i = 0; i < n_; ++i) perm_[cellCursor_[cell_[i]]++] = i;
     permute(pos_, scratch4_);

@@ -17,6 +17,13 @@ void CpuBackend::neighbourLists(const SimConstants& c) {
             const uint32_t end = std::min(n_, (block + 1) * kListBlock);
             for (uint32_t i = block * kListBlock; i < end; ++i) {
                 const size_t begin = out.size();
+                if (i >= gridCount_) {  // came in after the rebuild (a snapshot's): listsAround lists it
+                    listBlock_[i] = block;
+                    listBegin_[i] = uint32_t(begin);
+                    listLen_[i] = 0;
+                    listPartial_[i] = 0;
+                    continue;
+                }
                 const float reach = listReach(i, c) + skin;
                 const bool crowded =
                     scanCells(i, reach * reach, [&](uint32_t j, const model::vec3&, float) SW_VISIT { out.push_back(j); });

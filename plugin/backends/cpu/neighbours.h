@@ -31,8 +31,9 @@ template <class Fn>
 void CpuBackend::forNeighbours(uint32_t i, const SimConstants& c, Fn&& fn) const {
     const model::vec3 xi = v3(pos_[i]);
     const float reach = listReach(i, c), reach2 = reach * reach;
-    const uint32_t* list = listBlocks_[listBlock_[i]].data() + listBegin_[i];
-    const uint32_t count = listLen_[i];
+    const uint32_t* list;
+    uint32_t count;
+    listOf(i, list, count);
     if (listSkin_ <= 0.0f) {  // lists of this substep's positions: every one is within reach
         forListed(i, fn);
         return;
@@ -63,8 +64,9 @@ void CpuBackend::forNeighbours(uint32_t i, const SimConstants& c, Fn&& fn) const
 template <class Fn>
 void CpuBackend::forListed(uint32_t i, Fn&& fn) const {
     const model::vec3 xi = v3(pos_[i]);
-    const uint32_t* list = listBlocks_[listBlock_[i]].data() + listBegin_[i];
-    const uint32_t count = listLen_[i];
+    const uint32_t* list;
+    uint32_t count;
+    listOf(i, list, count);
     for (uint32_t k = 0; k < count; ++k) {
         const uint32_t j = list[k];
         const model::vec3 d = xi - v3(pos_[j]);

@@ -26,6 +26,7 @@ void CpuBackend::saveState(ParticleState& s) {
             s.listFrom[3 * size_t(i) + a] = (&listFrom_[i].x)[a];
         }
     s.listsValid = listsValid_;
+    s.listGrid = gridCount_;
     s.listReach = listReach_;
     s.listSkin = listSkin_;
     s.listLife = listLife_;
@@ -85,6 +86,7 @@ void CpuBackend::saveState(ParticleState& s) {
 
 void CpuBackend::loadState(const ParticleState& s, const SimConstants& c) {
     const uint32_t n = s.size();
+    dropAround();
     for (uint32_t i = 0; i < n; ++i) {
         const float* x = &s.position[3 * size_t(i)];
         const float* v = &s.velocity[3 * size_t(i)];
@@ -132,8 +134,9 @@ void CpuBackend::loadState(const ParticleState& s, const SimConstants& c) {
     listSkin_ = s.listSkin;
     listLife_ = s.listLife;
     sinceSkinTry_ = s.sinceSkinTry;
+    gridCount_ = std::min(s.listGrid, n);
     // Lists of another reach (the parameters changed since their rebuild) are rebuilt at the next
-    // substep whatever the flag says (listsStillHold), so the flag is kept as saved; lists of this
+    // substep whatever the flag says (listsHold), so the flag is kept as saved; lists of this
     // reach are made again.
     listsValid_ = s.listsValid && s.listFrom.size() == 3 * size_t(n);
     if (listsValid_ && listReach_ == c.u.cellSize) restoreLists(c);
@@ -175,6 +178,7 @@ bool CpuBackend::checkpoint() {
     u.listSkin = listSkin_;
     u.listLife = listLife_;
     u.sinceSkinTry = sinceSkinTry_;
+    u.gridCount = gridCount_;
     return true;
 }
 
@@ -186,6 +190,7 @@ bool CpuBackend::checkpoint() {
 void CpuBackend::rollback(const SimConstants& c) noexcept {
     Undo& u = undo_;
     const uint32_t n = u.n;
+    dropAround();
     std::copy_n(u.pos.begin(), n, pos_.begin());
     std::copy_n(u.vel.begin(), n, vel_.begin());
     std::copy_n(u.omega.begin(), n, omega_.begin());
@@ -214,6 +219,7 @@ void CpuBackend::rollback(const SimConstants& c) noexcept {
     listSkin_ = u.listSkin;
     listLife_ = u.listLife;
     sinceSkinTry_ = u.sinceSkinTry;
+    gridCount_ = u.gridCount;
     listsValid_ = u.listsValid;
     if (listsValid_ && listReach_ == c.u.cellSize) restoreLists(c);
     flags_.store(0);
@@ -228,9 +234,9 @@ void CpuBackend::restoreLists(const SimConstants& c) {
     const float cellSize = listReach_ + listSkin_;
     allocateGrid(c, cellSize);
     pos_.swap(listFrom_);
-    countCells(c, cellSize);
+    countCells(c, cellSize, gridCount_);
     bool sorted = true;
-    for (uint32_t i = 1; i < n_; ++i) sorted &= cell_[i - 1] <= cell_[i];
+    for (uint32_t i = 1; i < gridCount_; ++i) sorted &= cell_[i - 1] <= cell_[i];
     if (sorted) neighbourLists(c);
     pos_.swap(listFrom_);
     listsValid_ = sorted;  // otherwise (a snapshot from another backend) the next substep rebuilds

@@ -30,7 +30,7 @@ void CpuBackend::transferWater(const SimConstants& c, bool spreading, IsPair&& i
     // it back, and water offered along such a pair would be given and never taken. Particles of
     // partial lists exchange no water until the crowd clears (transfer.comp does the same).
     auto paired = [&](uint32_t i, uint32_t j, float r2) {
-        return !listPartial_[i] && !listPartial_[j] && isPair(i, j, r2);
+        return !partialList(i) && !partialList(j) && isPair(i, j, r2);
     };
     auto offer = [&](uint32_t giver, uint32_t receiver) -> uint32_t {
         return model::offerTo(offerShare_[giver], offerRest_[giver], firstReceiver_[giver], receiver);
