@@ -153,14 +153,13 @@ Outcome runListsScene(swBackend backend, swModel model, int substeps) {
 }
 
 // The stream scene, 0.2 x 0.3 x 0.2 m: a resting bed of 10 x 4 x 10 grains on the floor (the
-// lattice packing, so that it stays put to a few microns), a block of 3 x 3 x 3 fluid particles
-// falling into it from just above at 2 m/s and 2 x 1 x 2 grains thrown across its top at 1.5 m/s:
-// a stream past a bed, as the main job's faucet pours. The falling fluid is fewer than one in
-// eight, so the cpu backend keeps the bed's lists of its last rebuild and gives the fast ones, and
-// the particles near them, lists of each substep (listsAround), renumbering the bed's as the dry
-// grains soak up some of the blob; the thrown grains make a rebuild each time they have moved half
-// the skin (a fast grain always does), so lists of both kinds alternate. gl rebuilds every list
-// every substep.
+// lattice packing, so that it stays put to a few microns) and a block of 3 x 3 x 3 fluid particles
+// falling into it from just above at 2 m/s: a stream on a bed, as the main job's faucet pours. The
+// falling fluid is fewer than one in eight, so the cpu backend keeps the bed's lists of its last
+// rebuild and gives the fast ones, and the particles near them, lists of each substep
+// (listsAround), counting the rebuild's cells again as the dry grains soak up some of the blob.
+// (No grain is thrown: a fast grain makes a rebuild, and with grains thrown across the bed the
+// lists around were never used.) gl rebuilds every list every substep.
 Outcome runStreamScene(swBackend backend, swModel model, int substeps) {
     World world(sceneDef(backend, model, 9, vec3(0.2f, 0.3f, 0.2f)));
     EXPECT_TRUE(world.valid()) << swGetLastError();
@@ -168,9 +167,6 @@ Outcome runStreamScene(swBackend backend, swModel model, int substeps) {
     swBoxDef bed = boxDef(vec3(0, 0, 0), vec3(0.2f, 8 * kR, 0.2f), 0.0f, vec3(0, 0, 0));
     bed.packing = SW_PACKING_LATTICE;
     EXPECT_EQ(swWorld_AddSandBox(world.id(), &bed, nullptr), SW_OK) << swGetLastError();
-    swBoxDef thrown = boxDef(vec3(0.02f, 8.5f * kR, 0.08f), vec3(0.06f, 10.5f * kR, 0.12f), 0.0f, vec3(1.5f, -0.5f, 0));
-    thrown.packing = SW_PACKING_LATTICE;
-    EXPECT_EQ(swWorld_AddSandBox(world.id(), &thrown, nullptr), SW_OK) << swGetLastError();
     const swBoxDef water = boxDef(vec3(0.085f, 8.5f * kR, 0.085f), vec3(0.115f, 11.5f * kR, 0.115f), 0.0f, vec3(0, -2.0f, 0));
     EXPECT_EQ(swWorld_AddWaterBox(world.id(), &water, nullptr), SW_OK) << swGetLastError();
     return stepAndFinish(world.id(), substeps);
@@ -356,8 +352,9 @@ TEST_P(BackendAgreement, ListsKeptAcrossSubstepsSeeEveryPair) {
 // and lists the fast fluid and its neighbours afresh each substep; gl lists everything each
 // substep. The pairs the fast ones make with the bed must all be seen: per particle, the two agree
 // to rounding, while the fast ones have gone far past the skin. (A cpu that kept the bed's lists
-// without listing the fast ones absorbed other particles than gl: 427 left against 423; one that
-// did not renumber the grid after an absorption differed by 0.018 h.)
+// without listing the fast ones absorbed other particles than gl, 423 left against 419, under
+// both models; one that did not count the rebuild's cells again after an absorption differed by
+// 0.0033 h at the 99th percentile under the paper's.)
 TEST_P(BackendAgreement, ListsAroundAFewFastParticlesSeeEveryPair) {
     const int substeps = 100;
     const Outcome start = runStreamScene(SW_BACKEND_CPU, model(), 0);

@@ -36,7 +36,6 @@ public:
     void compact(const SimConstants& c) override;
 
     void reduce(const SimConstants& c, Reduction& r) override;
-    void prepareStep(const SimConstants& c, uint32_t substeps) override;
     bool checkpoint() override;
     void rollback(const SimConstants& c) noexcept override;
     void saveState(ParticleState& out) override;
@@ -96,6 +95,10 @@ private:
     bool countCells(const SimConstants& c, float cellSize, uint32_t count);  // the first `count` particles
     // A loaded state's lists: those its last rebuild made, rebuilt from the positions then.
     void restoreLists(const SimConstants& c);
+    // What loadState and rollback do last, n_ particles in place: their transient values zeroed,
+    // the lists of the last rebuild made again where they still serve (listsValid_ and their
+    // reach), no flags and no collider loads since the last reduction.
+    void resume(const SimConstants& c);
     template <class T>
     void permute(std::vector<T>& data, std::vector<T>& scratch);
     void neighbourLists(const SimConstants& c);
@@ -140,6 +143,9 @@ private:
     // keeps the order). Those after came in since (appended: an emitter's): they have no list of
     // the rebuild and count as fast (listsAround lists them each substep) until the next rebuild.
     uint32_t gridCount_ = 0;
+    // Whether the grid's cells (cellStart_) count the rebuild's particles at their places now: a
+    // compaction moves them, and listsAround then counts them again from listFrom_.
+    bool gridCounted_ = false;
     // Lists around fast particles (listsAround), for one substep: fast_ marks the particles that
     // moved half the skin (fastIdx_ lists them), fastCells_ holds (cell now, index) of each, sorted;
     // inAround_ marks those with a list of this substep (aroundIdx_ lists them, in index order), kept

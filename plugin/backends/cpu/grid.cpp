@@ -56,6 +56,12 @@ void CpuBackend::dropAround() {
 
 void CpuBackend::listsAround(const SimConstants& c) {
     const float cellSize = listReach_ + listSkin_;
+    if (!gridCounted_) {  // after a compaction: the rebuild's cells, counted again where its particles are now
+        pos_.swap(listFrom_);
+        countCells(c, cellSize, gridCount_);
+        pos_.swap(listFrom_);
+        gridCounted_ = true;
+    }
     const uint32_t nx = gridDims_[0], ny = gridDims_[1], nz = gridDims_[2];
     const float lo[3] = {c.u.domainMin.x, c.u.domainMin.y, c.u.domainMin.z};
     auto cellNow = [&](uint32_t i, int out[3]) {
@@ -76,25 +82,24 @@ void CpuBackend::listsAround(const SimConstants& c) {
     // fn(j) for each particle of the rebuild's grid (not fast: their places there are old) in the
     // 27 cells around cc, in grid order, each cell up to its first SW_MAX_PER_CELL; then each fast
     // particle in those cells now, by cell and index (withFast). True where a cell was crowded.
+    auto forCells = [&](const int cc[3], auto&& visit) {  // the 27 cells around cc, in index order
+        for (int z = std::max(cc[2] - 1, 0); z <= std::min(cc[2] + 1, int(nz) - 1); ++z)
+            for (int y = std::max(cc[1] - 1, 0); y <= std::min(cc[1] + 1, int(ny) - 1); ++y)
+                for (int x = std::max(cc[0] - 1, 0); x <= std::min(cc[0] + 1, int(nx) - 1); ++x) visit(cellIndex(x, y, z));
+    };
     auto around = [&](const int cc[3], bool withFast, auto&& fn) {
         bool crowded = false;
-        for (int z = std::max(cc[2] - 1, 0); z <= std::min(cc[2] + 1, int(nz) - 1); ++z)
-            for (int y = std::max(cc[1] - 1, 0); y <= std::min(cc[1] + 1, int(ny) - 1); ++y)
-                for (int x = std::max(cc[0] - 1, 0); x <= std::min(cc[0] + 1, int(nx) - 1); ++x) {
-                    const uint32_t cell = cellIndex(x, y, z);
-                    const uint32_t cb = cellStart_[cell], ce = cellStart_[cell + 1];
-                    crowded |= ce - cb > SW_MAX_PER_CELL;
-                    for (uint32_t j = cb; j < std::min(ce, cb + SW_MAX_PER_CELL); ++j)
-                        if (!fast_[j]) fn(j);
-                }
-        if (!withFast) return crowded;
-        for (int z = std::max(cc[2] - 1, 0); z <= std::min(cc[2] + 1, int(nz) - 1); ++z)
-            for (int y = std::max(cc[1] - 1, 0); y <= std::min(cc[1] + 1, int(ny) - 1); ++y)
-                for (int x = std::max(cc[0] - 1, 0); x <= std::min(cc[0] + 1, int(nx) - 1); ++x) {
-                    const uint32_t cell = cellIndex(x, y, z);
-                    auto it = std::lower_bound(fastCells_.begin(), fastCells_.end(), std::make_pair(cell, 0u));
-                    for (; it != fastCells_.end() && it->first == cell; ++it) fn(it->second);
-                }
+        forCells(cc, [&](uint32_t cell) {
+            const uint32_t cb = cellStart_[cell], ce = cellStart_[cell + 1];
+            crowded |= ce - cb > SW_MAX_PER_CELL;
+            for (uint32_t j = cb; j < std::min(ce, cb + SW_MAX_PER_CELL); ++j)
+                if (!fast_[j]) fn(j);
+        });
+        if (withFast)
+            forCells(cc, [&](uint32_t cell) {
+                auto it = std::lower_bound(fastCells_.begin(), fastCells_.end(), std::make_pair(cell, 0u));
+                for (; it != fastCells_.end() && it->first == cell; ++it) fn(it->second);
+            });
         return crowded;
     };
     // Who gets a list of this substep: the fast, and every particle within the grid's reach of one
@@ -243,6 +248,7 @@ void CpuBackend::buildGrid(const SimConstants& c) {
     listSkin_ = skinWidth;
     listLife_ = 1;
     gridCount_ = n_;
+    gridCounted_ = true;
     if (countCells(c, cellSize, n_)) flags_.fetch_or(SW_FLAG_CROWDED_CELL, std::memory_order_relaxed);
     std::copy(cellStart_.begin(), cellStart_.end() - 1, cellCursor_.begin());
     for (uint32_t i = 0; i < n_; ++i) perm_[cellCursor_[cell_[i]]++] = i;

@@ -24,9 +24,14 @@ template void CpuBackend::permute(std::vector<uint8_t>&, std::vector<uint8_t>&);
 void CpuBackend::compact(const SimConstants&) {
     // Each survivor's new index (the order is kept), for the neighbour lists.
     constexpr uint32_t kRemoved = 0xFFFFFFFFu;
-    uint32_t out = 0;
-    for (uint32_t i = 0; i < n_; ++i) newIndex_[i] = dead_[i] ? kRemoved : out++;
+    uint32_t out = 0, gridKept = 0;
+    for (uint32_t i = 0; i < n_; ++i) {
+        if (i == gridCount_) gridKept = out;  // the rebuild's survivors: still the first ones
+        newIndex_[i] = dead_[i] ? kRemoved : out++;
+    }
     if (out == n_) return;
+    gridCount_ = gridCount_ < n_ ? gridKept : out;
+    gridCounted_ = false;  // the rebuild's cells name places that move now (listsAround counts them again)
     dropAround();  // this substep's lists are done with; the particles move
     out = 0;
     for (uint32_t i = 0; i < n_; ++i) {
@@ -50,20 +55,7 @@ void CpuBackend::compact(const SimConstants&) {
         dead_[out] = 0;
         ++out;
     }
-    const uint32_t before = n_;
     n_ = out;
-    uint32_t gridKept = 0;  // the rebuild's survivors: still the first ones
-    for (uint32_t i = 0; i < gridCount_; ++i) gridKept += newIndex_[i] == kRemoved ? 0u : 1u;
-    gridCount_ = gridKept;
-    // The rebuild's grid with the survivors: each cell starts as many places lower as particles
-    // were removed before it (listsAround finds particles in it by their places).
-    if (listsValid_) {
-        uint32_t removed = 0, t = 0;
-        for (uint32_t& start : cellStart_) {
-            for (const uint32_t end = std::min(start, before); t < end; ++t) removed += newIndex_[t] == kRemoved ? 1u : 0u;
-            start -= removed;
-        }
-    }
     // The lists of the survivors, renumbered in place, the removed dropped (still in index order).
     if (listsValid_)
         pool_.parallelFor(n_, [&](uint32_t b, uint32_t e) {

@@ -86,7 +86,6 @@ void CpuBackend::saveState(ParticleState& s) {
 
 void CpuBackend::loadState(const ParticleState& s, const SimConstants& c) {
     const uint32_t n = s.size();
-    dropAround();
     for (uint32_t i = 0; i < n; ++i) {
         const float* x = &s.position[3 * size_t(i)];
         const float* v = &s.velocity[3 * size_t(i)];
@@ -94,15 +93,10 @@ void CpuBackend::loadState(const ParticleState& s, const SimConstants& c) {
         pos_[i] = F4{x[0], x[1], x[2], 0.0f};
         vel_[i] = F4{v[0], v[1], v[2], 0.0f};
         omega_[i] = F4{w[0], w[1], w[2], 0.0f};
-        acc_[i] = F4{0, 0, 0, 0};
-        spinAcc_[i] = F4{0, 0, 0, 0};
         setWater(i, s.water[i]);
         radius_[i] = s.radius[i];
         phase_[i] = s.phase[i];
         id_[i] = s.id[i];
-        density_[i] = 0;
-        pressure_[i] = 0;
-        dead_[i] = 0;
         if (!s.listFrom.empty()) {
             const float* f = &s.listFrom[3 * size_t(i)];
             listFrom_[i] = F4{f[0], f[1], f[2], 0.0f};
@@ -139,14 +133,22 @@ void CpuBackend::loadState(const ParticleState& s, const SimConstants& c) {
     // substep whatever the flag says (listsHold), so the flag is kept as saved; lists of this
     // reach are made again.
     listsValid_ = s.listsValid && s.listFrom.size() == 3 * size_t(n);
+    resume(c);
+}
+
+void CpuBackend::resume(const SimConstants& c) {
+    dropAround();
+    for (uint32_t i = 0; i < n_; ++i) {
+        acc_[i] = F4{0, 0, 0, 0};
+        spinAcc_[i] = F4{0, 0, 0, 0};
+        density_[i] = 0;
+        pressure_[i] = 0;
+        dead_[i] = 0;
+    }
     if (listsValid_ && listReach_ == c.u.cellSize) restoreLists(c);
     flags_.store(0);
     for (size_t k = 0; k < loadWords_; ++k) load_[k].store(0);
 }
-
-// Before a step: nothing to allocate ahead (the grid and lists grow as the substeps need; a
-// failure there is rolled back).
-void CpuBackend::prepareStep(const SimConstants&, uint32_t) {}
 
 // A copy of what a step changes: the particles in their order now, the lists' state and the
 // contact history's front (its blocks by value). Allocates only where the world has grown since
@@ -190,7 +192,6 @@ bool CpuBackend::checkpoint() {
 void CpuBackend::rollback(const SimConstants& c) noexcept {
     Undo& u = undo_;
     const uint32_t n = u.n;
-    dropAround();
     std::copy_n(u.pos.begin(), n, pos_.begin());
     std::copy_n(u.vel.begin(), n, vel_.begin());
     std::copy_n(u.omega.begin(), n, omega_.begin());
@@ -198,14 +199,7 @@ void CpuBackend::rollback(const SimConstants& c) noexcept {
     std::copy_n(u.radius.begin(), n, radius_.begin());
     std::copy_n(u.id.begin(), n, id_.begin());
     std::copy_n(u.phase.begin(), n, phase_.begin());
-    for (uint32_t i = 0; i < n; ++i) {
-        setWater(i, u.water[i]);
-        acc_[i] = F4{0, 0, 0, 0};
-        spinAcc_[i] = F4{0, 0, 0, 0};
-        density_[i] = 0;
-        pressure_[i] = 0;
-        dead_[i] = 0;
-    }
+    for (uint32_t i = 0; i < n; ++i) setWater(i, u.water[i]);
     n_ = n;
     if (maxContacts_ > 0) {
         std::copy_n(u.contactBlock.begin(), n, contactBlock_.begin());
@@ -221,9 +215,7 @@ void CpuBackend::rollback(const SimConstants& c) noexcept {
     sinceSkinTry_ = u.sinceSkinTry;
     gridCount_ = u.gridCount;
     listsValid_ = u.listsValid;
-    if (listsValid_ && listReach_ == c.u.cellSize) restoreLists(c);
-    flags_.store(0);
-    for (size_t k = 0; k < loadWords_; ++k) load_[k].store(0);
+    resume(c);
 }
 
 // The lists of the last rebuild, made again from the positions then (listFrom_): the particles are
@@ -235,6 +227,7 @@ void CpuBackend::restoreLists(const SimConstants& c) {
     allocateGrid(c, cellSize);
     pos_.swap(listFrom_);
     countCells(c, cellSize, gridCount_);
+    gridCounted_ = true;
     bool sorted = true;
     for (uint32_t i = 1; i < gridCount_; ++i) sorted &= cell_[i - 1] <= cell_[i];
     if (sorted) neighbourLists(c);

@@ -529,12 +529,7 @@ void GlBackend::buildGrid(const SimConstants& c) {
     uploadConstants(c);
     uploadColliders(c);
     if (n_ == 0) return;
-    const uint32_t cells = c.u.gridDims.x * c.u.gridDims.y * c.u.gridDims.z;
-    if (cells != cells_ || cellStart_.size() == 0) {
-        bytes_ -= cellStart_.size();
-        allocate(cellStart_, (size_t(cells) + 1) * 4, nullptr);
-        cells_ = cells;
-    }
+    const uint32_t cells = cells_;  // the grid prepareStep made for these constants
     const uint32_t zero = 0;
     gl_.BindBuffer(GL_SHADER_STORAGE_BUFFER, cellStart_.id());
     gl_.ClearBufferData(GL_SHADER_STORAGE_BUFFER, GL_R32UI, GL_RED_INTEGER, GL_UNSIGNED_INT, &zero);

@@ -165,11 +165,9 @@ void GlPrefixSum::dispatchBlocks(const ComputeProgram& program, GLint countLoc, 
 }
 
 void GlPrefixSum::scanLevel(GLuint in, GLuint out, uint32_t count, size_t level) {
-  const uint32_t blocks = static_cast<uint32_t>((uint64_t{count} + SW_SCAN_BLOCK_SIZE - 1) / SW_SCAN_BLOCK_SIZE);
-  if (blockSums_.size() <= level) blockSums_.resize(level + 1);
-  if (blockSums_[level].size() < blocks * sizeof(uint32_t)) blockSums_[level].allocate(*gl_, blocks * sizeof(uint32_t));
+  const uint32_t blocks = levelBlocks(count);
   // By name, not by reference: the level below may grow blockSums_ and move its elements.
-  const GLuint sums = blockSums_[level].id();
+  const GLuint sums = levelSums(level, blocks);
 
   gl_->BindBufferBase(GL_SHADER_STORAGE_BUFFER, SW_BIND_SCAN_IN, in);
   gl_->BindBufferBase(GL_SHADER_STORAGE_BUFFER, SW_BIND_SCAN_OUT, out);
@@ -187,12 +185,21 @@ void GlPrefixSum::scanLevel(GLuint in, GLuint out, uint32_t count, size_t level)
   dispatchBlocks(addOffsets_, addCountLoc_, addGroupOffsetLoc_, count, blocks);
 }
 
+uint32_t GlPrefixSum::levelBlocks(uint32_t count) {
+  return static_cast<uint32_t>((uint64_t{count} + SW_SCAN_BLOCK_SIZE - 1) / SW_SCAN_BLOCK_SIZE);
+}
+
+GLuint GlPrefixSum::levelSums(size_t level, uint32_t blocks) {
+  if (blockSums_.size() <= level) blockSums_.resize(level + 1);
+  if (blockSums_[level].size() < blocks * sizeof(uint32_t)) blockSums_[level].allocate(*gl_, blocks * sizeof(uint32_t));
+  return blockSums_[level].id();
+}
+
 void GlPrefixSum::reserve(uint32_t count) {
   if (!gl_) return;
   for (size_t level = 0;; ++level) {  // the levels scanLevel makes for `count`
-    const uint32_t blocks = static_cast<uint32_t>((uint64_t{count} + SW_SCAN_BLOCK_SIZE - 1) / SW_SCAN_BLOCK_SIZE);
-    if (blockSums_.size() <= level) blockSums_.resize(level + 1);
-    if (blockSums_[level].size() < blocks * sizeof(uint32_t)) blockSums_[level].allocate(*gl_, blocks * sizeof(uint32_t));
+    const uint32_t blocks = levelBlocks(count);
+    levelSums(level, blocks);
     if (blocks <= 1) return;
     count = blocks;
   }

@@ -86,6 +86,9 @@ class GlPrefixSum {
 
  private:
   void scanLevel(GLuint in, GLuint out, uint32_t count, size_t level);
+  // The blocks a level of `count` values has, and that level's block sums (made if missing).
+  static uint32_t levelBlocks(uint32_t count);
+  GLuint levelSums(size_t level, uint32_t blocks);
   void dispatchBlocks(const ComputeProgram& program, GLint countLoc, GLint offsetLoc, uint32_t count,
                       uint32_t blocks);
 
