@@ -9,7 +9,9 @@
 # of times), so `make test` leaves them out (ctest -LE long) and `make test-long` runs them. The
 # agreement tests (backend_agreement_test.cpp) compare gl with cpu on every `make test`.
 set(sw_long_on_gl
+  # Three and five heaps (about two minutes and one each on llvmpipe).
   "DryHeap.FourteenGrainsAcrossStandsAtTheAngleOfReposeOfDrySand"
+  "DryHeap.TenGrainsAcrossStandsAtTheAngleOfReposeOfDrySandOnAverage"
   "Column.DampColumnStandsDryCollapsesOverwetSpreads"
   "DemCollision.LiquidBridgeActsOnlyOnSeparatingWetPairs"
   "DemCollision.WetGrainsReboundLessByTheWetnessDampingLaw"

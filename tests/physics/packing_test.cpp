@@ -123,10 +123,14 @@ INSTANTIATE_TEST_SUITE_P(Backends, Packing, ::testing::Values(SW_BACKEND_CPU), P
 // Blocks twice as tall as wide (10 x 20 x 10 cm, 250 grains each), dropped at once in one world,
 // far apart: dry, damp (w = 0.05, the strongest cohesion), wet (0.25) and overwet (0.9). After 3 s:
 // - a dry block slumps below half its height under both models (Lube et al. 2004 measure about a
-//   third for this aspect ratio; measured 0.25 static, 0.18 paper, which has no static friction);
+//   third for this aspect ratio; measured 0.28 static, 0.18 paper, which has no static friction);
 // - in the static model a damp block keeps 85% (measured 0.97), a wet one stands higher than the dry
 //   one (0.94) and an overwet one lower (0.16): Fig. 7's order;
-// - a dry block on the lattice option keeps 0.99 of its height (why the lattice is not the default).
+// - under the paper model a dry block on the lattice option keeps 0.99 of its height: its columns of
+//   grains exactly on top of each other stand, as nothing there breaks their symmetry (why the
+//   lattice is not the default). Under the static model it falls (to 0.24) since mu_r is 0.33 (it stood
+//   at 0.4, the default until 2026-12-22), so there it is printed, not held; the lattice's sites
+//   are tested by Packing.DefaultIsARandomPacking... above.
 class Blocks : public BackendTest<BackendModel> {
 protected:
     swModel model() const { return std::get<1>(GetParam()); }
@@ -181,7 +185,9 @@ TEST_P(Blocks, DryBlocksSlumpAndDampOnesStandAtTheDefaults) {
                     blocks[b].name, ratio[b]);
     }
     EXPECT_LT(ratio[0], 0.5) << "a dry block of the default packing stood";
-    EXPECT_GT(ratio[1], 0.95) << "the lattice option is no longer the lattice that stands";
+    if (!staticModel) {
+        EXPECT_GT(ratio[1], 0.95) << "the lattice option is no longer the lattice that stands";
+    }
     if (staticModel) {
         EXPECT_GE(ratio[2], 0.85) << "a damp block did not stand";
         EXPECT_GT(ratio[3], ratio[0] + 0.2) << "a wet block did not stand higher than a dry one";
@@ -194,7 +200,8 @@ INSTANTIATE_TEST_SUITE_P(Backends, Blocks, testBackendsAndModels(), ParamName())
 // The damp column: 16 cm wide and 40 cm tall (1280 grains, w = 0.05), dropped at once at the
 // defaults, keeps at least 85% of its height after 3 s, as real damp sand of that width does
 // (Pakpour et al. 2012 stand such columns well over half a metre). Measured on cpu: 0.95. With the
-// cohesion of five grain weights used before (k_c, now ten) it fell to 0.41.
+// cohesion of five grain weights used before (k_c, now twelve) it fell to 0.41; with ten and the
+// rolling friction mu_r = 0.33 to 0.38 (ten had held it, 0.97, when mu_r was 0.4).
 class DampColumn : public BackendTest<> {};
 
 TEST_P(DampColumn, SixteenCentimetresWideStandsFortyTall) {

@@ -73,40 +73,117 @@ Shape measure(swWorldId world, float cx, float cz) {
     return s;
 }
 
-// Angle of repose of a heap, from its surface: the grains with no other grain centre above them
-// within 1.5R horizontally (the free surface), a least-squares line of their tops against their
-// distance from the axis, over those whose top lies between 20% of the peak (and above the foot:
-// at least 3R, more than one layer) and 80% of it (below the rounded summit); angle = atan(-slope).
-// Surface grains rather than the highest grain of each ring: a narrow heap has only a few rings,
-// and the ring maxima scatter by several degrees between seeds.
-double reposeAngle(swWorldId world, float cx, float cz) {
-    std::vector<Particle> ps = readParticles(world);
-    float peak = 0.0f;
+// The free surface of a heap: the grains with no other grain centre above them within 1.5R
+// horizontally, as (distance from the axis, top) pairs; and the highest top.
+struct Surface {
+    std::vector<std::pair<double, double>> grains;
+    double peak = 0.0;
+};
+
+Surface freeSurface(const std::vector<Particle>& ps, float cx, float cz) {
+    Surface s;
     for (const Particle& p : ps)
-        if (p.phase == SW_PHASE_SAND) peak = std::max(peak, p.x[1] + p.radius);
-    double sx = 0, sy = 0, sxx = 0, sxy = 0;
-    int n = 0;
+        if (p.phase == SW_PHASE_SAND) s.peak = std::max(s.peak, double(p.x[1] + p.radius));
     for (const Particle& p : ps) {
         if (p.phase != SW_PHASE_SAND) continue;
-        const float top = p.x[1] + p.radius;
-        if (top < std::max(0.2f * peak, 3.0f * kR) || top > 0.8f * peak) continue;
         bool covered = false;
         for (const Particle& q : ps)
-            if (q.x[1] > p.x[1] + 0.5f * kR && std::hypot(q.x[0] - p.x[0], q.x[2] - p.x[2]) < 1.5f * kR) {
+            if (q.x[1] > p.x[1] + 0.5f * kR && std::fabs(q.x[0] - p.x[0]) < 1.5f * kR &&
+                std::hypot(q.x[0] - p.x[0], q.x[2] - p.x[2]) < 1.5f * kR) {
                 covered = true;
                 break;
             }
-        if (covered) continue;
-        const double r = std::hypot(p.x[0] - cx, p.x[2] - cz);
-        sx += r; sy += top; sxx += r * r; sxy += r * top;
-        ++n;
+        if (!covered) s.grains.emplace_back(std::hypot(p.x[0] - cx, p.x[2] - cz), double(p.x[1] + p.radius));
     }
-    if (n < 10) return -1.0;
-    const double slope = (n * sxy - sx * sy) / (n * sxx - sx * sx);
-    return std::atan(-slope) * 180.0 / kPiD;
+    return s;
 }
 
+// Angle of repose of a heap, from its flank: a least-squares line of the free surface's tops
+// against their distance from the axis, over the grains whose distance lies where the heap falls
+// from 80% of its peak (below the rounded or flat summit) to 20% of it (and at least 3R: above the
+// single layer of grains at the foot); angle = atan(-slope). Where the flank lies comes from a
+// first fit, over the grains whose tops lie in that band. That first fit is not the answer: a band
+// chosen by height, the fitted variable, cuts off the low tops at its foot and the high ones at
+// its head, and so flattens the line, by 4-8 degrees on a heap ten grain radii tall (this was the
+// heap tests' measure until 2026-12-22; ReposeMeasure below holds both to cones of known angle).
+// The second fit chooses by distance, the free variable, which biases nothing. It is done once:
+// iterated, the choice can run up a concave flank into its steepest part.
+// Surface grains rather than the highest grain of each ring: a narrow heap has only a few rings,
+// and their maxima scatter more.
+double reposeAngle(const std::vector<Particle>& ps, float cx, float cz) {
+    const Surface s = freeSurface(ps, cx, cz);
+    const double lo = std::max(0.2 * s.peak, 3.0 * kR), hi = 0.8 * s.peak;
+    struct Fit {
+        double intercept = 0, slope = 0;
+        int n = 0;
+    };
+    auto fit = [&](auto&& chosen) {
+        double sx = 0, sy = 0, sxx = 0, sxy = 0;
+        Fit f;
+        for (const auto& [r, top] : s.grains) {
+            if (!chosen(r, top)) continue;
+            sx += r; sy += top; sxx += r * r; sxy += r * top;
+            ++f.n;
+        }
+        if (f.n >= 10) {
+            f.slope = (f.n * sxy - sx * sy) / (f.n * sxx - sx * sx);
+            f.intercept = (sy - f.slope * sx) / f.n;
+        }
+        return f;
+    };
+    const Fit band = fit([&](double, double top) { return top >= lo && top <= hi; });
+    if (band.n < 10 || !(band.slope < 0.0)) return -1.0;
+    const double head = (hi - band.intercept) / band.slope, foot = (lo - band.intercept) / band.slope;
+    const Fit flank = fit([&](double r, double) { return r >= head && r <= foot; });
+    if (flank.n < 10) return -1.0;
+    return std::atan(-flank.slope) * 180.0 / kPiD;
+}
+
+double reposeAngle(swWorldId world, float cx, float cz) { return reposeAngle(readParticles(world), cx, cz); }
+
 }  // namespace
+
+// The measure of the heap tests, on heaps of known angle: cones of 26, 32 and 38 degrees, 10, 14
+// and 20 grain radii tall, cut from the default packing of a box (a grain is kept where its top
+// is under the cone; the bottom layer is kept 4R past the cone's foot, as the few grains that run
+// out around a real heap), with eight packing seeds (three at 20R). The measure finds each cone's
+// angle within 4 degrees at 10R and 2 degrees at 14R and 20R, and the mean over the seeds within a
+// degree. Measured (2026-12-22): means off by -0.7 to +0.2 degrees, single cones by up to 3.5 at
+// 10R, 1.9 at 14R and 0.8 at 20R. The band chosen by height that the heap tests used before gave
+// means off by -4.6 to -7.5 degrees at 10R, -1.6 to -2.2 at 14R and -0.7 to -0.9 at 20R (single
+// cones up to 10.3 degrees off): 39 of these checks fail with it.
+TEST(ReposeMeasure, FindsTheAngleOfConesCutFromThePacking) {
+    for (float tall : {10.0f, 14.0f, 20.0f}) {
+        const uint32_t seeds = tall < 20.0f ? 8 : 3;  // a 20R cone's measure scatters less (and costs more)
+        for (double degrees : {26.0, 32.0, 38.0}) {
+            const double slope = std::tan(degrees * kPiD / 180.0), height = tall * kR, foot = height / slope;
+            double sum = 0.0;
+            for (uint32_t seed = 1; seed <= seeds; ++seed) {
+                swWorldDef def = staticDef(SW_BACKEND_CPU, vec3(1.0f, 0.8f, 1.0f));
+                def.seed = seed;
+                def.maxParticles = 60000;
+                World world(def);
+                ASSERT_TRUE(world.valid()) << swGetLastError();
+                swBoxDef box = swDefaultBoxDef();
+                box.lo = vec3(float(0.5 - foot - 5 * kR), 0.0f, float(0.5 - foot - 5 * kR));
+                box.hi = vec3(float(0.5 + foot + 5 * kR), float(height + 2 * kR), float(0.5 + foot + 5 * kR));
+                SW_ASSERT_OK(swWorld_AddSandBox(world.id(), &box, nullptr));
+                std::vector<Particle> cone;
+                for (const Particle& p : readParticles(world.id())) {
+                    const double r = std::hypot(p.x[0] - 0.5, p.x[2] - 0.5);
+                    if (p.x[1] + p.radius <= height - r * slope || (p.x[1] < 1.5f * p.radius && r < foot + 4 * kR))
+                        cone.push_back(p);
+                }
+                const double measured = reposeAngle(cone, 0.5f, 0.5f);
+                std::printf("cone %gR tall, %g deg, seed %u: %zu grains, measured %.2f deg\n", double(tall), degrees,
+                            seed, cone.size(), measured);
+                EXPECT_NEAR(measured, degrees, tall < 14.0f ? 4.0 : 2.0) << tall << "R tall, seed " << seed;
+                sum += measured;
+            }
+            EXPECT_NEAR(sum / seeds, degrees, 1.0) << tall << "R tall, the mean of " << seeds << " seeds";
+        }
+    }
+}
 
 class StaticModel : public BackendTest<> {};
 
@@ -114,52 +191,89 @@ class StaticModel : public BackendTest<> {};
 // (the default packing, 2.5 times as tall as wide), lifted slowly, so that the grains run out at
 // the bottom and build the heap layer by layer. The heap stands at an angle of repose within what
 // real dry sand shows, 30-35 degrees, and keeps it: the angle changes by less than a degree
-// between 1 s and 2 s after the tube is gone, and nothing moves faster than 1 cm/s.
+// between 1 s and 2 s after the tube is gone, and 99% of the grains move slower than 1 mm/s (a
+// grain may still roll at the foot: one did at 1.2 cm/s on gl, 10R, seed 2).
 // The tube rises by a quarter of its width a second (3.5 cm/s at 14R, 5 cm/s at 20R): lifted
 // faster, or with more wall friction, a narrow tube carries its column up and drops it as a whole,
 // and a released column spreads to a flatter deposit than the angle of repose (Lube et al. 2004;
-// the dry blocks of packing_test.cpp). The 14R heap (882 grains, 14 s) runs in `make test` on
-// every backend (gl: `long`), the 20R one (2500 grains, 18 s, two to six minutes on cpu) in
-// `make test-long`. Measured on cpu (2026-12-21, world seeds 1 (the default), 2, 3): 32.2, 27.0 and
-// 31.0 degrees at 14R, so the 14R test holds for the default seed but not for every seed; 31.2 at
-// 20R (default seed, 2026-12-19). At 10R across (325 grains): 24.2, 27.1, 26.5 degrees, below real
-// sand: left open in issue 11. At 10R neither more friction (mu_s 1.0: 20.5-25.8), more rolling
-// resistance (mu_r 0.8: 20.4-34.5) nor more damping (k_d x2: 22.1-32.2, x4: 21.8-27.6) moves the
-// angle beyond the spread between seeds.
+// the dry blocks of packing_test.cpp).
+// A small heap's angle differs from heap to heap (which grain lands where), and its grains give
+// it only to within the measure's own error (ReposeMeasure: 2 degrees at 14R, 3.5 at 10R on cones
+// of known angle). So the narrow heaps are built with several world seeds: their mean lies within
+// 30-35 degrees, each heap within that range widened by the measure's error.
+// - 14R (882 grains, 14 s): seeds 1 (the default), 2, 3, each within 28-37; cpu in `make test`,
+//   gl in `make test-long`.
+// - 10R (325 grains, 14.5 s), a heap ten grain radii tall: seeds 1-5, each within 26-39; cpu in
+//   `make test`, gl in `make test-long`.
+// - 20R (2500 grains, 18 s, two to six minutes on cpu): the default seed within 30-35; cpu,
+//   `make test-long`.
+// Measured (2026-12-22, mu_r = 0.33), cpu: 33.3, 31.4, 31.6 at 14R (mean 32.1); 33.2, 36.8, 31.0,
+// 30.7, 37.3 at 10R (mean 33.8); 32.5 at 20R. gl: 34.9, 33.6, 32.9 at 14R (mean 33.8); 30.8, 30.7,
+// 28.5, 30.6, 29.6 at 10R (mean 30.0). The five-seed mean at 10R moves by 2 degrees or more between
+// realizations (another mu_r, another backend's sum order), so that test may fail after a change
+// that moves every grain, with no change to the sand's angle of repose: it then needs more seeds.
+// The default mu_r was 0.4 until then: 34.3 on average at 14R on cpu (up to 35.5); 0.35 gave 35.1
+// at 14R on gl, 0.32 gave 30.1 at 10R on cpu.
 class DryHeap : public BackendTest<> {
 protected:
-    void heapAcross(float grainsAcross) {
+    // Builds a heap with world seed `seed` and returns its angle 2 s after the tube is gone.
+    double heapAcross(float grainsAcross, uint32_t seed) {
         const float cx = 0.5f, cz = 0.5f, width = grainsAcross * kR, height = 2.5f * width;
         const float liftSpeed = 0.25f * width;  // m/s
-        World world(staticDef(backend(), vec3(1.0f, 0.8f, 1.0f)));
-        ASSERT_TRUE(world.valid()) << swGetLastError();
+        swWorldDef def = staticDef(backend(), vec3(1.0f, 0.8f, 1.0f));
+        def.seed = seed;
+        World world(def);
+        EXPECT_TRUE(world.valid()) << swGetLastError();
         addColumn(world.id(), cx, cz, width, height, 0.0f);
         const std::vector<swColliderId> tube = addTube(world.id(), cx, cz, width, 0.8f);
         stepFor(world.id(), 0.5f);  // the packing settles in the tube
-        for (swColliderId w : tube) SW_ASSERT_OK(swCollider_SetVelocity(w, vec3(0, liftSpeed, 0), vec3(0, 0, 0)));
+        for (swColliderId w : tube) EXPECT_EQ(swCollider_SetVelocity(w, vec3(0, liftSpeed, 0), vec3(0, 0, 0)), SW_OK);
         stepFor(world.id(), (height + 0.05f) / liftSpeed);  // its foot clears the column's top
-        for (swColliderId w : tube) SW_ASSERT_OK(swDestroyCollider(w));
+        for (swColliderId w : tube) EXPECT_EQ(swDestroyCollider(w), SW_OK);
         stepFor(world.id(), 1.0f);
         const double atOne = reposeAngle(world.id(), cx, cz);
         stepFor(world.id(), 1.0f);
         const double atTwo = reposeAngle(world.id(), cx, cz);
         const swStats st = stats(world.id());
-        std::printf("angle of repose (%s, %gR across, %u grains): %.2f deg 1 s after the tube is gone, %.2f deg after "
-                    "2 s; max speed %.4f m/s\n",
-                    backendName(backend()), double(grainsAcross), st.sandCount, atOne, atTwo, double(st.maxSpeed));
-        EXPECT_LT(st.maxSpeed, 0.01f) << "the heap is still moving";
-        EXPECT_GE(atTwo, 30.0);
-        EXPECT_LE(atTwo, 35.0);
-        EXPECT_LT(std::fabs(atTwo - atOne), 1.0);
+        std::vector<float> speeds;
+        for (const Particle& p : readParticles(world.id()))
+            speeds.push_back(std::sqrt(p.v[0] * p.v[0] + p.v[1] * p.v[1] + p.v[2] * p.v[2]));
+        std::sort(speeds.begin(), speeds.end());
+        const float slow = speeds.empty() ? 0.0f : speeds[size_t(0.99 * double(speeds.size() - 1))];
+        std::printf("angle of repose (%s, %gR across, %u grains, seed %u): %.2f deg 1 s after the tube is gone, "
+                    "%.2f deg after 2 s; 99th percentile speed %.5f m/s, max %.4f m/s\n",
+                    backendName(backend()), double(grainsAcross), st.sandCount, seed, atOne, atTwo, double(slow),
+                    double(st.maxSpeed));
+        EXPECT_LT(slow, 0.001f) << "the heap is still moving (seed " << seed << ")";
+        EXPECT_LT(std::fabs(atTwo - atOne), 1.0) << "seed " << seed;
         EXPECT_EQ(st.flags & SW_FLAG_CONTACT_CAPACITY, 0u);
+        return atTwo;
+    }
+    // Heaps with world seeds 1..seeds: their mean angle within 30-35 degrees, each within that range
+    // widened by `slack` (the measure's error at that size).
+    void heapsAcross(float grainsAcross, uint32_t seeds, double slack) {
+        double sum = 0.0;
+        for (uint32_t seed = 1; seed <= seeds; ++seed) {
+            const double angle = heapAcross(grainsAcross, seed);
+            EXPECT_GE(angle, 30.0 - slack) << "seed " << seed;
+            EXPECT_LE(angle, 35.0 + slack) << "seed " << seed;
+            sum += angle;
+        }
+        std::printf("angle of repose (%s, %gR across): %.2f deg, the mean of %u seeds\n", backendName(backend()),
+                    double(grainsAcross), sum / seeds, seeds);
+        EXPECT_GE(sum / seeds, 30.0);
+        EXPECT_LE(sum / seeds, 35.0);
     }
 };
 
-TEST_P(DryHeap, FourteenGrainsAcrossStandsAtTheAngleOfReposeOfDrySand) { heapAcross(14.0f); }
+TEST_P(DryHeap, FourteenGrainsAcrossStandsAtTheAngleOfReposeOfDrySand) { heapsAcross(14.0f, 3, 2.0); }
+TEST_P(DryHeap, TenGrainsAcrossStandsAtTheAngleOfReposeOfDrySandOnAverage) { heapsAcross(10.0f, 5, 4.0); }
 TEST_P(DryHeap, TwentyGrainsAcrossStandsAtTheAngleOfReposeOfDrySand) {
     if (backend() != SW_BACKEND_CPU)
         GTEST_SKIP() << "2500 grains for 18 s would take over ten minutes on llvmpipe; the 14R heap covers this backend";
-    heapAcross(20.0f);
+    const double angle = heapAcross(20.0f, 1);
+    EXPECT_GE(angle, 30.0);
+    EXPECT_LE(angle, 35.0);
 }
 
 // Columns twice as tall as wide made by swWorld_AddSandBox in a tube, settled, then released: the
@@ -175,7 +289,7 @@ TEST_P(DryHeap, TwentyGrainsAcrossStandsAtTheAngleOfReposeOfDrySand) {
 //   the other backends in `make test-long` (minutes on llvmpipe);
 // - 16R x 32R (about 900 grains), settled 1.5 s, the damp one watched for 6 s, the others for 4 s:
 //   `make test-long` (a minute and more on cpu; cpu only). Measured on cpu with the default
-//   packing: damp 1.00, dry 0.31, overwet 0.27.
+//   packing: damp 1.00, dry 0.30, overwet 0.25 (2026-12-22).
 // The small one is the large one's twin in `make test`: the same aspect ratio gives the same
 // expected collapse, and each of its columns spans 12 grains, enough for a tube-settled packing, a
 // dry collapse to a third and an overwet spread (measured on cpu: damp 1.00, dry 0.32, overwet 0.28
@@ -236,7 +350,7 @@ TEST_P(Column, SixteenGrainsAcrossDampStandsDryCollapsesOverwetSpreads) {
 // One grain resting on the floor under gravity tilted by theta: it stays put when theta is below
 // the friction angle and slides (or rolls) above it. A sphere on a plane is held against sliding
 // by mu_s and against rolling by mu_r (the rolling spring's limit mu_r R |F_n| against the torque
-// R m g sin(theta)), so its friction angle is atan(min(mu_s, mu_r)) = 21.8 deg with the defaults.
+// R m g sin(theta)), so its friction angle is atan(min(mu_s, mu_r)) = 18.3 deg with the defaults.
 class Slope : public BackendTest<> {
 protected:
     float drift(float degrees, float seconds) {
@@ -410,3 +524,4 @@ INSTANTIATE_TEST_SUITE_P(Backends, DryHeap, testBackends(), ParamName());
 INSTANTIATE_TEST_SUITE_P(Backends, Column, testBackends(), ParamName());
 INSTANTIATE_TEST_SUITE_P(Backends, Slope, testBackends(), ParamName());
 INSTANTIATE_TEST_SUITE_P(Backends, Bridge, testBackends(), ParamName());
+
