@@ -285,7 +285,7 @@ TEST_P(DryHeap, TwentyGrainsAcrossStandsAtTheAngleOfReposeOfDrySand) {
 // 0.2-0.5 of H0. An overwet one (w = 0.9) flows out at least as far as the dry one
 // (95th-percentile runout) and ends lower.
 // Two sizes, the same aspect ratio and assertions:
-// - 12R x 24R (360 grains), settled 1 s, released for 3 s: `make test` on cpu (about 20 s), and on
+// - 12R x 24R (360 grains), settled 1 s, released for 3 s: `make test` on cpu (about 25 s), and on
 //   the other backends in `make test-long` (minutes on llvmpipe);
 // - 16R x 32R (about 900 grains), settled 1.5 s, the damp one watched for 6 s, the others for 4 s:
 //   `make test-long` (a minute and more on cpu; cpu only). Measured on cpu with the default
@@ -295,9 +295,10 @@ TEST_P(DryHeap, TwentyGrainsAcrossStandsAtTheAngleOfReposeOfDrySand) {
 // dry collapse to a third and an overwet spread (measured on cpu: damp 1.00, dry 0.32, overwet 0.28
 // on 2026-12-20). The damp column's cohesion is held at a larger size in `make test` by
 // DampColumn.SixteenCentimetresWideStandsFortyTall (packing_test.cpp).
-// A wetter column, w = 0.2, ends at 0.64 of its height at 16R (it stood at 0.9 on the old jittered
-// lattice, which hid how weak cohesion is): taller than the dry one, but not standing; left open in
-// issue 11.
+// A wetter one (w = 0.2, cohesion at 0.73 of its strongest) keeps at least 85% of its height too:
+// measured 1.00 at both sizes, cpu and gl at 12R (2026-12-22, k_c = twelve grain weights; ten give
+// the same). An earlier measure had it end at 0.64 at 16R; with k_c at five grain weights it falls
+// to 0.53 there (the 12R one still stands).
 class Column : public BackendTest<> {
 protected:
     struct Result {
@@ -323,15 +324,18 @@ protected:
     void dampStandsDryCollapsesOverwetSpreads(bool small) {
         const float width = small ? 0.12f : 0.16f, settle = small ? 1.0f : 1.5f;
         const Result wet = release(width, 0.05f, settle, small ? 3.0f : 6.0f);
+        const Result wetter = release(width, 0.2f, settle, small ? 3.0f : 4.0f);
         const Result dry = release(width, 0.0f, settle, small ? 3.0f : 4.0f);
         const Result overwet = release(width, 0.9f, settle, small ? 3.0f : 4.0f);
         std::printf("columns %gR across, %s (height after / settled height, runout m): damp %.3f/%.3f = %.2f, %.3f; "
-                    "dry %.3f/%.3f = %.2f, %.3f; overwet %.3f/%.3f = %.2f, %.3f\n",
+                    "w = 0.2 %.3f/%.3f = %.2f; dry %.3f/%.3f = %.2f, %.3f; overwet %.3f/%.3f = %.2f, %.3f\n",
                     double(width / kR), backendName(backend()), wet.shape.height, wet.settled,
-                    wet.shape.height / wet.settled, wet.shape.runout, dry.shape.height, dry.settled,
+                    wet.shape.height / wet.settled, wet.shape.runout, wetter.shape.height, wetter.settled,
+                    wetter.shape.height / wetter.settled, dry.shape.height, dry.settled,
                     dry.shape.height / dry.settled, dry.shape.runout, overwet.shape.height, overwet.settled,
                     overwet.shape.height / overwet.settled, overwet.shape.runout);
         EXPECT_GE(wet.shape.height, 0.85f * wet.settled);
+        EXPECT_GE(wetter.shape.height, 0.85f * wetter.settled) << "a wet column (w = 0.2) did not stand";
         EXPECT_GE(dry.shape.height, 0.2f * dry.settled);
         EXPECT_LE(dry.shape.height, 0.5f * dry.settled);
         EXPECT_GE(overwet.shape.runout, dry.shape.runout);
