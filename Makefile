@@ -42,7 +42,7 @@ capture: build
 # SANDWATER_TEST_BACKENDS=cpu leaves gl out (ctest -LE gl does the same for the C tests).
 GL_REQUIRED = $${SANDWATER_GL_REQUIRED:-$$(bash .ci/gl-expected)}
 
-# The gl variants of the nine longest physics scenes, and the 20R dry heap and the 16R columns
+# The gl variants of the ten longest physics scenes, and the 20R dry heap and the 16R columns
 # (cpu only; the 12R columns are their twin in `make test`), carry the label `long` (minutes
 # each): `make test` leaves them out, `make test-long` runs just them.
 test-c: build

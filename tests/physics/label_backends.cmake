@@ -9,7 +9,8 @@
 # of times), so `make test` leaves them out (ctest -LE long) and `make test-long` runs them. The
 # agreement tests (backend_agreement_test.cpp) compare gl with cpu on every `make test`.
 set(sw_long_on_gl
-  # Three and five heaps (about two minutes and one each on llvmpipe).
+  # Three and ten heaps (about two minutes and one each on llvmpipe; the ten get a longer timeout
+  # below).
   "DryHeap.FourteenGrainsAcrossStandsAtTheAngleOfReposeOfDrySand"
   "DryHeap.TenGrainsAcrossStandsAtTheAngleOfReposeOfDrySandOnAverage"
   "Column.DampColumnStandsDryCollapsesOverwetSpreads"
@@ -54,6 +55,9 @@ foreach(sw_test IN LISTS sandwater_physics_TESTS)
       list(FIND sw_labels long sw_long_at)
       if(NOT sw_long_at EQUAL -1)
         set(sw_timeout 900)  # minutes each, and make test-long runs two at a time
+        if(sw_test MATCHES "DryHeap.TenGrainsAcross")
+          set(sw_timeout 1800)  # ten heaps: about 8 minutes on llvmpipe, more beside another test
+        endif()
       endif()
       set_tests_properties("${sw_test}" PROPERTIES LABELS "${sw_labels}" TIMEOUT ${sw_timeout})
       # The cpu variants step their worlds on two worker threads (worldDef's threadCount), whose

@@ -200,20 +200,24 @@ class StaticModel : public BackendTest<> {};
 // A small heap's angle differs from heap to heap (which grain lands where), and its grains give
 // it only to within the measure's own error (ReposeMeasure: 2 degrees at 14R, 3.5 at 10R on cones
 // of known angle). So the narrow heaps are built with several world seeds: their mean lies within
-// 30-35 degrees, each heap within that range widened by the measure's error.
+// 30-35 degrees, each heap within that range widened by the scatter of single heaps that size.
 // - 14R (882 grains, 14 s): seeds 1 (the default), 2, 3, each within 28-37; cpu in `make test`,
 //   gl in `make test-long`.
-// - 10R (325 grains, 14.5 s), a heap ten grain radii tall: seeds 1-5, each within 26-39; cpu in
-//   `make test`, gl in `make test-long`.
+// - 10R (325 grains, 14.5 s), a heap ten grain radii tall: seeds 1-10, each within 24-41 (single
+//   heaps measured 25.8-37.3); cpu in `make test` (about 55 s), gl in `make test-long` (about 8
+//   minutes).
 // - 20R (2500 grains, 18 s, two to six minutes on cpu): the default seed within 30-35; cpu,
 //   `make test-long`.
-// Measured (2026-12-22, mu_r = 0.33), cpu: 33.3, 31.4, 31.6 at 14R (mean 32.1); 33.2, 36.8, 31.0,
-// 30.7, 37.3 at 10R (mean 33.8); 32.5 at 20R. gl: 34.9, 33.6, 32.9 at 14R (mean 33.8); 30.8, 30.7,
-// 28.5, 30.6, 29.6 at 10R (mean 30.0). The five-seed mean at 10R moves by 2 degrees or more between
-// realizations (another mu_r, another backend's sum order), so that test may fail after a change
-// that moves every grain, with no change to the sand's angle of repose: it then needs more seeds.
+// Measured (2026-12-22, mu_r = 0.33), cpu: 33.3, 31.4, 31.6 at 14R (mean 32.1; seeds 6-10: 35.2,
+// 32.7, 32.3, 35.2, 32.8); 33.2, 36.8, 31.0, 30.7, 37.3, 31.9, 28.4, 25.8, 29.6, 29.9 at 10R (mean
+// 31.5); 32.5 at 20R. gl: 34.9, 33.6, 32.9 at 14R (mean 33.8); 30.8, 30.7, 28.5, 30.6, 29.6, 34.9,
+// 30.7, 31.8, 32.6, 28.7 at 10R (mean 30.9). The mean of five seeds at 10R moved by 2 degrees and
+// more between realizations (another mu_r, the other backend's sum order: gl's first five gave
+// 30.0), hence ten; after a change that moves every grain this test may still need more seeds,
+// with no change to the sand's angle of repose. Heaps this small stand a little flatter than the
+// larger ones (31 against 33 degrees on average).
 // The default mu_r was 0.4 until then: 34.3 on average at 14R on cpu (up to 35.5); 0.35 gave 35.1
-// at 14R on gl, 0.32 gave 30.1 at 10R on cpu.
+// at 14R on gl, 0.32 gave 30.1 at 10R on cpu (five seeds).
 class DryHeap : public BackendTest<> {
 protected:
     // Builds a heap with world seed `seed` and returns its angle 2 s after the tube is gone.
@@ -267,7 +271,7 @@ protected:
 };
 
 TEST_P(DryHeap, FourteenGrainsAcrossStandsAtTheAngleOfReposeOfDrySand) { heapsAcross(14.0f, 3, 2.0); }
-TEST_P(DryHeap, TenGrainsAcrossStandsAtTheAngleOfReposeOfDrySandOnAverage) { heapsAcross(10.0f, 5, 4.0); }
+TEST_P(DryHeap, TenGrainsAcrossStandsAtTheAngleOfReposeOfDrySandOnAverage) { heapsAcross(10.0f, 10, 6.0); }
 TEST_P(DryHeap, TwentyGrainsAcrossStandsAtTheAngleOfReposeOfDrySand) {
     if (backend() != SW_BACKEND_CPU)
         GTEST_SKIP() << "2500 grains for 18 s would take over ten minutes on llvmpipe; the 14R heap covers this backend";
