@@ -217,6 +217,10 @@ swResult checkRoom(World& w, uint64_t adding, const char* fn) {
     if (uint64_t(w.count()) + adding > w.capacity())
         return fail(SW_ERROR_CAPACITY, "%s: adding %llu particles to %u would exceed max_particles = %u; nothing was added",
                     fn, (unsigned long long)adding, w.count(), w.capacity());
+    if (adding > w.idsLeft())
+        return fail(SW_ERROR_CAPACITY, "%s: adding %llu particles needs more ids than the %u this world has left (a world "
+                    "gives out %u in its lifetime); nothing was added", fn, (unsigned long long)adding, w.idsLeft(),
+                    World::kIdLimit);
     return SW_OK;
 }
 

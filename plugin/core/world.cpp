@@ -335,8 +335,8 @@ void World::emit(float dt) {
         const double whole = std::floor(f.pending);
         f.pending -= whole;
         uint64_t n = uint64_t(whole);
-        const uint32_t room = cap - std::min(cap, backend_->count() + emitBatch_.size());
-        if (n > room) {
+        const uint32_t room = std::min(cap - std::min(cap, backend_->count() + emitBatch_.size()), kIdLimit - id);
+        if (n > room) {  // no room in the world, or no ids left
             n = room;
             flags |= SW_FLAG_PARTICLE_CAPACITY;
         }

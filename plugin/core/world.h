@@ -5,6 +5,7 @@
 #include "core/backend.h"
 #include "core/id_pool.h"
 #include "core/world_renderer.h"
+#include "model/constants.h"
 
 #include <sandwater/sandwater.h>
 
@@ -94,6 +95,12 @@ public:
 
     uint32_t count() const { return backend_->count(); }
     uint32_t capacity() const { return info_.maxParticles; }
+    // Particle ids are given out once each, from 0, and stay below the walls' contact keys (a grain
+    // keys its contact history by its partner's id or SW_WALL_KEY + wall): kIdLimit ids in all, a
+    // world's lifetime (2000 particles a second for 24 days). Adds past them are refused, emitters
+    // stop (SW_FLAG_PARTICLE_CAPACITY) and a snapshot whose next id is past them does not load.
+    static constexpr uint32_t kIdLimit = SW_WALL_KEY;
+    uint32_t idsLeft() const { return kIdLimit - nextId_; }
 
     /// Lattice sites of a box (spacing 2R for sand, R for water).
     static uint32_t latticeCount(const Vec3& lo, const Vec3& hi, float spacing, uint32_t dims[3]);

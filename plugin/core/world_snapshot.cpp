@@ -137,6 +137,11 @@ bool World::restore(const Snapshot& s, std::string& message) {
         colliders_.appendSlot(in.generation, in.live, std::move(col));
     }
 
+    if (s.nextId > kIdLimit) {
+        std::snprintf(buf, sizeof buf, "its next particle id %u is past the last a world gives out (%u)", s.nextId,
+                      kIdLimit - 1);
+        return refuse(buf);
+    }
     // Particles: in the domain, finite, of a known phase, each grain's radius its wetness's,
     // water within what a particle can hold, ids unique and below the next id.
     const ParticleState& p = s.particles;

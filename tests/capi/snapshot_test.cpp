@@ -394,6 +394,81 @@ void testVersionOne() {
     swDestroyWorld(w);
 }
 
+// Particle ids are given out once each and end below the walls' contact keys (0xFFFF0000): a world
+// that has given out nearly all of them refuses an add that needs more (and adds nothing), adds
+// what fits, stops its faucets (SW_FLAG_PARTICLE_CAPACITY) and saves a snapshot that loads again;
+// a snapshot whose next id is past the last is refused. (The snapshot fuzzer found the world's
+// counter wrapping to 0 past 2^32 - 1, after which its own snapshot did not load.) A world reaches
+// the end only after 4.29e9 particles, so the test starts from a snapshot whose next id is set
+// near it.
+void testIdLimit() {
+    const uint32_t limit = 0xFFFF0000u;
+    swResult code;
+    swWorldId w = makeWorld(SW_BACKEND_CPU, SW_MODEL_DEFAULT, 400, &code);
+    swBoxDef box = swDefaultBoxDef();
+    box.lo = v3(0.1f, 0.0f, 0.1f);
+    box.hi = v3(0.16f, 0.04f, 0.16f);
+    swWorld_AddSandBox(w, &box, nullptr);
+    swFaucetDef f = swDefaultFaucetDef();
+    f.position = v3(0.13f, 0.15f, 0.13f);
+    f.radius = 0.02f;
+    f.rate = 1000.0f;
+    swEmitterId faucet{};
+    CHECK(swWorld_CreateFaucet(w, &f, &faucet) == SW_OK, "the faucet: %s", swGetLastError());
+    std::vector<uint8_t> bytes = save(w);
+    const uint32_t count = statsOf(w).particleCount;  // ids 0 .. count - 1 given out
+    swDestroyWorld(w);
+    // The counters follow the parameters, each a length-prefixed name and a float (snapshot.cpp).
+    auto u32 = [&](size_t at) {
+        return uint32_t(bytes[at]) | uint32_t(bytes[at + 1]) << 8 | uint32_t(bytes[at + 2]) << 16 |
+               uint32_t(bytes[at + 3]) << 24;
+    };
+    size_t at = 32 + 4 * 3 + 4 + 12 * 3 + 4 * 3 + 8;
+    const uint32_t params = u32(at);
+    at += 4;
+    for (uint32_t k = 0; k < params; ++k) at += 4 + u32(at) + 4;
+    const uint32_t given = u32(at);
+    CHECK(given == count && count > 0, "the next id (%u, %u particles) sits after the parameters", given, count);
+    auto withNextId = [&](uint32_t next) {
+        std::vector<uint8_t> b = bytes;
+        for (int k = 0; k < 4; ++k) b[at + k] = uint8_t(next >> (8 * k));
+        swcheck::sealSnapshot(b);
+        return b;
+    };
+    std::vector<uint8_t> past = withNextId(limit + 1);
+    swWorldId refused{};
+    CHECK(swLoadWorldFromMemory(nullptr, past.data(), past.size(), &refused) == SW_ERROR_INVALID_SNAPSHOT,
+          "a next id past the last is refused (%s)", swGetLastError());
+    std::vector<uint8_t> near = withNextId(limit - 3);
+    swWorldId loaded{};
+    CHECK(swLoadWorldFromMemory(nullptr, near.data(), near.size(), &loaded) == SW_OK, "a next id of limit - 3: %s",
+          swGetLastError());
+    if (!swWorld_IsValid(loaded)) return;
+    const uint32_t before = statsOf(loaded).particleCount;
+    float xyz[12] = {0.2f, 0.1f, 0.25f, 0.22f, 0.1f, 0.25f, 0.24f, 0.1f, 0.25f, 0.26f, 0.1f, 0.25f};
+    swParticlesDef p = swDefaultParticlesDef();
+    p.phase = SW_PHASE_SAND;
+    p.count = 4;
+    p.positions = xyz;
+    uint32_t added = 7;
+    CHECK(swWorld_AddParticles(loaded, &p, &added) == SW_ERROR_CAPACITY, "four ids for three left are refused");
+    CHECK(statsOf(loaded).particleCount == before, "a refused add adds nothing");
+    p.count = 3;
+    CHECK(swWorld_AddParticles(loaded, &p, &added) == SW_OK && added == 3, "three ids for three left: %s",
+          swGetLastError());
+    run(loaded, 3);  // the faucet, at 1000 a second, would pour
+    const swStats st = statsOf(loaded);
+    CHECK(st.particleCount == before + 3, "no ids, no water poured (%u particles, %u before the adds)",
+          st.particleCount, before);
+    CHECK((st.flags & SW_FLAG_PARTICLE_CAPACITY) != 0, "the faucet that ran out of ids raises the capacity flag");
+    std::vector<uint8_t> again = save(loaded);
+    swWorldId back{};
+    CHECK(swLoadWorldFromMemory(nullptr, again.data(), again.size(), &back) == SW_OK,
+          "the world that gave out its last id saves a snapshot that loads: %s", swGetLastError());
+    swDestroyWorld(back);
+    swDestroyWorld(loaded);
+}
+
 void testDamage() {
     swResult code;
     swWorldId w = makeWorld(SW_BACKEND_CPU, SW_MODEL_DEFAULT, 200, &code);
@@ -471,5 +546,6 @@ int main() {
     testFileAndIds();
     testDamage();
     testVersionOne();
+    testIdLimit();
     return swcheck::report();
 }

@@ -401,7 +401,9 @@ typedef enum swBufferType {
     SW_BUFFER_WETNESS = 3,     /**< float: sand wetness; fluid: water it carries */
     SW_BUFFER_RADIUS = 4,      /**< float, m: sand R - k_r w, fluid R/2 */
     SW_BUFFER_PHASE = 5,       /**< uint8 swPhase */
-    SW_BUFFER_IDS = 6,         /**< uint32 stable particle id */
+    SW_BUFFER_IDS = 6,         /**< uint32 stable particle id: given out once each, from 0; a world gives out
+                                    0xFFFF0000 in its lifetime, after which adds fail (SW_ERROR_CAPACITY) and
+                                    emitters stop (SW_FLAG_PARTICLE_CAPACITY) */
     SW_BUFFER_ANGULAR_VELOCITIES = 7, /**< float x, y, z (stride 16), rad/s; zero under SW_MODEL_PAPER */
     SW_BUFFER_COUNT_ = 8,      /**< one past the last buffer type of this version (grows; not ABI) */
     SW_BUFFER_FORCE_U32 = 0x7FFFFFFF
@@ -481,7 +483,7 @@ SW_API swResult swWorld_CopyReadback(swWorldId world, swBufferType type, void* d
 
 /** Raised in swStats.flags; they stay raised until swWorld_ClearFlags. */
 typedef enum swFlags {
-    SW_FLAG_PARTICLE_CAPACITY = 1u << 0,  /**< an emitter stopped because the world was full */
+    SW_FLAG_PARTICLE_CAPACITY = 1u << 0,  /**< an emitter stopped because the world was full (or out of ids) */
     SW_FLAG_EMITTER_SATURATED = 1u << 1,  /**< an emitter was asked for more than its nozzle can pour */
     SW_FLAG_SPEED_CLAMPED = 1u << 2,      /**< a particle hit max_speed and was slowed (added or emitted faster: it came in at max_speed) */
     SW_FLAG_CONTACT_CAPACITY = 1u << 3,   /**< a grain had more contacts than maxContactsPerGrain */
