@@ -84,6 +84,11 @@ bool World::restore(const Snapshot& s, std::string& message) {
     if (!(std::isfinite(s.time) && s.time >= 0.0) || !(std::isfinite(s.waterEmitted) && s.waterEmitted >= 0.0) ||
         !(std::isfinite(s.waterAdded) && s.waterAdded >= 0.0))
         return refuse("its time or water counters are negative or not finite");
+    if (s.nextId > kIdLimit) {
+        std::snprintf(buf, sizeof buf, "its next particle id %u is past the last a world gives out (%u)", s.nextId,
+                      kIdLimit - 1);
+        return refuse(buf);
+    }
 
     // Faucets: each live one's def was checked by the ABI layer; its nozzle lattice is the def's.
     for (uint32_t k = 0; k < s.faucets.size(); ++k) {
@@ -137,11 +142,6 @@ bool World::restore(const Snapshot& s, std::string& message) {
         colliders_.appendSlot(in.generation, in.live, std::move(col));
     }
 
-    if (s.nextId > kIdLimit) {
-        std::snprintf(buf, sizeof buf, "its next particle id %u is past the last a world gives out (%u)", s.nextId,
-                      kIdLimit - 1);
-        return refuse(buf);
-    }
     // Particles: in the domain, finite, of a known phase, each grain's radius its wetness's,
     // water within what a particle can hold, ids unique and below the next id.
     const ParticleState& p = s.particles;

@@ -357,15 +357,22 @@ bool refused(const std::vector<uint8_t>& bytes, const char* what, size_t at) {
     return ok;
 }
 
-// A snapshot of version 1 (before the neighbour lists' listGrid, the last 4 bytes of version 2's
-// payload) still loads, and its world continues as the saved one: its lists covered every particle.
-void testVersionOne() {
+// A cpu world of `capacity` with one small sand box of `wetness` (12 x 4 x 12 cm), unstepped.
+swWorldId smallSandWorld(uint32_t capacity, float wetness) {
     swResult code;
-    swWorldId w = makeWorld(SW_BACKEND_CPU, SW_MODEL_DEFAULT, 200, &code);
+    swWorldId w = makeWorld(SW_BACKEND_CPU, SW_MODEL_DEFAULT, capacity, &code);
     swBoxDef box = swDefaultBoxDef();
     box.lo = v3(0.1f, 0.0f, 0.1f);
     box.hi = v3(0.16f, 0.04f, 0.16f);
-    swWorld_AddSandBox(w, &box, nullptr);
+    box.wetness = wetness;
+    CHECK(swWorld_AddSandBox(w, &box, nullptr) == SW_OK, "the sand box: %s", swGetLastError());
+    return w;
+}
+
+// A snapshot of version 1 (before the neighbour lists' listGrid, the last 4 bytes of version 2's
+// payload) still loads, and its world continues as the saved one: its lists covered every particle.
+void testVersionOne() {
+    swWorldId w = smallSandWorld(200, 0.0f);
     run(w, 3);
     std::vector<uint8_t> v1 = save(w);
     CHECK(v1.size() > 32 && v1[8] == 2, "this library writes version 2 (%u)", unsigned(v1.size() > 8 ? v1[8] : 0));
@@ -403,12 +410,7 @@ void testVersionOne() {
 // near it.
 void testIdLimit() {
     const uint32_t limit = 0xFFFF0000u;
-    swResult code;
-    swWorldId w = makeWorld(SW_BACKEND_CPU, SW_MODEL_DEFAULT, 400, &code);
-    swBoxDef box = swDefaultBoxDef();
-    box.lo = v3(0.1f, 0.0f, 0.1f);
-    box.hi = v3(0.16f, 0.04f, 0.16f);
-    swWorld_AddSandBox(w, &box, nullptr);
+    swWorldId w = smallSandWorld(400, 0.0f);
     swFaucetDef f = swDefaultFaucetDef();
     f.position = v3(0.13f, 0.15f, 0.13f);
     f.radius = 0.02f;
@@ -470,13 +472,7 @@ void testIdLimit() {
 }
 
 void testDamage() {
-    swResult code;
-    swWorldId w = makeWorld(SW_BACKEND_CPU, SW_MODEL_DEFAULT, 200, &code);
-    swBoxDef box = swDefaultBoxDef();
-    box.lo = v3(0.1f, 0.0f, 0.1f);
-    box.hi = v3(0.16f, 0.04f, 0.16f);
-    box.wetness = 0.3f;
-    swWorld_AddSandBox(w, &box, nullptr);
+    swWorldId w = smallSandWorld(200, 0.3f);
     addFaucetAndBox(w, v3(0.13f, 0.2f, 0.13f), 0.01f, 400.0f, v3(0.05f, 0.05f, 0.13f), 0.2f);
     run(w, 12);
     const std::vector<uint8_t> good = save(w);

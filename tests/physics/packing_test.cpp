@@ -187,8 +187,7 @@ TEST_P(Blocks, DryBlocksSlumpAndDampOnesStandAtTheDefaults) {
     EXPECT_LT(ratio[0], 0.5) << "a dry block of the default packing stood";
     if (!staticModel) {
         EXPECT_GT(ratio[1], 0.95) << "the lattice option is no longer the lattice that stands";
-    }
-    if (staticModel) {
+    } else {
         EXPECT_GE(ratio[2], 0.85) << "a damp block did not stand";
         EXPECT_GT(ratio[3], ratio[0] + 0.2) << "a wet block did not stand higher than a dry one";
         EXPECT_LT(ratio[4], ratio[0]) << "an overwet block did not spread flatter than a dry one";

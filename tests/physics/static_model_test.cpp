@@ -275,9 +275,7 @@ TEST_P(DryHeap, TenGrainsAcrossStandsAtTheAngleOfReposeOfDrySandOnAverage) { hea
 TEST_P(DryHeap, TwentyGrainsAcrossStandsAtTheAngleOfReposeOfDrySand) {
     if (backend() != SW_BACKEND_CPU)
         GTEST_SKIP() << "2500 grains for 18 s would take over ten minutes on llvmpipe; the 14R heap covers this backend";
-    const double angle = heapAcross(20.0f, 1);
-    EXPECT_GE(angle, 30.0);
-    EXPECT_LE(angle, 35.0);
+    heapsAcross(20.0f, 1, 0.0);  // the default seed within 30-35
 }
 
 // Columns twice as tall as wide made by swWorld_AddSandBox in a tube, settled, then released: the
