@@ -166,6 +166,9 @@ private:
     std::vector<uint8_t> role_, dead_;
     std::vector<uint32_t> recvCount_, firstReceiver_, offerShare_, offerRest_, room_;
     std::vector<uint64_t> offered_;
+    // 1 where a giver found a receiver this transfer (count sets it, any thread, always to 1): only
+    // those receivers gather, the others (most grains, far from any water) have no offer to sum.
+    std::unique_ptr<std::atomic<uint8_t>[]> offeredTo_;
     void setWater(uint32_t i, uint32_t units) {
         water_[i] = units;
         wet_[i] = fromWaterUnits(units);

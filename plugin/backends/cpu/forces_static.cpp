@@ -52,7 +52,13 @@ void CpuBackend::grainContacts(const SimConstants& c) {
                         model::vec3 spring(k.spring[0], k.spring[1], k.spring[2]), roll(k.roll[0], k.roll[1], k.roll[2]);
                         const ContactForce r = m.staticContactForce(n, overlap, vi, wi3, ri, vj, wj, rj, wetSum, meanWet,
                                                                     cohesion, reducedInertia, spring, roll);
-                        out.push_back(Contact{key, {spring.x, spring.y, spring.z}, {roll.x, roll.y, roll.z}});
+                        // Written field by field where it is kept: a Contact built on the stack and
+                        // copied there made each store wait on the copy's wide load.
+                        out.emplace_back();
+                        Contact& kept = out.back();
+                        kept.key = key;
+                        kept.spring[0] = spring.x, kept.spring[1] = spring.y, kept.spring[2] = spring.z;
+                        kept.roll[0] = roll.x, kept.roll[1] = roll.y, kept.roll[2] = roll.z;
                         return r;
                     };
                     forNeighbours(i, c, [&](uint32_t j, const model::vec3& d, float r2) SW_VISIT {
@@ -82,7 +88,9 @@ void CpuBackend::grainContacts(const SimConstants& c) {
                                                         0.5f * (wi + wj), strength, 0.5f * inertia);
                         m.addContact(k, n, ri, f, torque);
                         // The partner's share, exactly the law from its side: -force, and its torque.
-                        results.push_back(PairResult{-k.force, cross(rj * n, -k.ft) - k.moment});
+                        results.emplace_back();
+                        results.back().force = -k.force;
+                        results.back().torque = cross(rj * n, -k.ft) - k.moment;
                     });
                     forWalls(m, c, xi, ri, [&](const model::WallContact& s, uint32_t wall) SW_VISIT {
                         const ContactForce k = evaluate(SW_WALL_KEY + wall, s.normal, ri - s.distance, s.velocity,

@@ -95,11 +95,14 @@ void CpuBackend::listsAround(const SimConstants& c) {
             for (uint32_t j = cb; j < std::min(ce, cb + SW_MAX_PER_CELL); ++j)
                 if (!fast_[j]) fn(j);
         });
-        if (withFast)
-            forCells(cc, [&](uint32_t cell) {
-                auto it = std::lower_bound(fastCells_.begin(), fastCells_.end(), std::make_pair(cell, 0u));
-                for (; it != fastCells_.end() && it->first == cell; ++it) fn(it->second);
-            });
+        if (withFast)  // a row of up to three cells is a run of cell indices: one search a row
+            for (int z = std::max(cc[2] - 1, 0); z <= std::min(cc[2] + 1, int(nz) - 1); ++z)
+                for (int y = std::max(cc[1] - 1, 0); y <= std::min(cc[1] + 1, int(ny) - 1); ++y) {
+                    const uint32_t first = cellIndex(std::max(cc[0] - 1, 0), y, z);
+                    const uint32_t last = cellIndex(std::min(cc[0] + 1, int(nx) - 1), y, z);
+                    auto it = std::lower_bound(fastCells_.begin(), fastCells_.end(), std::make_pair(first, 0u));
+                    for (; it != fastCells_.end() && it->first <= last; ++it) fn(it->second);
+                }
         return crowded;
     };
     // Who gets a list of this substep: the fast, and every particle within the grid's reach of one
@@ -155,17 +158,26 @@ void CpuBackend::listsAround(const SimConstants& c) {
                         if (j != i && dot(d, d) < r2) out.push_back(j);
                     });
                     if (crowded && out.size() - begin > SW_MAX_LISTED) out.resize(begin + SW_MAX_LISTED);
+                    // In the order of the arrays, as every list of a rebuild is (its scan of the 27
+                    // cells visits them in index order): the same order of sums around a fast
+                    // particle as anywhere else, so a symmetric arrangement (the lattice) stays
+                    // symmetric.
+                    std::sort(out.begin() + long(begin), out.end());
                 } else {
+                    // The rebuild's list is in index order, and so are the fast ones near i (in
+                    // fastIdx_'s order): merged, they are in that order too.
                     const uint32_t* list = listBlocks_[listBlock_[i]].data() + listBegin_[i];
-                    for (uint32_t q = 0; q < listLen_[i]; ++q)
+                    const uint32_t len = listLen_[i];
+                    uint32_t q = 0;
+                    for (; pair != nearPairs_.end() && pair->first == i; ++pair) {
+                        for (; q < len && list[q] < pair->second; ++q)
+                            if (!fast_[list[q]]) out.push_back(list[q]);
+                        out.push_back(pair->second);
+                    }
+                    for (; q < len; ++q)
                         if (!fast_[list[q]]) out.push_back(list[q]);
-                    for (; pair != nearPairs_.end() && pair->first == i; ++pair) out.push_back(pair->second);
                     crowded = listPartial_[i] != 0;
                 }
-                // In the order of the arrays, as every list of a rebuild is (its scan of the 27
-                // cells visits them in index order): the same order of sums around a fast particle
-                // as anywhere else, so a symmetric arrangement (the lattice) stays symmetric.
-                std::sort(out.begin() + long(begin), out.end());
                 aroundBlock_[i] = block;
                 aroundBegin_[i] = uint32_t(begin);
                 aroundLen_[i] = uint32_t(out.size() - begin);

@@ -20,6 +20,7 @@ void CpuBackend::transferWater(const SimConstants& c, bool spreading, IsPair&& i
             const uint32_t r = model::waterRole(spreading, phase_[i], water_[i], thUnits);
             role_[i] = uint8_t(r);
             recvCount_[i] = 0;
+            offeredTo_[i].store(0, std::memory_order_relaxed);
             seen |= 1u << r;
         }
         roles.fetch_or(seen, std::memory_order_relaxed);
@@ -45,6 +46,7 @@ void CpuBackend::transferWater(const SimConstants& c, bool spreading, IsPair&& i
             forNeighbours(i, c, [&](uint32_t j, const model::vec3&, float r2) SW_VISIT {
                 if (role_[j] != SW_ROLE_RECEIVER || !paired(i, j, r2)) return;
                 if (count++ == 0) first = j;
+                offeredTo_[j].store(1, std::memory_order_relaxed);
             });
             if (count == 0) continue;
             const uint32_t give = std::min(water_[i], giveUnits(i));
@@ -56,7 +58,9 @@ void CpuBackend::transferWater(const SimConstants& c, bool spreading, IsPair&& i
     });
     pool_.parallelFor(n_, [&](uint32_t b, uint32_t e) {  // gather
         for (uint32_t j = b; j < e; ++j) {
-            if (role_[j] != SW_ROLE_RECEIVER) continue;
+            // A receiver no giver paired with has no offer: nothing to sum (its offered_ and room_
+            // are never read, as settle asks only the receivers its givers paired with).
+            if (role_[j] != SW_ROLE_RECEIVER || !offeredTo_[j].load(std::memory_order_relaxed)) continue;
             uint64_t total = 0;
             forNeighbours(j, c, [&](uint32_t i, const model::vec3&, float r2) SW_VISIT {
                 if (role_[i] == SW_ROLE_GIVER && recvCount_[i] && paired(i, j, r2)) total += offer(i, j);
