@@ -95,13 +95,15 @@ swModelParams defaultParams(float R) {
     p.cfl = 0.4f;
     p.k_st = p.k_s * (2.0f / 7.0f);
     p.mu_s = 0.7f;
-    p.mu_r = 0.33f;
-    // Twelve grain weights: super-grains stand in for many real ones. Five held a damp column 16 cm
+    // Dry heaps of every width from 10R at 30-35 degrees (README, "The static model"); the heaps
+    // depend on the substep: 0.33 did it at ten substeps a contact, 0.30 does at eight.
+    p.mu_r = 0.30f;
+    // Fourteen grain weights: super-grains stand in for many real ones. Five held a damp column 16 cm
     // wide to about 30 cm (a 40 cm one fell to 0.41 of its height); ten held the 40 cm one (0.97) with
-    // mu_r = 0.4 but not with 0.33 (0.38: rolling resistance carries part of the load); twelve hold
-    // it (0.95), as real damp sand of that width does (Pakpour et al. 2012 stand such columns over
-    // half a metre).
-    p.k_c = float(12.0 * mass * 9.81);
+    // mu_r = 0.4 but not with 0.33 (0.38: rolling resistance carries part of the load); twelve held
+    // it at 0.33 but not at 0.30 (0.39); thirteen and fourteen hold it (0.95), as real damp sand of
+    // that width does (Pakpour et al. 2012 stand such columns over half a metre).
+    p.k_c = float(14.0 * mass * 9.81);
     p.w_c = 0.05f;
     p.d_rupture = 0.1f * R;
     p.lubrication = 0.8f;

@@ -127,9 +127,13 @@ float World::stableSubstep() const {
     // SPH: CFL with the speed of sound sqrt(k) plus the speed cap; viscous diffusion limit.
     float dt = p.cfl * c.h / (std::sqrt(p.k) + p.max_speed);
     if (p.mu > 0.0f) dt = std::min(dt, 0.125f * c.h * c.h * p.rho0 / p.mu);
-    // DEM: at least 10 substeps per contact duration pi sqrt(m*/k_s), m* the pair's reduced mass.
+    // DEM: at least 8 substeps per contact duration pi sqrt(m*/k_s), m* the pair's reduced mass.
+    // Symplectic Euler's restitution then depends on where in a substep a contact begins (0.546 to
+    // 0.637 at the defaults) but is right on average over that phase (0.595 against 0.600; at ten
+    // substeps 0.597): DemCollision...AtTheDefaults. Eight instead of ten: 41 substeps a 1/60 s
+    // frame instead of 51 at R = 1 cm, where the SPH limit above allows 40.
     const float reduced = 0.5f * c.grainMass;
-    dt = std::min(dt, 0.1f * kPi * std::sqrt(reduced / p.k_s));
+    dt = std::min(dt, 0.125f * kPi * std::sqrt(reduced / p.k_s));
     // Explicit damping stays stable (with margin 2) under the strongest damper: wet damper + bridge.
     const float damping = p.k_d * (1.0f + 2.0f * p.w_max) + p.k_bridge * std::max(0.0f, p.w_f);
     if (damping > 0.0f) dt = std::min(dt, reduced / damping);

@@ -62,16 +62,17 @@ ContactForce staticContactForce(vec3 n, float overlap, vec3 vi, vec3 wi3, float 
   vec3 vt = vc - dot(vc, n) * n;
   spring = ontoPlane(spring, n) + vt * C.dt;
   vec3 ft = -C.k_st * spring - (C.k_d * wetFactor) * vt;
+  // The limits are compared squared (a sticking contact, the common case, takes no square root).
   float limit = C.mu_s * slick * (max(0.0f, normal) + cohesion);
-  float ftn = length(ft);
-  if (ftn > limit) {  // sliding: the force sits on the Coulomb limit, the spring follows it
-    ft *= limit / ftn;
+  float ft2 = dot(ft, ft);
+  if (ft2 > limit * limit) {  // sliding: the force sits on the Coulomb limit, the spring follows it
+    ft *= limit / sqrt(ft2);
     spring = C.k_st > 0.0f ? -ft / C.k_st : vec3(0.0f);
   }
   // A spring is kept no longer than the grain radius: a displacement past that is no contact's
   // (and with a tiny k_st, -ft / k_st would grow past float's range).
-  float springLength = length(spring);
-  if (springLength > C.R) spring *= C.R / springLength;
+  float spring2 = dot(spring, spring);
+  if (spring2 > C.R * C.R) spring *= C.R / sqrt(spring2);
   if (!isFinite3(spring)) spring = vec3(0.0f);  // a force past float's range: the contact starts afresh
   result.force = force + ft;
   result.ft = ft;
@@ -87,9 +88,9 @@ ContactForce staticContactForce(vec3 n, float overlap, vec3 vi, vec3 wi3, float 
     float damping = 2.0f * 0.3f * sqrt(reducedInertia * kRoll);
     vec3 moment = -kRoll * roll - damping * spin;
     float cap = C.mu_r * slick * rEff * (max(0.0f, normal) + cohesion);
-    float mn = length(moment);
-    if (mn > cap) {
-      moment *= cap / mn;
+    float mn2 = dot(moment, moment);
+    if (mn2 > cap * cap) {
+      moment *= cap / sqrt(mn2);
       roll = kRoll > 0.0f ? -moment / kRoll : vec3(0.0f);  // kRoll underflows for a tiny mu_r
     }
     if (!isFinite3(roll)) roll = vec3(0.0f);

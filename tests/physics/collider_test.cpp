@@ -228,7 +228,8 @@ TEST_P(Colliders, SandAndWaterThrownAt20MetresPerSecondStayOutOfStaticColliders)
 // 300 grains resting on a static box, the only floor under them (the domain floor is 30 cm
 // below): the box reports their weight, pointing down, and the torque of that weight about its
 // centre. The block stands off the centre along x so the torque is not zero. The block is dry sand
-// in the default packing, so it slumps a little: the box reaches 7 cm past its edges. Measured
+// in the default packing, so it slumps a little: the box reaches 12 cm past its edges (with 7 cm,
+// one grain of 300 rolled off once the rolling friction was 0.30). Measured
 // after a second, when it has come to rest (0.4 s after it was laid, it was still slumping: the
 // mean force over the last step read 1.4% above its weight and the torque 12% off).
 TEST_P(Colliders, SandRestingOnABoxReportsItsWeightAndTorque) {
@@ -238,7 +239,7 @@ TEST_P(Colliders, SandRestingOnABoxReportsItsWeightAndTorque) {
     c.shape = SW_SHAPE_BOX;
     c.rotation = identity();
     c.position = vec3(0.5f, 0.3f, 0.5f);
-    c.halfExtents = vec3(0.2f, 0.02f, 0.2f);
+    c.halfExtents = vec3(0.25f, 0.02f, 0.25f);
     swColliderId id{};
     SW_ASSERT_OK(swWorld_CreateCollider(w.id(), &c, &id));
     swVec3 f{1, 1, 1}, t{1, 1, 1};

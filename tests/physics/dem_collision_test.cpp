@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <sandwater/sandwater.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -52,6 +53,7 @@ struct CollisionResult {
     double restitution = 0;  // measured separation speed / approach speed
     double maxOverlap = 0;   // m, deepest overlap seen
     bool separated = false;  // contact ended and the grains fly apart
+    double substep = 0;      // s, the length of the first step's substeps
 };
 
 // Parameters of the closed-form collisions: the library's defaults (k_s = 5000 N/m, k_d set for a
@@ -71,18 +73,19 @@ swWorldDef collisionDef(swBackend backend, float kBridge) {
     return def;
 }
 
-// Grain i at the left moving +x, grain j at the right moving -x, each at speed v, starting 0.05 R
-// apart. Fixed substeps of 5 us (substep > 0) where the test compares with the closed form to 2%:
+// Grain i at the left moving +x, grain j at the right moving -x, each at speed v, starting `gap`
+// apart (0.05 R unless given). Fixed substeps of 5 us (substep > 0) where the test compares with the closed form to 2%:
 // the contact lasts pi / omega ~ 3.3 ms, ~650 substeps, where symplectic Euler's restitution differs
 // from the closed form by < 0.05% (a reference integration of these equations at 10 us: 0.07 -
 // 0.4%). substep = 0: what a user gets, frames of 1/240 s with the automatic substeps (about ten
 // a contact), for the twin at the defaults.
-CollisionResult collide(const swWorldDef& def, float wi, float wj, float v = 0.1f, float substep = 5e-6f) {
+CollisionResult collide(const swWorldDef& def, float wi, float wj, float v = 0.1f, float substep = 5e-6f,
+                        float gap = 0.05f * kR) {
     CollisionResult out;
     World world(def);
     EXPECT_TRUE(world.valid()) << swGetLastError();
     if (!world.valid()) return out;
-    const float gap = 0.05f * kR, d = 2 * kR;
+    const float d = 2 * kR;
     const float pos[6] = {0.5f - kR - gap / 2, 0.5f, 0.5f, 0.5f + kR + gap / 2, 0.5f, 0.5f};
     const float vel[6] = {v, 0, 0, -v, 0, 0};
     const float wet[2] = {wi, wj};
@@ -111,6 +114,7 @@ CollisionResult collide(const swWorldDef& def, float wi, float wj, float v = 0.1
             ADD_FAILURE() << swGetLastError();
             return out;
         }
+        if (s == 0) out.substep = (automatic ? 1.0 / 240.0 : double(substep)) / stats(world.id()).lastSubsteps;
         ps = readParticles(world.id());
         const Particle a = findById(ps, left), b = findById(ps, right);
         out.maxOverlap = std::max(out.maxOverlap, double(d) - (double(b.x[0]) - a.x[0]));
@@ -163,21 +167,43 @@ TEST_P(DemCollision, DryGrainsReboundWithTheAnalyticRestitution) {
 
 // The twin at what a user gets: the default model, every default parameter (the radius shrink
 // included: the grains are dry) and the automatic substeps. The default static model has the same
-// normal law, so the same closed form holds, to the accuracy of about ten substeps a contact:
-// symplectic Euler at that step (measured: 0.596 against the closed form's 0.600, on both
-// backends); 5% still fails a damper off by 10% (restitution 0.60 -> 0.57 or 0.63).
+// normal law, so the same closed form holds, but at a few substeps a contact one collision's
+// rebound depends on where in a substep the contact begins: symplectic Euler meets the spring
+// first at an overlap anywhere between 0 and the closing speed times the substep. A reference
+// integration of these equations (the relative coordinate, symplectic Euler) at eight substeps a
+// contact gives 0.557 to 0.660 over that phase, 0.596 on average; at ten, 0.568 to 0.645, 0.594.
+// So the test starts the grains at kPhases gaps spread over one substep's closing and holds the
+// mean over them to 2% of the closed form and each to 12%. Measured at the defaults (8.7 substeps
+// a contact, both backends): 0.546 to 0.637, 0.595 on average; at 10.2 (the rule of ten substeps
+// a contact, used until 2026-12-22), 0.595 to 0.599, 0.597. A damper off by 10% moves the closed
+// form from 0.600 to 0.570 or 0.630 (5%), and the mean with it.
 TEST_P(DemCollision, DryGrainsReboundWithTheAnalyticRestitutionAtTheDefaults) {
     swWorldDef def = worldDef(backend());
     def.gravity = vec3(0, 0, 0);  // a head-on pair in free space: the scene, not a setting
     const double m = grainMass(def);
     ASSERT_GT(m, 0.0);
     const double expected = textbookRestitution(m, def.params.k_s, def.params.k_d);
-    const CollisionResult r = collide(def, 0.0f, 0.0f, 0.1f, 0.0f);
-    World probe(def);
-    std::printf("dry at the defaults (%s, %s model): restitution %.4f, analytic %.4f\n", backendName(backend()),
-                modelName(info(probe.id()).model), r.restitution, expected);
-    ASSERT_TRUE(r.separated);
-    EXPECT_NEAR(r.restitution / expected, 1.0, 0.05);
+    const float v = 0.1f;
+    const CollisionResult probe = collide(def, 0.0f, 0.0f, v, 0.0f);
+    ASSERT_GT(probe.substep, 0.0);
+    constexpr int kPhases = 16;
+    double sum = 0, lo = 1e9, hi = -1e9;
+    for (int k = 0; k < kPhases; ++k) {
+        const float gap = 0.05f * kR + float(2.0 * v * probe.substep * k / kPhases);
+        const CollisionResult r = collide(def, 0.0f, 0.0f, v, 0.0f, gap);
+        ASSERT_TRUE(r.separated) << "phase " << k;
+        EXPECT_NEAR(r.restitution / expected, 1.0, 0.12) << "phase " << k;
+        sum += r.restitution;
+        lo = std::min(lo, r.restitution);
+        hi = std::max(hi, r.restitution);
+    }
+    const double mean = sum / kPhases;
+    World world(def);
+    std::printf("dry at the defaults (%s, %s model, substep %.3g ms = contact / %.1f): restitution %.4f on "
+                "average over %d phases (%.4f to %.4f), analytic %.4f\n",
+                backendName(backend()), modelName(info(world.id()).model), probe.substep * 1e3,
+                kPi / std::sqrt(2.0 * def.params.k_s / m) / probe.substep, mean, kPhases, lo, hi, expected);
+    EXPECT_NEAR(mean / expected, 1.0, 0.02);
 }
 
 // Wet grains: the damper is k_d (1 + w_i + w_j) (eq. 11), so the same formula with c scaled gives

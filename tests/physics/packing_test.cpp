@@ -128,7 +128,7 @@ INSTANTIATE_TEST_SUITE_P(Backends, Packing, ::testing::Values(SW_BACKEND_CPU), P
 //   one (0.94) and an overwet one lower (0.16): Fig. 7's order;
 // - under the paper model a dry block on the lattice option keeps 0.99 of its height: its columns of
 //   grains exactly on top of each other stand, as nothing there breaks their symmetry (why the
-//   lattice is not the default). Under the static model it falls (to 0.24) since mu_r is 0.33 (it stood
+//   lattice is not the default). Under the static model it falls (to 0.25) since mu_r is 0.30 (it stood
 //   at 0.4, the default until 2026-12-22), so there it is printed, not held; the lattice's sites
 //   are tested by Packing.DefaultIsARandomPacking... above.
 class Blocks : public BackendTest<BackendModel> {
@@ -199,8 +199,9 @@ INSTANTIATE_TEST_SUITE_P(Backends, Blocks, testBackendsAndModels(), ParamName())
 // The damp column: 16 cm wide and 40 cm tall (1280 grains, w = 0.05), dropped at once at the
 // defaults, keeps at least 85% of its height after 3 s, as real damp sand of that width does
 // (Pakpour et al. 2012 stand such columns well over half a metre). Measured on cpu: 0.95. With the
-// cohesion of five grain weights used before (k_c, now twelve) it fell to 0.41; with ten and the
-// rolling friction mu_r = 0.33 to 0.38 (ten had held it, 0.97, when mu_r was 0.4).
+// cohesion of five grain weights used before (k_c, now fourteen) it fell to 0.41; with ten and the
+// rolling friction mu_r = 0.33 to 0.38 (ten had held it, 0.97, when mu_r was 0.4); with twelve and
+// mu_r = 0.30 to 0.39 (twelve held it, 0.95, at mu_r = 0.33; thirteen and fourteen hold it at 0.30).
 class DampColumn : public BackendTest<> {};
 
 TEST_P(DampColumn, SixteenCentimetresWideStandsFortyTall) {

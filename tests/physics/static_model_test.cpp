@@ -208,16 +208,19 @@ class StaticModel : public BackendTest<> {};
 //   minutes).
 // - 20R (2500 grains, 18 s, two to six minutes on cpu): the default seed within 30-35; cpu,
 //   `make test-long`.
-// Measured (2026-12-22, mu_r = 0.33), cpu: 33.3, 31.4, 31.6 at 14R (mean 32.1; seeds 6-10: 35.2,
-// 32.7, 32.3, 35.2, 32.8); 33.2, 36.8, 31.0, 30.7, 37.3, 31.9, 28.4, 25.8, 29.6, 29.9 at 10R (mean
-// 31.5); 32.5 at 20R. gl: 34.9, 33.6, 32.9 at 14R (mean 33.8); 30.8, 30.7, 28.5, 30.6, 29.6, 34.9,
-// 30.7, 31.8, 32.6, 28.7 at 10R (mean 30.9). The mean of five seeds at 10R moved by 2 degrees and
+// Measured (2026-12-22, mu_r = 0.30, eight substeps a contact), cpu: 30.3, 33.8, 33.2 at 14R (mean
+// 32.4); 34.2, 28.2, 30.4, 33.2, 30.5, 34.2, 32.8, 30.5, 34.0, 33.3 at 10R (mean 32.1). gl: 32.6,
+// 33.1, 32.7 at 14R (mean 32.8); 30.1, 33.9, 31.1, 31.7, 33.4, 28.5, 26.6, 30.7, 33.1, 30.6 at 10R
+// (mean 31.0). The heaps depend on the substep: with mu_r = 0.33, going from ten substeps a
+// contact to eight raised gl's 14R mean from 33.8 to 35.1 and its 10R mean from 30.9 to 33.3 (at
+// ten: cpu 32.1 at 14R, 31.5 at 10R, 32.5 at 20R). The mean of five seeds at 10R moved by 2 degrees and
 // more between realizations (another mu_r, the other backend's sum order: gl's first five gave
 // 30.0), hence ten; after a change that moves every grain this test may still need more seeds,
 // with no change to the sand's angle of repose. Heaps this small stand a little flatter than the
 // larger ones (31 against 33 degrees on average).
 // The default mu_r was 0.4 until then: 34.3 on average at 14R on cpu (up to 35.5); 0.35 gave 35.1
-// at 14R on gl, 0.32 gave 30.1 at 10R on cpu (five seeds).
+// at 14R on gl, 0.32 gave 30.1 at 10R on cpu (five seeds), all at ten substeps a contact; 0.33
+// until the substep was made eight a contact (above).
 class DryHeap : public BackendTest<> {
 protected:
     // Builds a heap with world seed `seed` and returns its angle 2 s after the tube is gone.
