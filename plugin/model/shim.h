@@ -80,4 +80,14 @@ inline float clamp(float v, float lo, float hi) { return std::clamp(v, lo, hi); 
 #define SW_OUT(T) T&
 #define SW_INOUT(T) T&
 
+// A formula the cpu's hottest loops call once per contact, inlined there (its arguments, five
+// vectors and its springs, then stay in registers); nothing in GLSL.
+#if defined(__GNUC__)
+#define SW_HOT __attribute__((always_inline))
+#elif defined(_MSC_VER)
+#define SW_HOT __forceinline
+#else
+#define SW_HOT
+#endif
+
 }  // namespace sw::model

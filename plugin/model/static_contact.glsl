@@ -46,7 +46,7 @@ struct ContactForce {
 // backend may evaluate a pair once and give its partner the negation).
 // Overwet contacts are lubricated: friction falls by `lubrication` times how far the mean wetness
 // has passed w_threshold on the way to w_max.
-ContactForce staticContactForce(vec3 n, float overlap, vec3 vi, vec3 wi3, float ri, vec3 vj, vec3 wj, float rj,
+SW_HOT ContactForce staticContactForce(vec3 n, float overlap, vec3 vi, vec3 wi3, float ri, vec3 vj, vec3 wj, float rj,
                                 float wetSum, float meanWet, float cohesion, float reducedInertia,
                                 SW_INOUT(vec3) spring, SW_INOUT(vec3) roll) {
   ContactForce result;

@@ -84,7 +84,7 @@ inline std::string glslPrelude(unsigned uniformBinding) {
     SW_MODEL_DEFINE(SW_FLAG_SPEED_CLAMPED) SW_MODEL_DEFINE(SW_FLAG_CONTACT_CAPACITY)
     SW_MODEL_DEFINE(SW_FLAG_CROWDED_CELL) SW_MODEL_DEFINE(SW_FLAG_NON_FINITE)
 #undef SW_MODEL_DEFINE
-    s += "#define SW_OUT(T) out T\n#define SW_INOUT(T) inout T\n";
+    s += "#define SW_OUT(T) out T\n#define SW_INOUT(T) inout T\n#define SW_HOT\n";
     s += "layout(std140, binding = " + std::to_string(uniformBinding) + ") uniform Constants {\n";
 #define SW_MODEL_GLSL_FIELD(type, name) s += "  " #type " " #name ";\n";
 #define SW_MODEL_GLSL_PARAM(name) s += "  float " #name ";\n";
