@@ -36,14 +36,14 @@ CpuBackend::CpuBackend(uint32_t capacity, uint32_t threadCount, uint32_t maxCont
     water_.resize(cap_); role_.resize(cap_); dead_.resize(cap_); recvCount_.resize(cap_);
     firstReceiver_.resize(cap_); offerShare_.resize(cap_); offerRest_.resize(cap_); offered_.resize(cap_); room_.resize(cap_);
     offeredTo_.reset(new std::atomic<uint8_t>[cap_]);
-    scratch4_.resize(cap_); scratchF_.resize(cap_); scratchB_.resize(cap_); scratchU_.resize(cap_);
+    scratchF_.resize(cap_); scratchU_.resize(cap_);
 }
 
 uint32_t CpuBackend::bytesPerParticle() const {
     // Every per-particle array above, scratch included. The neighbour lists' entries and the
     // contact history are not here: their number varies (bytesAllocated counts them).
-    return uint32_t(7 * sizeof(F4) + 5 * sizeof(float) + (17 + (maxContacts_ > 0 ? 8 : 0)) * sizeof(uint32_t) +
-                    sizeof(uint64_t) + 9 * sizeof(uint8_t));
+    return uint32_t(6 * sizeof(F4) + 5 * sizeof(float) + (17 + (maxContacts_ > 0 ? 8 : 0)) * sizeof(uint32_t) +
+                    sizeof(uint64_t) + 8 * sizeof(uint8_t));
 }
 
 uint64_t CpuBackend::bytesAllocated() const {

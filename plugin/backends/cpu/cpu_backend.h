@@ -110,6 +110,7 @@ private:
     ThreadPool pool_;
     uint32_t cap_ = 0, n_ = 0;
     // Particle state, sorted by grid cell after buildGrid.
+    // acc_ is each substep's own (forces writes it, integrate reads it), so buildGrid reorders through it.
     std::vector<F4> pos_, vel_, acc_, omega_, spinAcc_;  // spinAcc_: angular acceleration, rad/s^2
     std::vector<float> wet_, radius_, density_, pressure_;
     std::vector<uint8_t> phase_;
@@ -213,10 +214,8 @@ private:
         std::vector<uint8_t> phase;
         std::vector<std::vector<Contact>> contacts;  // contacts_[contactFront] by block
     } undo_;
-    // Scratch for reordering.
-    std::vector<F4> scratch4_;
+    // Scratch for reordering (4-float and byte arrays use acc_ and role_, see buildGrid).
     std::vector<float> scratchF_;
-    std::vector<uint8_t> scratchB_;
     std::vector<uint32_t> scratchU_;
     std::atomic<uint32_t> flags_{0};
     // Collider loads since the last reduce: SW_LOAD_WORDS 64-bit fixed-point sums per collider

@@ -264,16 +264,18 @@ void CpuBackend::buildGrid(const SimConstants& c) {
     if (countCells(c, cellSize, n_)) flags_.fetch_or(SW_FLAG_CROWDED_CELL, std::memory_order_relaxed);
     std::copy(cellStart_.begin(), cellStart_.end() - 1, cellCursor_.begin());
     for (uint32_t i = 0; i < n_; ++i) perm_[cellCursor_[cell_[i]]++] = i;
-    permute(pos_, scratch4_);
-    permute(vel_, scratch4_);
+    // The accelerations and the water roles are each substep's own (forces and every transfer write
+    // them before they are read), so they serve as the 4-float and the byte scratch here.
+    permute(pos_, acc_);
+    permute(vel_, acc_);
     permute(wet_, scratchF_);
     permute(water_, scratchU_);
     permute(radius_, scratchF_);
-    permute(phase_, scratchB_);
+    permute(phase_, role_);
     permute(id_, scratchU_);
     permute(cell_, scratchU_);
     if (c.model == SW_MODEL_STATIC) {
-        permute(omega_, scratch4_);
+        permute(omega_, acc_);
         permute(contactBlock_, scratchU_);
         permute(contactBegin_, scratchU_);
         permute(contactLen_, scratchU_);
