@@ -3,9 +3,11 @@
 // exactly as the cpu backend's transfer.cpp, one stage per dispatch, with the model's roles and
 // shares (model/units.glsl):
 //  uStage 0 roles:  receivers are grains below w_threshold; givers per uMode;
-//  uStage 1 count:  each giver counts its receivers and splits what it gives (remainder to the first);
-//  uStage 2 gather: each receiver sums its offers and takes them, or the same fraction of each
-//                   (rounded down) when they would overflow w_max;
+//  uStage 1 count:  each giver counts its receivers and splits what it gives (remainder to the first),
+//                   and marks them (offered[j].w = 1: every giver writes the same 1);
+//  uStage 2 gather: each marked receiver sums its offers and takes them, or the same fraction of
+//                   each (rounded down) when they would overflow w_max (an unmarked one has none:
+//                   most grains, far from any water, skip their neighbours);
 //  uStage 3 settle: each giver recomputes what each receiver took and loses exactly that;
 //  uStage 4 keep:   (absorb) fluid left without water is marked for removal by compact.
 // No atomics: every sum is a gather in neighbour order, so results are exact and repeatable.
@@ -20,7 +22,7 @@ layout(std430, binding = SW_BIND_WATER) buffer Water { uint water[]; };
 layout(std430, binding = SW_BIND_INFO) readonly buffer Info { uvec2 info[]; };
 layout(std430, binding = SW_BIND_ROLE) buffer Role { uint role[]; };
 layout(std430, binding = SW_BIND_OFFER) buffer Offer { uvec4 offer[]; };      // count, first, share, rest
-layout(std430, binding = SW_BIND_OFFERED) buffer Offered { uvec4 offered[]; };  // total lo, hi, room, -
+layout(std430, binding = SW_BIND_OFFERED) buffer Offered { uvec4 offered[]; };  // total lo, hi, room, marked
 layout(std430, binding = SW_BIND_KEEP_T) writeonly buffer Keep { uint keep[]; };
 
 #include "neighbours.glsl"
@@ -56,6 +58,7 @@ void visit(uint j, vec3 d, float r2) {
   if (gStage == 1u) {  // count: giver gI, receivers j
     if (role[j] != SW_ROLE_RECEIVER || !isPair(gI, j, r2)) return;
     if (gCount++ == 0u) gFirst = j;
+    offered[j].w = 1u;
   } else if (gStage == 2u || gStage == 5u) {  // gather: receiver gI, givers j (5: what is taken)
     if (role[j] == SW_ROLE_GIVER && offer[j].x != 0u && isPair(j, gI, r2)) {
       uint amount = offerTo(j, gI);
@@ -81,6 +84,7 @@ void main() {
   if (uStage == 0u) {
     role[i] = waterRole(uMode == 1u, phase, water[i], th);
     offer[i] = uvec4(0u);
+    offered[i] = uvec4(0u);
   } else if (uStage == 1u) {
     if (role[i] != SW_ROLE_GIVER) return;
     gCount = 0u;
@@ -92,7 +96,7 @@ void main() {
     give = min(w, give);
     offer[i] = uvec4(gCount, gFirst, offerShare(give, gCount), offerRest(give, gCount));
   } else if (uStage == 2u) {
-    if (role[i] != SW_ROLE_RECEIVER) return;
+    if (role[i] != SW_ROLE_RECEIVER || offered[i].w == 0u) return;
     uint maxUnits = toWaterUnits(C.w_max);
     gSum = uvec2(0u);
     forNeighbours(i, pos[i].xyz);
