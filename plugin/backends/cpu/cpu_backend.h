@@ -157,6 +157,7 @@ private:
     std::vector<uint32_t> fastIdx_, aroundIdx_, aroundBlock_, aroundBegin_, aroundLen_;
     std::vector<std::pair<uint32_t, uint32_t>> fastCells_, nearPairs_;  // nearPairs_: (slow j, fast i) within reach
     std::vector<std::vector<uint32_t>> aroundBlocks_;
+    std::vector<std::vector<std::pair<uint32_t, uint32_t>>> nearBlocks_;  // nearPairs_ as each block of fastIdx_ found them
     bool listsValid_ = false;
     float listReach_ = 0.0f, listSkin_ = 0.0f;
     // Substeps the lists have served; rebuilds without a skin (the first rebuild tries one).

@@ -109,20 +109,35 @@ void CpuBackend::listsAround(const SimConstants& c) {
     // (the largest of the reaches) now, with the fast ones near it (nearFast_, by the particle's
     // place in aroundIdx_, each's in index order). A particle left out has no fast one within its
     // reach, and its other neighbours are in its rebuild's list.
+    // Found by blocks of kNearBlock fast particles, one thread each, each block's pairs in its own
+    // vector, then joined in the blocks' order: the pairs in fastIdx_'s order, for any thread count.
     const float reach2 = c.u.cellSize * c.u.cellSize;
+    const uint32_t fastCount = uint32_t(fastIdx_.size());
+    constexpr uint32_t kNearBlock = 32;  // a few hundred fast particles still split among the threads
+    const uint32_t nearBlocks = (fastCount + kNearBlock - 1) / kNearBlock;
+    if (nearBlocks_.size() < nearBlocks) nearBlocks_.resize(nearBlocks);
+    pool_.parallelFor(nearBlocks, [&](uint32_t bb, uint32_t be) {
+        for (uint32_t block = bb; block < be; ++block) {
+            std::vector<std::pair<uint32_t, uint32_t>>& out = nearBlocks_[block];
+            out.clear();
+            const uint32_t last = std::min(fastCount, (block + 1) * kNearBlock);
+            for (uint32_t k = block * kNearBlock; k < last; ++k) {
+                const uint32_t i = fastIdx_[k];
+                int cc[3];
+                cellNow(i, cc);
+                const model::vec3 xi = v3(pos_[i]);
+                around(cc, false, [&](uint32_t j) {
+                    const model::vec3 d = xi - v3(pos_[j]);
+                    if (dot(d, d) < reach2) out.push_back({j, i});
+                });
+            }
+        }
+    }, 2);
     nearPairs_.clear();
-    for (uint32_t i : fastIdx_) {
-        inAround_[i] = 1;
-        int cc[3];
-        cellNow(i, cc);
-        const model::vec3 xi = v3(pos_[i]);
-        around(cc, false, [&](uint32_t j) {
-            const model::vec3 d = xi - v3(pos_[j]);
-            if (!(dot(d, d) < reach2)) return;
-            inAround_[j] = 1;
-            nearPairs_.push_back({j, i});
-        });
-    }
+    for (uint32_t block = 0; block < nearBlocks; ++block)
+        nearPairs_.insert(nearPairs_.end(), nearBlocks_[block].begin(), nearBlocks_[block].end());
+    for (uint32_t i : fastIdx_) inAround_[i] = 1;
+    for (const std::pair<uint32_t, uint32_t>& p : nearPairs_) inAround_[p.first] = 1;
     aroundIdx_.clear();
     for (uint32_t i = 0; i < n_; ++i)
         if (inAround_[i]) aroundIdx_.push_back(i);
