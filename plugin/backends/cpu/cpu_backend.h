@@ -158,6 +158,9 @@ private:
     std::vector<std::pair<uint32_t, uint32_t>> fastCells_, nearPairs_;  // nearPairs_: (slow j, fast i) within reach
     std::vector<std::vector<uint32_t>> aroundBlocks_;
     std::vector<std::vector<std::pair<uint32_t, uint32_t>>> nearBlocks_;  // nearPairs_ as each block of fastIdx_ found them
+    std::vector<std::vector<uint32_t>> fastSlow_;  // by the same blocks: each fast one's slow neighbours within its reach
+    std::vector<uint32_t> fastSlowBegin_, fastSlowLen_;  // by place in fastIdx_
+    std::vector<uint8_t> fastCrowded_;
     bool listsValid_ = false;
     float listReach_ = 0.0f, listSkin_ = 0.0f;
     // Substeps the lists have served; rebuilds without a skin (the first rebuild tries one).

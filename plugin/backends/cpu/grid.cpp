@@ -79,15 +79,16 @@ void CpuBackend::listsAround(const SimConstants& c) {
         fastCells_.push_back({cellIndex(cc[0], cc[1], cc[2]), i});
     }
     std::sort(fastCells_.begin(), fastCells_.end());
-    // fn(j) for each particle of the rebuild's grid (not fast: their places there are old) in the
-    // 27 cells around cc, in grid order, each cell up to its first SW_MAX_PER_CELL; then each fast
-    // particle in those cells now, by cell and index (withFast). True where a cell was crowded.
+    // aroundSlow: fn(j) for each particle of the rebuild's grid (not fast: their places there are
+    // old) in the 27 cells around cc, in grid order, each cell up to its first SW_MAX_PER_CELL; true
+    // where a cell was crowded. aroundFast: fn(j) for each fast particle in those cells now, by cell
+    // and index.
     auto forCells = [&](const int cc[3], auto&& visit) {  // the 27 cells around cc, in index order
         for (int z = std::max(cc[2] - 1, 0); z <= std::min(cc[2] + 1, int(nz) - 1); ++z)
             for (int y = std::max(cc[1] - 1, 0); y <= std::min(cc[1] + 1, int(ny) - 1); ++y)
                 for (int x = std::max(cc[0] - 1, 0); x <= std::min(cc[0] + 1, int(nx) - 1); ++x) visit(cellIndex(x, y, z));
     };
-    auto around = [&](const int cc[3], bool withFast, auto&& fn) {
+    auto aroundSlow = [&](const int cc[3], auto&& fn) {
         bool crowded = false;
         forCells(cc, [&](uint32_t cell) {
             const uint32_t cb = cellStart_[cell], ce = cellStart_[cell + 1];
@@ -95,15 +96,16 @@ void CpuBackend::listsAround(const SimConstants& c) {
             for (uint32_t j = cb; j < std::min(ce, cb + SW_MAX_PER_CELL); ++j)
                 if (!fast_[j]) fn(j);
         });
-        if (withFast)  // a row of up to three cells is a run of cell indices: one search a row
-            for (int z = std::max(cc[2] - 1, 0); z <= std::min(cc[2] + 1, int(nz) - 1); ++z)
-                for (int y = std::max(cc[1] - 1, 0); y <= std::min(cc[1] + 1, int(ny) - 1); ++y) {
-                    const uint32_t first = cellIndex(std::max(cc[0] - 1, 0), y, z);
-                    const uint32_t last = cellIndex(std::min(cc[0] + 1, int(nx) - 1), y, z);
-                    auto it = std::lower_bound(fastCells_.begin(), fastCells_.end(), std::make_pair(first, 0u));
-                    for (; it != fastCells_.end() && it->first <= last; ++it) fn(it->second);
-                }
         return crowded;
+    };
+    auto aroundFast = [&](const int cc[3], auto&& fn) {  // a row of up to three cells is a run of cell indices: one search a row
+        for (int z = std::max(cc[2] - 1, 0); z <= std::min(cc[2] + 1, int(nz) - 1); ++z)
+            for (int y = std::max(cc[1] - 1, 0); y <= std::min(cc[1] + 1, int(ny) - 1); ++y) {
+                const uint32_t first = cellIndex(std::max(cc[0] - 1, 0), y, z);
+                const uint32_t last = cellIndex(std::min(cc[0] + 1, int(nx) - 1), y, z);
+                auto it = std::lower_bound(fastCells_.begin(), fastCells_.end(), std::make_pair(first, 0u));
+                for (; it != fastCells_.end() && it->first <= last; ++it) fn(it->second);
+            }
     };
     // Who gets a list of this substep: the fast, and every particle within the grid's reach of one
     // (the largest of the reaches) now, with the fast ones near it (nearFast_, by the particle's
@@ -111,25 +113,40 @@ void CpuBackend::listsAround(const SimConstants& c) {
     // reach, and its other neighbours are in its rebuild's list.
     // Found by blocks of kNearBlock fast particles, one thread each, each block's pairs in its own
     // vector, then joined in the blocks' order: the pairs in fastIdx_'s order, for any thread count.
+    // The same scan keeps, for the fast one's own list below, the slow ones within its reach
+    // (fastSlow_: the k-th fast one's at fastSlowBegin_[k] of its block's vector, in scan order).
     const float reach2 = c.u.cellSize * c.u.cellSize;
     const uint32_t fastCount = uint32_t(fastIdx_.size());
     constexpr uint32_t kNearBlock = 32;  // a few hundred fast particles still split among the threads
     const uint32_t nearBlocks = (fastCount + kNearBlock - 1) / kNearBlock;
     if (nearBlocks_.size() < nearBlocks) nearBlocks_.resize(nearBlocks);
+    if (fastSlow_.size() < nearBlocks) fastSlow_.resize(nearBlocks);
+    // Each on its own: an allocation that fails leaves the others as they were.
+    if (fastSlowBegin_.size() < fastCount) fastSlowBegin_.resize(fastCount);
+    if (fastSlowLen_.size() < fastCount) fastSlowLen_.resize(fastCount);
+    if (fastCrowded_.size() < fastCount) fastCrowded_.resize(fastCount);
     pool_.parallelFor(nearBlocks, [&](uint32_t bb, uint32_t be) {
         for (uint32_t block = bb; block < be; ++block) {
             std::vector<std::pair<uint32_t, uint32_t>>& out = nearBlocks_[block];
+            std::vector<uint32_t>& slow = fastSlow_[block];
             out.clear();
+            slow.clear();
             const uint32_t last = std::min(fastCount, (block + 1) * kNearBlock);
             for (uint32_t k = block * kNearBlock; k < last; ++k) {
                 const uint32_t i = fastIdx_[k];
+                const float reach = listReach(i, c), r2 = reach * reach;
                 int cc[3];
                 cellNow(i, cc);
                 const model::vec3 xi = v3(pos_[i]);
-                around(cc, false, [&](uint32_t j) {
+                const size_t begin = slow.size();
+                fastCrowded_[k] = aroundSlow(cc, [&](uint32_t j) {
                     const model::vec3 d = xi - v3(pos_[j]);
-                    if (dot(d, d) < reach2) out.push_back({j, i});
-                });
+                    const float d2 = dot(d, d);
+                    if (d2 < reach2) out.push_back({j, i});
+                    if (d2 < r2) slow.push_back(j);
+                }) ? 1 : 0;
+                fastSlowBegin_[k] = uint32_t(begin);
+                fastSlowLen_[k] = uint32_t(slow.size() - begin);
             }
         }
     }, 2);
@@ -159,16 +176,23 @@ void CpuBackend::listsAround(const SimConstants& c) {
                                          [](const std::pair<uint32_t, uint32_t>& a, const std::pair<uint32_t, uint32_t>& b) {
                                              return a.first < b.first;
                                          });
+            // The place in fastIdx_ of the next fast one (both lists are in index order).
+            uint32_t fastK = uint32_t(std::lower_bound(fastIdx_.begin(), fastIdx_.end(), aroundIdx_[first]) - fastIdx_.begin());
             for (uint32_t k = first; k < last; ++k) {
                 const uint32_t i = aroundIdx_[k];
                 const size_t begin = out.size();
                 bool crowded;
                 if (fast_[i]) {
+                    // The slow ones the search above found within its reach, then the fast ones.
+                    const uint32_t k = fastK++;
+                    const uint32_t* slow = fastSlow_[k / kNearBlock].data() + fastSlowBegin_[k];
+                    out.insert(out.end(), slow, slow + fastSlowLen_[k]);
+                    crowded = fastCrowded_[k] != 0;
                     const float reach = listReach(i, c), r2 = reach * reach;
                     const model::vec3 xi = v3(pos_[i]);
                     int cc[3];
                     cellNow(i, cc);
-                    crowded = around(cc, true, [&](uint32_t j) {
+                    aroundFast(cc, [&](uint32_t j) {
                         const model::vec3 d = xi - v3(pos_[j]);
                         if (j != i && dot(d, d) < r2) out.push_back(j);
                     });
