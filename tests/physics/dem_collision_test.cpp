@@ -77,7 +77,7 @@ swWorldDef collisionDef(swBackend backend, float kBridge) {
 // apart (0.05 R unless given). Fixed substeps of 5 us (substep > 0) where the test compares with the closed form to 2%:
 // the contact lasts pi / omega ~ 3.3 ms, ~650 substeps, where symplectic Euler's restitution differs
 // from the closed form by < 0.05% (a reference integration of these equations at 10 us: 0.07 -
-// 0.4%). substep = 0: what a user gets, frames of 1/240 s with the automatic substeps (about ten
+// 0.4%). substep = 0: what a user gets, frames of 1/240 s with the automatic substeps (about nine
 // a contact), for the twin at the defaults.
 CollisionResult collide(const swWorldDef& def, float wi, float wj, float v = 0.1f, float substep = 5e-6f,
                         float gap = 0.05f * kR) {
@@ -184,13 +184,14 @@ TEST_P(DemCollision, DryGrainsReboundWithTheAnalyticRestitutionAtTheDefaults) {
     ASSERT_GT(m, 0.0);
     const double expected = textbookRestitution(m, def.params.k_s, def.params.k_d);
     const float v = 0.1f;
-    const CollisionResult probe = collide(def, 0.0f, 0.0f, v, 0.0f);
-    ASSERT_GT(probe.substep, 0.0);
+    // Phase 0 (the usual gap) gives the substep that spaces the others.
+    const CollisionResult first = collide(def, 0.0f, 0.0f, v, 0.0f);
+    ASSERT_GT(first.substep, 0.0);
     constexpr int kPhases = 16;
     double sum = 0, lo = 1e9, hi = -1e9;
     for (int k = 0; k < kPhases; ++k) {
-        const float gap = 0.05f * kR + float(2.0 * v * probe.substep * k / kPhases);
-        const CollisionResult r = collide(def, 0.0f, 0.0f, v, 0.0f, gap);
+        const float gap = 0.05f * kR + float(2.0 * v * first.substep * k / kPhases);
+        const CollisionResult r = k == 0 ? first : collide(def, 0.0f, 0.0f, v, 0.0f, gap);
         ASSERT_TRUE(r.separated) << "phase " << k;
         EXPECT_NEAR(r.restitution / expected, 1.0, 0.12) << "phase " << k;
         sum += r.restitution;
@@ -201,8 +202,8 @@ TEST_P(DemCollision, DryGrainsReboundWithTheAnalyticRestitutionAtTheDefaults) {
     World world(def);
     std::printf("dry at the defaults (%s, %s model, substep %.3g ms = contact / %.1f): restitution %.4f on "
                 "average over %d phases (%.4f to %.4f), analytic %.4f\n",
-                backendName(backend()), modelName(info(world.id()).model), probe.substep * 1e3,
-                kPi / std::sqrt(2.0 * def.params.k_s / m) / probe.substep, mean, kPhases, lo, hi, expected);
+                backendName(backend()), modelName(info(world.id()).model), first.substep * 1e3,
+                kPi / std::sqrt(2.0 * def.params.k_s / m) / first.substep, mean, kPhases, lo, hi, expected);
     EXPECT_NEAR(mean / expected, 1.0, 0.02);
 }
 

@@ -123,7 +123,7 @@ INSTANTIATE_TEST_SUITE_P(Backends, Packing, ::testing::Values(SW_BACKEND_CPU), P
 // Blocks twice as tall as wide (10 x 20 x 10 cm, 250 grains each), dropped at once in one world,
 // far apart: dry, damp (w = 0.05, the strongest cohesion), wet (0.25) and overwet (0.9). After 3 s:
 // - a dry block slumps below half its height under both models (Lube et al. 2004 measure about a
-//   third for this aspect ratio; measured 0.28 static, 0.18 paper, which has no static friction);
+//   third for this aspect ratio; measured 0.25 static, 0.15-0.17 paper, which has no static friction);
 // - in the static model a damp block keeps 85% (measured 0.97), a wet one stands higher than the dry
 //   one (0.94) and an overwet one lower (0.16): Fig. 7's order;
 // - under the paper model a dry block on the lattice option keeps 0.99 of its height: its columns of

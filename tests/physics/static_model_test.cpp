@@ -294,14 +294,14 @@ TEST_P(DryHeap, TwentyGrainsAcrossStandsAtTheAngleOfReposeOfDrySand) {
 //   the other backends in `make test-long` (minutes on llvmpipe);
 // - 16R x 32R (about 900 grains), settled 1.5 s, the damp one watched for 6 s, the others for 4 s:
 //   `make test-long` (a minute and more on cpu; cpu only). Measured on cpu with the default
-//   packing: damp 1.00, dry 0.30, overwet 0.25 (2026-12-22).
+//   packing: damp 1.00, dry 0.32, overwet 0.24 (2026-12-22, eight substeps a contact).
 // The small one is the large one's twin in `make test`: the same aspect ratio gives the same
 // expected collapse, and each of its columns spans 12 grains, enough for a tube-settled packing, a
 // dry collapse to a third and an overwet spread (measured on cpu: damp 1.00, dry 0.32, overwet 0.28
 // on 2026-12-20). The damp column's cohesion is held at a larger size in `make test` by
 // DampColumn.SixteenCentimetresWideStandsFortyTall (packing_test.cpp).
 // A wetter one (w = 0.2, cohesion at 0.73 of its strongest) keeps at least 85% of its height too:
-// measured 1.00 at both sizes, cpu and gl at 12R (2026-12-22, k_c = twelve grain weights; ten give
+// measured 1.00 at both sizes, cpu and gl at 12R (2026-12-22, k_c = fourteen grain weights; ten give
 // the same). An earlier measure had it end at 0.64 at 16R; with k_c at five grain weights it falls
 // to 0.53 there (the 12R one still stands).
 class Column : public BackendTest<> {
@@ -359,7 +359,7 @@ TEST_P(Column, SixteenGrainsAcrossDampStandsDryCollapsesOverwetSpreads) {
 // One grain resting on the floor under gravity tilted by theta: it stays put when theta is below
 // the friction angle and slides (or rolls) above it. A sphere on a plane is held against sliding
 // by mu_s and against rolling by mu_r (the rolling spring's limit mu_r R |F_n| against the torque
-// R m g sin(theta)), so its friction angle is atan(min(mu_s, mu_r)) = 18.3 deg with the defaults.
+// R m g sin(theta)), so its friction angle is atan(min(mu_s, mu_r)) = 16.7 deg with the defaults.
 class Slope : public BackendTest<> {
 protected:
     float drift(float degrees, float seconds) {

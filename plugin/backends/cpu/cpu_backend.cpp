@@ -52,7 +52,7 @@ uint64_t CpuBackend::bytesAllocated() const {
     for (const std::vector<uint32_t>& b : aroundBlocks_) lists += b.capacity() * sizeof(uint32_t);
     for (const auto& b : nearBlocks_) lists += b.capacity() * sizeof(std::pair<uint32_t, uint32_t>);
     for (const std::vector<uint32_t>& b : fastSlow_) lists += b.capacity() * sizeof(uint32_t);
-    lists += (fastSlowBegin_.capacity() + fastSlowLen_.capacity()) * sizeof(uint32_t) + fastCrowded_.capacity();
+    lists += fastSlowBegin_.capacity() * sizeof(uint32_t) + fastCrowded_.capacity();
     lists += (fastIdx_.capacity() + aroundIdx_.capacity()) * sizeof(uint32_t) +
              (fastCells_.capacity() + nearPairs_.capacity()) * sizeof(std::pair<uint32_t, uint32_t>);
     for (const auto& buffer : contacts_)

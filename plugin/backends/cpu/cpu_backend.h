@@ -104,6 +104,9 @@ private:
     void neighbourLists(const SimConstants& c);
     void grainContacts(const SimConstants& c);
     void grainForcesStatic(uint32_t i, const SimConstants& c);
+    // Grain i's contact with a touching grain j that owns the pair but did not list i, added to i's
+    // sums (forces_static.cpp).
+    void unlistedContact(model::Physics m, uint32_t i, uint32_t j, model::vec3& f, model::vec3& torque) const;
     template <class IsPair, class GiveUnits>
     void transferWater(const SimConstants& c, bool spreading, IsPair&& isPair, GiveUnits&& giveUnits);
 
@@ -159,7 +162,7 @@ private:
     std::vector<std::vector<uint32_t>> aroundBlocks_;
     std::vector<std::vector<std::pair<uint32_t, uint32_t>>> nearBlocks_;  // nearPairs_ as each block of fastIdx_ found them
     std::vector<std::vector<uint32_t>> fastSlow_;  // by the same blocks: each fast one's slow neighbours within its reach
-    std::vector<uint32_t> fastSlowBegin_, fastSlowLen_;  // by place in fastIdx_
+    std::vector<uint32_t> fastSlowBegin_;  // by place in fastIdx_
     std::vector<uint8_t> fastCrowded_;
     bool listsValid_ = false;
     float listReach_ = 0.0f, listSkin_ = 0.0f;

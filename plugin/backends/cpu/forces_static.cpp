@@ -133,16 +133,15 @@ void CpuBackend::grainContacts(const SimConstants& c) {
 #if defined(__GNUC__)
 __attribute__((noinline))
 #endif
-static void unlistedContact(model::Physics m, const model::vec3& xi, const model::vec3& vi, const model::vec3& wi3,
-                            float ri, float wi, uint32_t idI, const model::vec3& xj, const model::vec3& vj,
-                            const model::vec3& wj3, float rj, float wj, uint32_t idJ, model::vec3& f,
-                            model::vec3& torque) {
-    const model::vec3 d = xi - xj;
-    const float r = length(d), touch = ri + rj;
-    const model::vec3 n = m.contactNormal(d, r, idI, idJ);
+void CpuBackend::unlistedContact(model::Physics m, uint32_t i, uint32_t j, model::vec3& f, model::vec3& torque) const {
+    const model::vec3 d = v3(pos_[i]) - v3(pos_[j]);
+    const float r = length(d), touch = radius_[i] + radius_[j];
+    const model::vec3 n = m.contactNormal(d, r, id_[i], id_[j]);
+    const float wi = wet_[i], wj = wet_[j];
     model::vec3 spring(0.0f), roll(0.0f);
-    m.staticContact(n, touch - r, vi, wi3, ri, vj, wj3, rj, wi + wj, 0.5f * (wi + wj), m.cohesionStrength(wi, wj),
-                    0.5f * m.grainInertia(), spring, roll, f, torque);
+    m.staticContact(n, touch - r, v3(vel_[i]), v3(omega_[i]), radius_[i], v3(vel_[j]), v3(omega_[j]), radius_[j],
+                    wi + wj, 0.5f * (wi + wj), m.cohesionStrength(wi, wj), 0.5f * m.grainInertia(), spring, roll, f,
+                    torque);
 }
 
 void CpuBackend::grainForcesStatic(uint32_t i, const SimConstants& c) {
@@ -163,9 +162,7 @@ void CpuBackend::grainForcesStatic(uint32_t i, const SimConstants& c) {
             torque += r.torque;
             continue;
         }
-        // The owner did not list this grain: unlistedContact.
-        unlistedContact(m, v3(pos_[i]), v3(vel_[i]), v3(omega_[i]), radius_[i], wet_[i], idI, v3(pos_[j]), v3(vel_[j]),
-                        v3(omega_[j]), radius_[j], wet_[j], id_[j], f, torque);
+        unlistedContact(m, i, j, f, torque);  // the owner did not list this grain
     }
     if (contactLen_[i] + ownerCount > maxContacts_) flags_.fetch_or(SW_FLAG_CONTACT_CAPACITY, std::memory_order_relaxed);
     store(acc_[i], m.grainAcceleration(f));

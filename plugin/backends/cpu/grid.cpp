@@ -108,13 +108,14 @@ void CpuBackend::listsAround(const SimConstants& c) {
             }
     };
     // Who gets a list of this substep: the fast, and every particle within the grid's reach of one
-    // (the largest of the reaches) now, with the fast ones near it (nearFast_, by the particle's
-    // place in aroundIdx_, each's in index order). A particle left out has no fast one within its
-    // reach, and its other neighbours are in its rebuild's list.
+    // (the largest of the reaches) now, with the fast ones near it (nearPairs_: (slow j, fast i),
+    // sorted below by j, each j's fast ones in index order). A particle left out has no fast one
+    // within its reach, and its other neighbours are in its rebuild's list.
     // Found by blocks of kNearBlock fast particles, one thread each, each block's pairs in its own
     // vector, then joined in the blocks' order: the pairs in fastIdx_'s order, for any thread count.
     // The same scan keeps, for the fast one's own list below, the slow ones within its reach
-    // (fastSlow_: the k-th fast one's at fastSlowBegin_[k] of its block's vector, in scan order).
+    // (fastSlow_: the k-th fast one's from fastSlowBegin_[k] of its block's vector to the next
+    // one's begin, or the vector's end for a block's last, in scan order).
     const float reach2 = c.u.cellSize * c.u.cellSize;
     const uint32_t fastCount = uint32_t(fastIdx_.size());
     constexpr uint32_t kNearBlock = 32;  // a few hundred fast particles still split among the threads
@@ -123,7 +124,6 @@ void CpuBackend::listsAround(const SimConstants& c) {
     if (fastSlow_.size() < nearBlocks) fastSlow_.resize(nearBlocks);
     // Each on its own: an allocation that fails leaves the others as they were.
     if (fastSlowBegin_.size() < fastCount) fastSlowBegin_.resize(fastCount);
-    if (fastSlowLen_.size() < fastCount) fastSlowLen_.resize(fastCount);
     if (fastCrowded_.size() < fastCount) fastCrowded_.resize(fastCount);
     pool_.parallelFor(nearBlocks, [&](uint32_t bb, uint32_t be) {
         for (uint32_t block = bb; block < be; ++block) {
@@ -138,15 +138,13 @@ void CpuBackend::listsAround(const SimConstants& c) {
                 int cc[3];
                 cellNow(i, cc);
                 const model::vec3 xi = v3(pos_[i]);
-                const size_t begin = slow.size();
+                fastSlowBegin_[k] = uint32_t(slow.size());
                 fastCrowded_[k] = aroundSlow(cc, [&](uint32_t j) {
                     const model::vec3 d = xi - v3(pos_[j]);
                     const float d2 = dot(d, d);
                     if (d2 < reach2) out.push_back({j, i});
                     if (d2 < r2) slow.push_back(j);
                 }) ? 1 : 0;
-                fastSlowBegin_[k] = uint32_t(begin);
-                fastSlowLen_[k] = uint32_t(slow.size() - begin);
             }
         }
     }, 2);
@@ -184,10 +182,12 @@ void CpuBackend::listsAround(const SimConstants& c) {
                 bool crowded;
                 if (fast_[i]) {
                     // The slow ones the search above found within its reach, then the fast ones.
-                    const uint32_t k = fastK++;
-                    const uint32_t* slow = fastSlow_[k / kNearBlock].data() + fastSlowBegin_[k];
-                    out.insert(out.end(), slow, slow + fastSlowLen_[k]);
-                    crowded = fastCrowded_[k] != 0;
+                    const uint32_t place = fastK++;
+                    const std::vector<uint32_t>& slow = fastSlow_[place / kNearBlock];
+                    const bool lastOfBlock = (place + 1) % kNearBlock == 0 || place + 1 == fastCount;
+                    out.insert(out.end(), slow.begin() + fastSlowBegin_[place],
+                               lastOfBlock ? slow.end() : slow.begin() + fastSlowBegin_[place + 1]);
+                    crowded = fastCrowded_[place] != 0;
                     const float reach = listReach(i, c), r2 = reach * reach;
                     const model::vec3 xi = v3(pos_[i]);
                     int cc[3];
